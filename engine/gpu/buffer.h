@@ -1,0 +1,35 @@
+#pragma once
+#include "gpu/memory.h"
+
+#include <vulkan/vulkan.h>
+
+#include <cstring>
+#include <memory>
+#include <span>
+
+namespace glint::gpu {
+
+class Context;
+
+class Buffer {
+public:
+    Buffer(Context& context, VkDeviceSize size, VkBufferUsageFlags usage, MemoryUsage memory);
+    ~Buffer();
+    Buffer(const Buffer&) = delete;
+    Buffer& operator=(const Buffer&) = delete;
+
+    VkBuffer handle() const { return buffer_; }
+    VkDeviceSize size() const { return size_; }
+    // Host pointer for Upload/Readback buffers; throws for GpuOnly ones.
+    void* mapped() const;
+    void upload(const void* data, VkDeviceSize bytes, VkDeviceSize offset = 0);
+    template <class T> void upload(std::span<const T> values) { upload(values.data(), values.size_bytes()); }
+
+private:
+    VkDevice device_;
+    VkBuffer buffer_ = VK_NULL_HANDLE;
+    VkDeviceSize size_;
+    std::shared_ptr<MemoryBlock> memory_;
+};
+
+} // namespace glint::gpu

@@ -1,0 +1,119 @@
+#pragma once
+// Compute and graphics pipelines over one push-descriptor set and push constants.
+// Push descriptors (VK_KHR_push_descriptor, on lavapipe and every desktop driver) let a
+// pass bind its graph resources at record time without descriptor pools.
+#include <vulkan/vulkan.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace glint::gpu {
+
+class Context;
+
+struct DescriptorBinding {
+    uint32_t binding;
+    VkDescriptorType type;
+};
+
+// Specialization constants: id -> 32-bit value (int, uint, bool or float bits).
+struct SpecializationConstant {
+    uint32_t id;
+    uint32_t value;
+};
+
+class PipelineLayout {
+public:
+    PipelineLayout(Context& context, const std::vector<DescriptorBinding>& bindings, VkShaderStageFlags stages,
+                   uint32_t pushConstantBytes);
+    ~PipelineLayout();
+    PipelineLayout(const PipelineLayout&) = delete;
+    PipelineLayout& operator=(const PipelineLayout&) = delete;
+
+    VkPipelineLayout handle() const { return layout_; }
+    VkShaderStageFlags stages() const { return stages_; }
+
+private:
+    VkDevice device_;
+    VkDescriptorSetLayout setLayout_ = VK_NULL_HANDLE;
+    VkPipelineLayout layout_ = VK_NULL_HANDLE;
+    VkShaderStageFlags stages_;
+};
+
+class ComputePipeline {
+public:
+    ComputePipeline(Context& context, const std::string& shader, const std::vector<DescriptorBinding>& bindings,
+                    uint32_t pushConstantBytes, const std::vector<SpecializationConstant>& constants = {});
+    ~ComputePipeline();
+    ComputePipeline(const ComputePipeline&) = delete;
+    ComputePipeline& operator=(const ComputePipeline&) = delete;
+
+    VkPipeline handle() const { return pipeline_; }
+    VkPipelineLayout layout() const { return layout_.handle(); }
+
+private:
+    VkDevice device_;
+    PipelineLayout layout_;
+    VkPipeline pipeline_ = VK_NULL_HANDLE;
+};
+
+struct VertexLayout {
+    std::vector<VkVertexInputBindingDescription> bindings;
+    std::vector<VkVertexInputAttributeDescription> attributes;
+};
+
+struct GraphicsPipelineDesc {
+    std::string vertexShader;
+    std::string fragmentShader;
+    std::vector<DescriptorBinding> bindings;
+    uint32_t pushConstantBytes = 0;
+    VertexLayout vertexLayout; // empty: vertices are generated in the shader
+    std::vector<VkFormat> colorFormats;
+    VkFormat depthFormat = VK_FORMAT_UNDEFINED;
+    bool depthTest = false;
+    bool depthWrite = false;
+    VkCompareOp depthCompare = VK_COMPARE_OP_LESS;
+    VkCullModeFlags cullMode = VK_CULL_MODE_NONE;
+    VkFrontFace frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
+    std::vector<SpecializationConstant> constants;
+};
+
+class GraphicsPipeline {
+public:
+    GraphicsPipeline(Context& context, const GraphicsPipelineDesc& desc);
+    ~GraphicsPipeline();
+    GraphicsPipeline(const GraphicsPipeline&) = delete;
+    GraphicsPipeline& operator=(const GraphicsPipeline&) = delete;
+
+    VkPipeline handle() const { return pipeline_; }
+    VkPipelineLayout layout() const { return layout_.handle(); }
+
+private:
+    VkDevice device_;
+    PipelineLayout layout_;
+    VkPipeline pipeline_ = VK_NULL_HANDLE;
+};
+
+// Collects descriptor writes and pushes them in one vkCmdPushDescriptorSetKHR call.
+class DescriptorWriter {
+public:
+    DescriptorWriter& sampledImage(uint32_t binding, VkImageView view, VkSampler sampler,
+                                   VkImageLayout layout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+    DescriptorWriter& storageImage(uint32_t binding, VkImageView view,
+                                   VkImageLayout layout = VK_IMAGE_LAYOUT_GENERAL);
+    DescriptorWriter& uniformBuffer(uint32_t binding, VkBuffer buffer, VkDeviceSize offset, VkDeviceSize range);
+    DescriptorWriter& storageBuffer(uint32_t binding, VkBuffer buffer, VkDeviceSize offset, VkDeviceSize range);
+    void push(Context& context, VkCommandBuffer cmd, VkPipelineBindPoint bindPoint, VkPipelineLayout layout);
+
+private:
+    DescriptorWriter& add(uint32_t binding, VkDescriptorType type);
+    // Fixed capacity keeps the pointers inside writes_ stable while they are added.
+    static constexpr std::size_t kMaxWrites = 16;
+    VkWriteDescriptorSet writes_[kMaxWrites]{};
+    VkDescriptorImageInfo images_[kMaxWrites]{};
+    VkDescriptorBufferInfo buffers_[kMaxWrites]{};
+    std::size_t count_ = 0;
+};
+
+} // namespace glint::gpu

@@ -1,0 +1,13 @@
+#pragma once
+#include <vulkan/vulkan.h>
+
+#include <string_view>
+
+namespace glint::gpu {
+
+std::string_view resultName(VkResult result);
+
+// Throws glint::Error("<what> failed: VK_ERROR_...") when result is not VK_SUCCESS.
+void check(VkResult result, std::string_view what);
+
+} // namespace glint::gpu

@@ -1,0 +1,1 @@
+# Passes are added here as they land (one folder each).

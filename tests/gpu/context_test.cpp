@@ -1,0 +1,28 @@
+#include "gpu_test.h"
+
+#include "gpu/shader_library.h"
+
+using glint::testing::GpuTest;
+
+TEST_F(GpuTest, CreatesLavapipeDeviceWithValidation) {
+    auto& ctx = context();
+    EXPECT_NE(ctx.device(), VK_NULL_HANDLE);
+    EXPECT_TRUE(ctx.validationEnabled());
+    // Tests pin VK_DRIVER_FILES to lavapipe so other drivers on the machine cannot interfere.
+    EXPECT_NE(ctx.deviceName().find("llvmpipe"), std::string::npos) << ctx.deviceName();
+    EXPECT_GE(ctx.properties().apiVersion, VK_API_VERSION_1_3);
+    EXPECT_NE(ctx.cmdPushDescriptorSet, nullptr);
+    EXPECT_FALSE(ctx.driverDescription().empty());
+}
+
+TEST(ShaderLibrary, EmbedsEveryShaderAndNamesUnknownOnes) {
+    EXPECT_FALSE(glint::gpu::embeddedShader("test_pattern.comp").empty());
+    EXPECT_EQ(glint::gpu::embeddedShader("test_pattern.comp")[0], 0x07230203u); // SPIR-V magic
+    try {
+        glint::gpu::embeddedShader("nope.comp");
+        FAIL() << "expected an error";
+    } catch (const std::exception& e) {
+        EXPECT_NE(std::string(e.what()).find("unknown shader 'nope.comp'"), std::string::npos);
+        EXPECT_NE(std::string(e.what()).find("test_pattern.comp"), std::string::npos);
+    }
+}

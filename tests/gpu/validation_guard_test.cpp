@@ -1,0 +1,56 @@
+// The guard must itself be tested: these tests make Vulkan mistakes on purpose and check
+// that the validation layer (with synchronization validation) reports them.
+#include "gpu_test.h"
+
+#include "gpu/buffer.h"
+#include "gpu/image.h"
+#include "gpu/pipeline.h"
+
+using glint::testing::containsMessage;
+using glint::testing::GpuTest;
+using namespace glint::gpu;
+
+TEST_F(GpuTest, GuardCatchesInvalidApiUsage) {
+    VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+    info.size = 0; // invalid: VUID-VkBufferCreateInfo-size-00912
+    info.usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
+    VkBuffer buffer = VK_NULL_HANDLE;
+    vkCreateBuffer(context().device(), &info, nullptr, &buffer);
+    if (buffer)
+        vkDestroyBuffer(context().device(), buffer, nullptr);
+    const auto messages = takeValidationMessages();
+    EXPECT_TRUE(containsMessage(messages, "VUID-VkBufferCreateInfo-size-00912")) << formatMessages(messages);
+}
+
+TEST_F(GpuTest, GuardCatchesMissingBarrierWithSynchronizationValidation) {
+    auto& ctx = context();
+    Image image(ctx, {"hazard", VK_FORMAT_R8G8B8A8_UNORM, 16, 16, 1, 1, VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT});
+    Buffer staging(ctx, 16 * 16 * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUsage::Readback);
+    ComputePipeline pipeline(ctx, "test_pattern.comp", {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}}, 12);
+    const uint32_t params[3] = {16, 16, 0};
+    ctx.submitAndWait([&](VkCommandBuffer cmd) {
+        VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
+        b.dstStageMask = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
+        b.dstAccessMask = VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT;
+        b.oldLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+        b.newLayout = VK_IMAGE_LAYOUT_GENERAL;
+        b.image = image.handle();
+        b.subresourceRange = image.fullRange();
+        VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+        dep.imageMemoryBarrierCount = 1;
+        dep.pImageMemoryBarriers = &b;
+        vkCmdPipelineBarrier2(cmd, &dep);
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.handle());
+        DescriptorWriter().storageImage(0, image.view()).push(ctx, cmd, VK_PIPELINE_BIND_POINT_COMPUTE,
+                                                               pipeline.layout());
+        vkCmdPushConstants(cmd, pipeline.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params), params);
+        vkCmdDispatch(cmd, 2, 2, 1);
+        // The copy reads what the dispatch wrote, with no barrier in between.
+        VkBufferImageCopy region{};
+        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+        region.imageExtent = {16, 16, 1};
+        vkCmdCopyImageToBuffer(cmd, image.handle(), VK_IMAGE_LAYOUT_GENERAL, staging.handle(), 1, &region);
+    });
+    const auto messages = takeValidationMessages();
+    EXPECT_TRUE(containsMessage(messages, "SYNC-HAZARD-READ-AFTER-WRITE")) << formatMessages(messages);
+}

@@ -1,0 +1,1 @@
+# Tools are added here as they land.
