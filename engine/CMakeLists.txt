@@ -1,4 +1,5 @@
 find_library(GLINT_STB_LIBRARY stb REQUIRED)
+find_package(nlohmann_json REQUIRED)
 
 add_library(glint_engine
   core/log.cpp
@@ -15,6 +16,18 @@ add_library(glint_engine
   gpu/shader_library.cpp
   gpu/validation_log.cpp
   gpu/vk_check.cpp
+  graph/access_info.cpp
+  graph/compile_barriers.cpp
+  graph/compile_cull_order.cpp
+  graph/compile_lifetimes.cpp
+  graph/compile_memory.cpp
+  graph/compile_validate.cpp
+  graph/compiler.cpp
+  graph/executor.cpp
+  graph/graph_export.cpp
+  graph/pass_context.cpp
+  graph/render_graph.cpp
+  graph/vk_names.cpp
   io/image_convert.cpp
   io/png.cpp
 )
@@ -22,4 +35,4 @@ add_library(glint::engine ALIAS glint_engine)
 target_include_directories(glint_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(glint_engine
   PUBLIC Vulkan::Vulkan glm::glm spdlog::spdlog
-  PRIVATE glint_warnings glint_shaders ${GLINT_STB_LIBRARY})
+  PRIVATE glint_warnings glint_shaders nlohmann_json::nlohmann_json ${GLINT_STB_LIBRARY})

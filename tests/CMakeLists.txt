@@ -19,6 +19,14 @@ add_executable(glint_unit_tests ${glint_unit_tests})
 target_link_libraries(glint_unit_tests PRIVATE glint::engine GTest::gtest_main glint_warnings)
 gtest_discover_tests(glint_unit_tests DISCOVERY_TIMEOUT 60)
 
+# Graph compiler tests: plain data in, plan out, no GPU.
+file(GLOB glint_graph_tests CONFIGURE_DEPENDS graph/*.cpp)
+add_executable(glint_graph_tests ${glint_graph_tests})
+target_compile_definitions(glint_graph_tests PRIVATE GLINT_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
+find_package(nlohmann_json REQUIRED)
+target_link_libraries(glint_graph_tests PRIVATE glint::engine GTest::gtest_main nlohmann_json::nlohmann_json glint_warnings)
+gtest_discover_tests(glint_graph_tests DISCOVERY_TIMEOUT 60)
+
 # GPU tests on lavapipe.
 file(GLOB glint_gpu_tests CONFIGURE_DEPENDS gpu/*.cpp)
 add_executable(glint_gpu_tests ${glint_gpu_tests})

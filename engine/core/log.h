@@ -1,9 +1,8 @@
 #pragma once
 // The library logs only through this spdlog logger, never to stdout directly, so an
 // application can redirect or silence glint like any other spdlog sink.
-#include <spdlog/spdlog.h>
-
 #include <memory>
+#include <spdlog/spdlog.h>
 
 namespace glint {
 

@@ -26,7 +26,37 @@ Buffer::Buffer(Context& context, VkDeviceSize size, VkBufferUsageFlags usage, Me
     }
 }
 
-Buffer::~Buffer() { vkDestroyBuffer(device_, buffer_, nullptr); }
+Buffer::Buffer(Context& context, VkDeviceSize size, VkBufferUsageFlags usage,
+               std::shared_ptr<MemoryBlock> block, VkDeviceSize offset)
+    : device_(context.device()), size_(size), memory_(std::move(block)) {
+    VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+    info.size = size;
+    info.usage = usage;
+    info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
+    check(vkCreateBuffer(device_, &info, nullptr, &buffer_), "vkCreateBuffer");
+    const VkResult r = vkBindBufferMemory(device_, buffer_, memory_->memory(), offset);
+    if (r != VK_SUCCESS) {
+        vkDestroyBuffer(device_, buffer_, nullptr);
+        check(r, "vkBindBufferMemory");
+    }
+}
+
+VkMemoryRequirements Buffer::memoryRequirements(Context& context, VkDeviceSize size,
+                                                VkBufferUsageFlags usage) {
+    VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+    info.size = size;
+    info.usage = usage;
+    info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
+    VkDeviceBufferMemoryRequirements query{VK_STRUCTURE_TYPE_DEVICE_BUFFER_MEMORY_REQUIREMENTS};
+    query.pCreateInfo = &info;
+    VkMemoryRequirements2 out{VK_STRUCTURE_TYPE_MEMORY_REQUIREMENTS_2};
+    vkGetDeviceBufferMemoryRequirements(context.device(), &query, &out);
+    return out.memoryRequirements;
+}
+
+Buffer::~Buffer() {
+    vkDestroyBuffer(device_, buffer_, nullptr);
+}
 
 void* Buffer::mapped() const {
     if (!memory_->mapped())

@@ -1,11 +1,10 @@
 #pragma once
 #include "gpu/memory.h"
 
-#include <vulkan/vulkan.h>
-
 #include <cstring>
 #include <memory>
 #include <span>
+#include <vulkan/vulkan.h>
 
 namespace glint::gpu {
 
@@ -14,6 +13,11 @@ class Context;
 class Buffer {
 public:
     Buffer(Context& context, VkDeviceSize size, VkBufferUsageFlags usage, MemoryUsage memory);
+    // Placed in a shared block at an offset (render graph aliasing); GPU-only.
+    Buffer(Context& context, VkDeviceSize size, VkBufferUsageFlags usage, std::shared_ptr<MemoryBlock> block,
+           VkDeviceSize offset);
+    static VkMemoryRequirements memoryRequirements(Context& context, VkDeviceSize size,
+                                                   VkBufferUsageFlags usage);
     ~Buffer();
     Buffer(const Buffer&) = delete;
     Buffer& operator=(const Buffer&) = delete;

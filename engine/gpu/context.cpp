@@ -129,7 +129,9 @@ Context::Context(const ContextOptions& options) {
     }
 }
 
-Context::~Context() { destroy(); }
+Context::~Context() {
+    destroy();
+}
 
 void Context::destroy() {
     if (device_) {
@@ -181,9 +183,9 @@ void Context::createInstance(bool validation, bool requireLayer) {
     features.pEnabledValidationFeatures = enables;
 
     VkDebugUtilsMessengerCreateInfoEXT messengerInfo{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
-    messengerInfo.messageSeverity =
-        VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT |
-        VK_DEBUG_UTILS_MESSAGE_SEVERITY_INFO_BIT_EXT;
+    messengerInfo.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT |
+                                    VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT |
+                                    VK_DEBUG_UTILS_MESSAGE_SEVERITY_INFO_BIT_EXT;
     messengerInfo.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT |
                                 VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
                                 VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
@@ -247,8 +249,8 @@ void Context::pickPhysicalDevice(const std::string& filter) {
     VkPhysicalDeviceProperties2 p2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &driver};
     vkGetPhysicalDeviceProperties2(physicalDevice_, &p2);
     driverDescription_ = std::string(driver.driverName) + " " + driver.driverInfo;
-    logger()->info("device: {} ({}), driver {}", properties_.deviceName, deviceKindName(candidates[chosen].kind),
-                   driverDescription_);
+    logger()->info("device: {} ({}), driver {}", properties_.deviceName,
+                   deviceKindName(candidates[chosen].kind), driverDescription_);
 }
 
 void Context::createDevice() {
@@ -274,8 +276,8 @@ void Context::createDevice() {
     check(vkCreateDevice(physicalDevice_, &info, nullptr, &device_), "vkCreateDevice");
     vkGetDeviceQueue(device_, queueFamily_, 0, &queue_);
 
-    cmdPushDescriptorSet =
-        reinterpret_cast<PFN_vkCmdPushDescriptorSetKHR>(vkGetDeviceProcAddr(device_, "vkCmdPushDescriptorSetKHR"));
+    cmdPushDescriptorSet = reinterpret_cast<PFN_vkCmdPushDescriptorSetKHR>(
+        vkGetDeviceProcAddr(device_, "vkCmdPushDescriptorSetKHR"));
     if (!cmdPushDescriptorSet)
         throw Error("vkCmdPushDescriptorSetKHR is missing on " + deviceName());
 
@@ -298,8 +300,8 @@ void Context::createSamplers() {
     for (int i = 0; i < 3; ++i) {
         VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
         info.magFilter = info.minFilter = specs[i].filter;
-        info.mipmapMode =
-            specs[i].filter == VK_FILTER_NEAREST ? VK_SAMPLER_MIPMAP_MODE_NEAREST : VK_SAMPLER_MIPMAP_MODE_LINEAR;
+        info.mipmapMode = specs[i].filter == VK_FILTER_NEAREST ? VK_SAMPLER_MIPMAP_MODE_NEAREST
+                                                               : VK_SAMPLER_MIPMAP_MODE_LINEAR;
         info.addressModeU = info.addressModeV = info.addressModeW = specs[i].address;
         info.maxLod = VK_LOD_CLAMP_NONE;
         check(vkCreateSampler(device_, &info, nullptr, &samplers_[i]), "vkCreateSampler");

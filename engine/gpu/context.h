@@ -5,12 +5,11 @@
 #include "gpu/memory.h"
 #include "gpu/validation_log.h"
 
-#include <vulkan/vulkan.h>
-
 #include <functional>
 #include <memory>
 #include <optional>
 #include <string>
+#include <vulkan/vulkan.h>
 
 namespace glint::gpu {
 

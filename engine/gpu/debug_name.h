@@ -1,8 +1,7 @@
 #pragma once
-#include <vulkan/vulkan.h>
-
 #include <cstdint>
 #include <string_view>
+#include <vulkan/vulkan.h>
 
 namespace glint::gpu {
 

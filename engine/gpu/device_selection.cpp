@@ -2,10 +2,9 @@
 
 #include "core/error.h"
 
-#include <vulkan/vulkan.h>
-
 #include <algorithm>
 #include <cctype>
+#include <vulkan/vulkan.h>
 
 namespace glint::gpu {
 namespace {
@@ -83,7 +82,7 @@ std::size_t selectDevice(const std::vector<DeviceCandidate>& candidates, const s
         return best;
 
     std::string message = filter.empty() ? "no Vulkan device is suitable for glint"
-                                          : "no suitable Vulkan device matches '" + filter + "'";
+                                         : "no suitable Vulkan device matches '" + filter + "'";
     message += candidates.empty() ? " (no devices found; is a Vulkan driver installed?)" : "; devices found:";
     for (const auto& c : candidates) {
         std::string why = rejectionReason(c);

@@ -58,13 +58,16 @@ const FormatInfo& formatInfo(VkFormat format) {
     }
 }
 
-bool isDepthFormat(VkFormat format) { return formatInfo(format).depth; }
+bool isDepthFormat(VkFormat format) {
+    return formatInfo(format).depth;
+}
 
 VkImageAspectFlags aspectFlags(VkFormat format) {
     const FormatInfo& info = formatInfo(format);
     if (!info.depth)
         return VK_IMAGE_ASPECT_COLOR_BIT;
-    return info.stencil ? (VK_IMAGE_ASPECT_DEPTH_BIT | VK_IMAGE_ASPECT_STENCIL_BIT) : VK_IMAGE_ASPECT_DEPTH_BIT;
+    return info.stencil ? (VK_IMAGE_ASPECT_DEPTH_BIT | VK_IMAGE_ASPECT_STENCIL_BIT)
+                        : VK_IMAGE_ASPECT_DEPTH_BIT;
 }
 
 } // namespace glint::gpu

@@ -1,10 +1,9 @@
 #pragma once
 // Facts about the formats glint uses, as plain data (no Vulkan calls), shared by the
 // graph compiler's validation, image creation and readback.
-#include <vulkan/vulkan.h>
-
 #include <cstdint>
 #include <string_view>
+#include <vulkan/vulkan.h>
 
 namespace glint::gpu {
 

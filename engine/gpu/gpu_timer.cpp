@@ -22,7 +22,9 @@ GpuTimer::GpuTimer(Context& context, uint32_t maxRegions)
     check(vkCreateQueryPool(device_, &info, nullptr, &pool_), "vkCreateQueryPool");
 }
 
-GpuTimer::~GpuTimer() { vkDestroyQueryPool(device_, pool_, nullptr); }
+GpuTimer::~GpuTimer() {
+    vkDestroyQueryPool(device_, pool_, nullptr);
+}
 
 void GpuTimer::reset(VkCommandBuffer cmd) {
     vkCmdResetQueryPool(cmd, pool_, 0, maxRegions_ * 2);

@@ -1,11 +1,10 @@
 #pragma once
 // Per-region GPU timing with timestamp queries. On lavapipe the timestamps are CPU time,
 // so tests check only that they are ordered; durations come from benchmarks.
-#include <vulkan/vulkan.h>
-
 #include <cstdint>
 #include <string>
 #include <vector>
+#include <vulkan/vulkan.h>
 
 namespace glint::gpu {
 

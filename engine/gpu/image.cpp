@@ -1,5 +1,6 @@
 #include "gpu/image.h"
 
+#include "core/error.h"
 #include "gpu/context.h"
 #include "gpu/debug_name.h"
 #include "gpu/format.h"
@@ -39,7 +40,8 @@ Image::Image(Context& context, const ImageDesc& desc) : device_(context.device()
         VkMemoryRequirements req;
         vkGetImageMemoryRequirements(device_, image_, &req);
         memory_ = context.allocator().allocate(req.size, req.memoryTypeBits, MemoryUsage::GpuOnly);
-        check(vkBindImageMemory(device_, image_, memory_->memory(), 0), "vkBindImageMemory(" + desc_.name + ")");
+        check(vkBindImageMemory(device_, image_, memory_->memory(), 0),
+              "vkBindImageMemory(" + desc_.name + ")");
         createViews(context);
     } catch (...) {
         release();
@@ -60,7 +62,9 @@ Image::Image(Context& context, const ImageDesc& desc, std::shared_ptr<MemoryBloc
     }
 }
 
-Image::~Image() { release(); }
+Image::~Image() {
+    release();
+}
 
 void Image::release() {
     for (VkImageView v : mipViews_)
@@ -81,6 +85,11 @@ void Image::create(Context& context) {
 }
 
 void Image::createViews(Context& context) {
+    constexpr VkImageUsageFlags viewUsage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_STORAGE_BIT |
+                                            VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT |
+                                            VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT;
+    if (!(desc_.usage & viewUsage))
+        return; // transfer-only images cannot have views
     auto makeView = [&](uint32_t baseMip, uint32_t mipCount) {
         VkImageViewCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
         info.image = image_;
@@ -99,7 +108,13 @@ void Image::createViews(Context& context) {
             mipViews_.push_back(makeView(mip, 1));
 }
 
-VkImageView Image::mipView(uint32_t mip) const { return desc_.mipLevels == 1 && mip == 0 ? view_ : mipViews_.at(mip); }
+VkImageView Image::mipView(uint32_t mip) const {
+    if (desc_.mipLevels == 1 && mip == 0)
+        return view_;
+    if (mip >= mipViews_.size())
+        throw Error("image '" + desc_.name + "' has no view of mip " + std::to_string(mip));
+    return mipViews_[mip];
+}
 
 VkExtent2D Image::mipExtent(uint32_t mip) const {
     return {std::max(1u, desc_.width >> mip), std::max(1u, desc_.height >> mip)};

@@ -1,11 +1,10 @@
 #pragma once
 #include "gpu/memory.h"
 
-#include <vulkan/vulkan.h>
-
 #include <memory>
 #include <string>
 #include <vector>
+#include <vulkan/vulkan.h>
 
 namespace glint::gpu {
 

@@ -59,7 +59,8 @@ uint32_t MemoryAllocator::memoryType(uint32_t typeBits, MemoryUsage usage) const
         return chooseMemoryType(properties_, typeBits, 0, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
     case MemoryUsage::Upload:
         return chooseMemoryType(properties_, typeBits,
-                                VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT, 0);
+                                VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT,
+                                0);
     case MemoryUsage::Readback:
         return chooseMemoryType(properties_, typeBits,
                                 VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT,
@@ -68,7 +69,8 @@ uint32_t MemoryAllocator::memoryType(uint32_t typeBits, MemoryUsage usage) const
     throw Error("unknown memory usage");
 }
 
-std::shared_ptr<MemoryBlock> MemoryAllocator::allocate(VkDeviceSize size, uint32_t typeBits, MemoryUsage usage) {
+std::shared_ptr<MemoryBlock> MemoryAllocator::allocate(VkDeviceSize size, uint32_t typeBits,
+                                                       MemoryUsage usage) {
     const uint32_t type = memoryType(typeBits, usage);
     auto counter = allocatedBytes_;
     auto* block = new MemoryBlock(device_, size, type, usage != MemoryUsage::GpuOnly);

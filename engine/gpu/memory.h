@@ -4,10 +4,9 @@
 // MemoryBlock: one VkDeviceMemory into which resources are placed at offsets. A plain
 // resource gets a block of its own; the render graph places several transient images
 // in one block at offsets its memory plan chose (aliasing).
-#include <vulkan/vulkan.h>
-
 #include <cstdint>
 #include <memory>
+#include <vulkan/vulkan.h>
 
 namespace glint::gpu {
 

@@ -55,7 +55,8 @@ PipelineLayout::PipelineLayout(Context& context, const std::vector<DescriptorBin
     setInfo.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
     setInfo.bindingCount = static_cast<uint32_t>(vkBindings.size());
     setInfo.pBindings = vkBindings.data();
-    check(vkCreateDescriptorSetLayout(device_, &setInfo, nullptr, &setLayout_), "vkCreateDescriptorSetLayout");
+    check(vkCreateDescriptorSetLayout(device_, &setInfo, nullptr, &setLayout_),
+          "vkCreateDescriptorSetLayout");
 
     VkPushConstantRange range{stages, 0, pushConstantBytes};
     VkPipelineLayoutCreateInfo info{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
@@ -93,7 +94,9 @@ ComputePipeline::ComputePipeline(Context& context, const std::string& shader,
     setDebugName(context, VK_OBJECT_TYPE_PIPELINE, reinterpret_cast<uint64_t>(pipeline_), shader);
 }
 
-ComputePipeline::~ComputePipeline() { vkDestroyPipeline(device_, pipeline_, nullptr); }
+ComputePipeline::~ComputePipeline() {
+    vkDestroyPipeline(device_, pipeline_, nullptr);
+}
 
 GraphicsPipeline::GraphicsPipeline(Context& context, const GraphicsPipelineDesc& desc)
     : device_(context.device()),
@@ -103,18 +106,30 @@ GraphicsPipeline::GraphicsPipeline(Context& context, const GraphicsPipelineDesc&
     ShaderModule fragment(device_, desc.fragmentShader);
     Specialization spec(desc.constants);
     VkPipelineShaderStageCreateInfo stages[2]{};
-    stages[0] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT,
-                 vertex.handle(), "main", spec.get()};
-    stages[1] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_FRAGMENT_BIT,
-                 fragment.handle(), "main", spec.get()};
+    stages[0] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
+                 nullptr,
+                 0,
+                 VK_SHADER_STAGE_VERTEX_BIT,
+                 vertex.handle(),
+                 "main",
+                 spec.get()};
+    stages[1] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
+                 nullptr,
+                 0,
+                 VK_SHADER_STAGE_FRAGMENT_BIT,
+                 fragment.handle(),
+                 "main",
+                 spec.get()};
 
-    VkPipelineVertexInputStateCreateInfo vertexInput{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
+    VkPipelineVertexInputStateCreateInfo vertexInput{
+        VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
     vertexInput.vertexBindingDescriptionCount = static_cast<uint32_t>(desc.vertexLayout.bindings.size());
     vertexInput.pVertexBindingDescriptions = desc.vertexLayout.bindings.data();
     vertexInput.vertexAttributeDescriptionCount = static_cast<uint32_t>(desc.vertexLayout.attributes.size());
     vertexInput.pVertexAttributeDescriptions = desc.vertexLayout.attributes.data();
 
-    VkPipelineInputAssemblyStateCreateInfo assembly{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
+    VkPipelineInputAssemblyStateCreateInfo assembly{
+        VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
     assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
     VkPipelineViewportStateCreateInfo viewport{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
     viewport.viewportCount = 1;
@@ -124,7 +139,8 @@ GraphicsPipeline::GraphicsPipeline(Context& context, const GraphicsPipelineDesc&
     raster.cullMode = desc.cullMode;
     raster.frontFace = desc.frontFace;
     raster.lineWidth = 1.0f;
-    VkPipelineMultisampleStateCreateInfo multisample{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
+    VkPipelineMultisampleStateCreateInfo multisample{
+        VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
     multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
     VkPipelineDepthStencilStateCreateInfo depth{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
     depth.depthTestEnable = desc.depthTest;
@@ -161,10 +177,13 @@ GraphicsPipeline::GraphicsPipeline(Context& context, const GraphicsPipelineDesc&
     info.layout = layout_.handle();
     check(vkCreateGraphicsPipelines(device_, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline_),
           "vkCreateGraphicsPipelines(" + desc.vertexShader + ", " + desc.fragmentShader + ")");
-    setDebugName(context, VK_OBJECT_TYPE_PIPELINE, reinterpret_cast<uint64_t>(pipeline_), desc.fragmentShader);
+    setDebugName(context, VK_OBJECT_TYPE_PIPELINE, reinterpret_cast<uint64_t>(pipeline_),
+                 desc.fragmentShader);
 }
 
-GraphicsPipeline::~GraphicsPipeline() { vkDestroyPipeline(device_, pipeline_, nullptr); }
+GraphicsPipeline::~GraphicsPipeline() {
+    vkDestroyPipeline(device_, pipeline_, nullptr);
+}
 
 DescriptorWriter& DescriptorWriter::add(uint32_t binding, VkDescriptorType type) {
     if (count_ == kMaxWrites)

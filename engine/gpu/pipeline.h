@@ -2,11 +2,10 @@
 // Compute and graphics pipelines over one push-descriptor set and push constants.
 // Push descriptors (VK_KHR_push_descriptor, on lavapipe and every desktop driver) let a
 // pass bind its graph resources at record time without descriptor pools.
-#include <vulkan/vulkan.h>
-
 #include <cstdint>
 #include <string>
 #include <vector>
+#include <vulkan/vulkan.h>
 
 namespace glint::gpu {
 
@@ -25,8 +24,8 @@ struct SpecializationConstant {
 
 class PipelineLayout {
 public:
-    PipelineLayout(Context& context, const std::vector<DescriptorBinding>& bindings, VkShaderStageFlags stages,
-                   uint32_t pushConstantBytes);
+    PipelineLayout(Context& context, const std::vector<DescriptorBinding>& bindings,
+                   VkShaderStageFlags stages, uint32_t pushConstantBytes);
     ~PipelineLayout();
     PipelineLayout(const PipelineLayout&) = delete;
     PipelineLayout& operator=(const PipelineLayout&) = delete;
@@ -43,8 +42,9 @@ private:
 
 class ComputePipeline {
 public:
-    ComputePipeline(Context& context, const std::string& shader, const std::vector<DescriptorBinding>& bindings,
-                    uint32_t pushConstantBytes, const std::vector<SpecializationConstant>& constants = {});
+    ComputePipeline(Context& context, const std::string& shader,
+                    const std::vector<DescriptorBinding>& bindings, uint32_t pushConstantBytes,
+                    const std::vector<SpecializationConstant>& constants = {});
     ~ComputePipeline();
     ComputePipeline(const ComputePipeline&) = delete;
     ComputePipeline& operator=(const ComputePipeline&) = delete;
@@ -102,8 +102,10 @@ public:
                                    VkImageLayout layout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
     DescriptorWriter& storageImage(uint32_t binding, VkImageView view,
                                    VkImageLayout layout = VK_IMAGE_LAYOUT_GENERAL);
-    DescriptorWriter& uniformBuffer(uint32_t binding, VkBuffer buffer, VkDeviceSize offset, VkDeviceSize range);
-    DescriptorWriter& storageBuffer(uint32_t binding, VkBuffer buffer, VkDeviceSize offset, VkDeviceSize range);
+    DescriptorWriter& uniformBuffer(uint32_t binding, VkBuffer buffer, VkDeviceSize offset,
+                                    VkDeviceSize range);
+    DescriptorWriter& storageBuffer(uint32_t binding, VkBuffer buffer, VkDeviceSize offset,
+                                    VkDeviceSize range);
     void push(Context& context, VkCommandBuffer cmd, VkPipelineBindPoint bindPoint, VkPipelineLayout layout);
 
 private:

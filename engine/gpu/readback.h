@@ -1,10 +1,9 @@
 #pragma once
 // Copies an image to host memory. This is an engine utility for tests, tools and
 // samples that runs in its own submission; passes inside a graph never call it.
-#include <vulkan/vulkan.h>
-
 #include <cstdint>
 #include <vector>
+#include <vulkan/vulkan.h>
 
 namespace glint::gpu {
 
@@ -19,7 +18,8 @@ struct HostImage {
     std::vector<uint8_t> bytes; // tightly packed rows
 
     template <class T> const T* texel(uint32_t x, uint32_t y) const {
-        return reinterpret_cast<const T*>(bytes.data() + (static_cast<std::size_t>(y) * width + x) * bytesPerTexel);
+        return reinterpret_cast<const T*>(bytes.data() +
+                                          (static_cast<std::size_t>(y) * width + x) * bytesPerTexel);
     }
 };
 

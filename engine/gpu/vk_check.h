@@ -1,7 +1,6 @@
 #pragma once
-#include <vulkan/vulkan.h>
-
 #include <string_view>
+#include <vulkan/vulkan.h>
 
 namespace glint::gpu {
 

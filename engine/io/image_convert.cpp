@@ -3,10 +3,9 @@
 #include "core/error.h"
 #include "gpu/format.h"
 
-#include <glm/gtc/packing.hpp>
-
 #include <algorithm>
 #include <cmath>
+#include <glm/gtc/packing.hpp>
 
 namespace glint::io {
 
@@ -60,7 +59,8 @@ Rgba8Image toRgba8(const gpu::HostImage& image) {
                 v[1] = v[2] = v[0];
             uint8_t* dst = out.at(x, y);
             for (int c = 0; c < 4; ++c)
-                dst[c] = uint8_t(std::lround(std::clamp(std::isfinite(v[c]) ? v[c] : 0.0f, 0.0f, 1.0f) * 255.0f));
+                dst[c] =
+                    uint8_t(std::lround(std::clamp(std::isfinite(v[c]) ? v[c] : 0.0f, 0.0f, 1.0f) * 255.0f));
         }
     return out;
 }

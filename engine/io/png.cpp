@@ -8,7 +8,8 @@
 namespace glint::io {
 
 void writePng(const std::string& path, const Rgba8Image& image) {
-    if (image.width == 0 || image.height == 0 || image.pixels.size() != std::size_t(image.width) * image.height * 4)
+    if (image.width == 0 || image.height == 0 ||
+        image.pixels.size() != std::size_t(image.width) * image.height * 4)
         throw Error("writePng(" + path + "): image is empty or its pixel count does not match its size");
     if (!stbi_write_png(path.c_str(), int(image.width), int(image.height), 4, image.pixels.data(),
                         int(image.width * 4)))
@@ -19,7 +20,8 @@ Rgba8Image readPng(const std::string& path) {
     int w = 0, h = 0, channels = 0;
     stbi_uc* data = stbi_load(path.c_str(), &w, &h, &channels, 4);
     if (!data)
-        throw Error("cannot read PNG '" + path + "': " + (stbi_failure_reason() ? stbi_failure_reason() : "?"));
+        throw Error("cannot read PNG '" + path +
+                    "': " + (stbi_failure_reason() ? stbi_failure_reason() : "?"));
     Rgba8Image image;
     image.width = uint32_t(w);
     image.height = uint32_t(h);

@@ -12,7 +12,9 @@ struct Rgba8Image {
     std::vector<uint8_t> pixels; // width * height * 4
 
     uint8_t* at(uint32_t x, uint32_t y) { return pixels.data() + (std::size_t(y) * width + x) * 4; }
-    const uint8_t* at(uint32_t x, uint32_t y) const { return pixels.data() + (std::size_t(y) * width + x) * 4; }
+    const uint8_t* at(uint32_t x, uint32_t y) const {
+        return pixels.data() + (std::size_t(y) * width + x) * 4;
+    }
 };
 
 // Both throw glint::Error naming the file on failure.

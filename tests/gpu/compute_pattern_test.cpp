@@ -1,8 +1,7 @@
-#include "gpu_test.h"
-
 #include "gpu/image.h"
 #include "gpu/pipeline.h"
 #include "gpu/readback.h"
+#include "gpu_test.h"
 
 using glint::testing::GpuTest;
 using namespace glint::gpu;
@@ -15,8 +14,9 @@ struct PatternParams {
 
 // Test-only helper: this test exercises the device layer below the render graph, so it
 // places its own two barriers. Graph passes never do this.
-void transition(VkCommandBuffer cmd, VkImage image, VkImageLayout from, VkImageLayout to, VkPipelineStageFlags2 src,
-                VkAccessFlags2 srcAccess, VkPipelineStageFlags2 dst, VkAccessFlags2 dstAccess) {
+void transition(VkCommandBuffer cmd, VkImage image, VkImageLayout from, VkImageLayout to,
+                VkPipelineStageFlags2 src, VkAccessFlags2 srcAccess, VkPipelineStageFlags2 dst,
+                VkAccessFlags2 dstAccess) {
     VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
     b.srcStageMask = src;
     b.srcAccessMask = srcAccess;
@@ -46,13 +46,15 @@ TEST_F(GpuTest, ComputeShaderWritesExactPattern) {
                    VK_PIPELINE_STAGE_2_NONE, 0, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                    VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.handle());
-        DescriptorWriter().storageImage(0, image.view()).push(ctx, cmd, VK_PIPELINE_BIND_POINT_COMPUTE,
-                                                               pipeline.layout());
+        DescriptorWriter()
+            .storageImage(0, image.view())
+            .push(ctx, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.layout());
         vkCmdPushConstants(cmd, pipeline.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params), &params);
         vkCmdDispatch(cmd, (params.width + 7) / 8, (params.height + 7) / 8, 1);
     });
-    const HostImage pixels = readImage(ctx, image, VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                                       VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+    const HostImage pixels =
+        readImage(ctx, image, VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                  VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
     ASSERT_EQ(pixels.width, params.width);
     std::size_t wrong = 0;
     for (uint32_t y = 0; y < params.height; ++y)

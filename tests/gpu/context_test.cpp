@@ -1,6 +1,5 @@
-#include "gpu_test.h"
-
 #include "gpu/shader_library.h"
+#include "gpu_test.h"
 
 using glint::testing::GpuTest;
 

@@ -1,8 +1,7 @@
-#include "gpu_test.h"
-
 #include "gpu/gpu_timer.h"
 #include "gpu/image.h"
 #include "gpu/pipeline.h"
+#include "gpu_test.h"
 
 using glint::testing::GpuTest;
 using namespace glint::gpu;

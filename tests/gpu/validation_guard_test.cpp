@@ -1,10 +1,9 @@
 // The guard must itself be tested: these tests make Vulkan mistakes on purpose and check
 // that the validation layer (with synchronization validation) reports them.
-#include "gpu_test.h"
-
 #include "gpu/buffer.h"
 #include "gpu/image.h"
 #include "gpu/pipeline.h"
+#include "gpu_test.h"
 
 using glint::testing::containsMessage;
 using glint::testing::GpuTest;
@@ -24,7 +23,8 @@ TEST_F(GpuTest, GuardCatchesInvalidApiUsage) {
 
 TEST_F(GpuTest, GuardCatchesMissingBarrierWithSynchronizationValidation) {
     auto& ctx = context();
-    Image image(ctx, {"hazard", VK_FORMAT_R8G8B8A8_UNORM, 16, 16, 1, 1, VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT});
+    Image image(ctx, {"hazard", VK_FORMAT_R8G8B8A8_UNORM, 16, 16, 1, 1,
+                      VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT});
     Buffer staging(ctx, 16 * 16 * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUsage::Readback);
     ComputePipeline pipeline(ctx, "test_pattern.comp", {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}}, 12);
     const uint32_t params[3] = {16, 16, 0};
@@ -41,8 +41,9 @@ TEST_F(GpuTest, GuardCatchesMissingBarrierWithSynchronizationValidation) {
         dep.pImageMemoryBarriers = &b;
         vkCmdPipelineBarrier2(cmd, &dep);
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.handle());
-        DescriptorWriter().storageImage(0, image.view()).push(ctx, cmd, VK_PIPELINE_BIND_POINT_COMPUTE,
-                                                               pipeline.layout());
+        DescriptorWriter()
+            .storageImage(0, image.view())
+            .push(ctx, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.layout());
         vkCmdPushConstants(cmd, pipeline.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params), params);
         vkCmdDispatch(cmd, 2, 2, 1);
         // The copy reads what the dispatch wrote, with no barrier in between.

@@ -30,7 +30,9 @@ gpu::Context& GpuTest::context() {
     return *ctx;
 }
 
-void GpuTest::SetUp() { context().validationLog().clear(); }
+void GpuTest::SetUp() {
+    context().validationLog().clear();
+}
 
 void GpuTest::TearDown() {
     const auto problems = context().validationLog().takeProblems();

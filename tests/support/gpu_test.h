@@ -5,7 +5,6 @@
 #include "gpu/context.h"
 
 #include <gtest/gtest.h>
-
 #include <string>
 #include <vector>
 

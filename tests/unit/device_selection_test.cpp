@@ -24,7 +24,8 @@ std::string errorOf(const std::vector<DeviceCandidate>& c, const std::string& fi
 } // namespace
 
 TEST(DeviceSelection, PrefersDiscreteThenIntegratedOverCpu) {
-    std::vector<DeviceCandidate> c{usable("llvmpipe", DeviceKind::Cpu), usable("Intel UHD", DeviceKind::Integrated),
+    std::vector<DeviceCandidate> c{usable("llvmpipe", DeviceKind::Cpu),
+                                   usable("Intel UHD", DeviceKind::Integrated),
                                    usable("NVIDIA H100", DeviceKind::Discrete)};
     EXPECT_EQ(selectDevice(c, ""), 2u);
     c.pop_back();
@@ -47,7 +48,8 @@ TEST(DeviceSelection, ErrorListsEveryDeviceAndWhyItWasRejected) {
     DeviceCandidate noPush = usable("No Push", DeviceKind::Integrated);
     noPush.pushDescriptor = false;
     const std::string message = errorOf({old, noPush}, "");
-    EXPECT_NE(message.find("Old GPU (discrete): Vulkan 1.3 not supported, no dynamicRendering"), std::string::npos)
+    EXPECT_NE(message.find("Old GPU (discrete): Vulkan 1.3 not supported, no dynamicRendering"),
+              std::string::npos)
         << message;
     EXPECT_NE(message.find("No Push (integrated): no VK_KHR_push_descriptor"), std::string::npos) << message;
 }

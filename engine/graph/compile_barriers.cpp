@@ -1,0 +1,276 @@
+// Phase 5: barrier plan. Tracks every subresource (per mip) through the ordered passes
+// and emits, per pass, one batch of synchronization2 barriers: layout transitions, RAW,
+// WAR and WAW hazards; then restores imported resources to their declared final state.
+// Also derives attachment load/store ops from first and last use.
+#include "graph/access_info.h"
+#include "graph/compile_phases.h"
+
+#include <algorithm>
+#include <map>
+
+namespace glint::graph::detail {
+namespace {
+
+constexpr VkAccessFlags2 kWriteBits =
+    VK_ACCESS_2_SHADER_WRITE_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT |
+    VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT |
+    VK_ACCESS_2_TRANSFER_WRITE_BIT | VK_ACCESS_2_HOST_WRITE_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT;
+
+struct SubresourceState {
+    VkImageLayout layout = VK_IMAGE_LAYOUT_UNDEFINED;
+    VkPipelineStageFlags2 writeStage = VK_PIPELINE_STAGE_2_NONE;
+    VkAccessFlags2 writeAccess = VK_ACCESS_2_NONE;               // not yet made visible to everyone
+    VkPipelineStageFlags2 readStages = VK_PIPELINE_STAGE_2_NONE; // ordered after the last write
+    VkAccessFlags2 readAccess = VK_ACCESS_2_NONE;
+};
+
+struct Use {
+    VkPipelineStageFlags2 stage = 0;
+    VkAccessFlags2 access = 0;
+    VkImageLayout layout = VK_IMAGE_LAYOUT_UNDEFINED;
+    bool write = false;
+};
+
+// Barrier needed before `use`, or nullopt; updates the state as if the use happened.
+std::optional<ImageBarrier> transition(SubresourceState& s, const Use& use) {
+    const bool layoutChange = s.layout != use.layout;
+    ImageBarrier b;
+    b.oldLayout = s.layout;
+    b.newLayout = use.layout;
+    b.dstStage = use.stage;
+    b.dstAccess = use.access;
+    if (!use.write && !layoutChange) {
+        const bool covered =
+            (s.readStages & use.stage) == use.stage && (s.readAccess & use.access) == use.access;
+        const bool pending = s.writeStage != VK_PIPELINE_STAGE_2_NONE || s.writeAccess != VK_ACCESS_2_NONE;
+        // Chain through earlier barriers (a layout transition may have been the last write).
+        b.srcStage = s.writeStage | s.readStages;
+        b.srcAccess = s.writeAccess;
+        s.readStages |= use.stage;
+        s.readAccess |= use.access;
+        if (covered || !pending)
+            return std::nullopt;
+        return b;
+    }
+    b.srcStage = s.writeStage | s.readStages;
+    b.srcAccess = s.writeAccess;
+    s.layout = use.layout;
+    if (use.write) {
+        s.writeStage = use.stage;
+        s.writeAccess = use.access & kWriteBits;
+        s.readStages = VK_PIPELINE_STAGE_2_NONE;
+        s.readAccess = VK_ACCESS_2_NONE;
+    } else {
+        s.readStages = use.stage;
+        s.readAccess = use.access;
+    }
+    return b;
+}
+
+bool sameBarrier(const ImageBarrier& a, const ImageBarrier& b) {
+    return a.resource == b.resource && a.srcStage == b.srcStage && a.srcAccess == b.srcAccess &&
+           a.dstStage == b.dstStage && a.dstAccess == b.dstAccess && a.oldLayout == b.oldLayout &&
+           a.newLayout == b.newLayout;
+}
+
+// Adjacent mips with identical transitions become one barrier.
+void appendMerged(std::vector<ImageBarrier>& out, const ImageBarrier& b) {
+    if (!out.empty() && sameBarrier(out.back(), b) && out.back().baseMip + out.back().mipCount == b.baseMip) {
+        ++out.back().mipCount;
+        return;
+    }
+    out.push_back(b);
+}
+
+struct BufferState {
+    VkPipelineStageFlags2 writeStage = VK_PIPELINE_STAGE_2_NONE;
+    VkAccessFlags2 writeAccess = VK_ACCESS_2_NONE;
+    VkPipelineStageFlags2 readStages = VK_PIPELINE_STAGE_2_NONE;
+    VkAccessFlags2 readAccess = VK_ACCESS_2_NONE;
+};
+
+std::optional<BufferBarrier> bufferTransition(BufferState& s, const Use& use) {
+    BufferBarrier b;
+    b.dstStage = use.stage;
+    b.dstAccess = use.access;
+    if (!use.write) {
+        const bool covered =
+            (s.readStages & use.stage) == use.stage && (s.readAccess & use.access) == use.access;
+        const bool pending = s.writeStage != VK_PIPELINE_STAGE_2_NONE;
+        b.srcStage = s.writeStage | s.readStages;
+        b.srcAccess = s.writeAccess;
+        s.readStages |= use.stage;
+        s.readAccess |= use.access;
+        if (covered || !pending)
+            return std::nullopt;
+        return b;
+    }
+    const bool hazard = s.writeStage != VK_PIPELINE_STAGE_2_NONE || s.readStages != VK_PIPELINE_STAGE_2_NONE;
+    b.srcStage = s.writeStage | s.readStages;
+    b.srcAccess = s.writeAccess;
+    s.writeStage = use.stage;
+    s.writeAccess = use.access & kWriteBits;
+    s.readStages = VK_PIPELINE_STAGE_2_NONE;
+    s.readAccess = VK_ACCESS_2_NONE;
+    if (!hazard)
+        return std::nullopt;
+    return b;
+}
+
+// Whether a later kept pass needs the version this access produced.
+bool contentUsedLater(const GraphIndex& index, const std::vector<bool>& culled, const AccessDecl& a) {
+    const auto& versions = index.versions[a.resource];
+    if (a.version + 1 >= versions.size())
+        return false;
+    const VersionUse& next = versions[a.version + 1];
+    for (PassId p : next.readers)
+        if (!culled[p])
+            return true;
+    return false;
+}
+
+} // namespace
+
+void planBarriers(const GraphDesc& desc, const GraphIndex& index, CompiledGraph& graph) {
+    std::vector<std::vector<SubresourceState>> images(desc.resources.size());
+    std::vector<BufferState> buffers(desc.resources.size());
+    for (ResourceId r = 0; r < desc.resources.size(); ++r) {
+        const ResourceDecl& res = desc.resources[r];
+        const ResourcePlan& plan = graph.resources[r];
+        SubresourceState initial;
+        if (res.imported) {
+            initial.layout = res.importedState.initialLayout;
+            initial.writeStage = res.importedState.initialStage;
+            initial.writeAccess = res.importedState.initialAccess & kWriteBits;
+            buffers[r].writeStage = res.importedState.initialStage;
+            buffers[r].writeAccess = res.importedState.initialAccess & kWriteBits;
+        } else if (res.historyOf != kInvalidId) {
+            initial.layout = desc.resources[res.historyOf].historyLayout; // left so by the last frame
+        } else if (res.hasHistory) {
+            // Last frame this image was the history and was read; wait for that before reuse.
+            initial.readStages = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
+        }
+        if (res.kind == ResourceKind::Texture)
+            images[r].assign(plan.mipLevels, initial);
+    }
+
+    for (PassPlan& passPlan : graph.passes) {
+        const PassDecl& pass = desc.passes[passPlan.pass];
+        // Merge the pass's accesses per subresource first: one pass, one state change.
+        std::map<std::pair<ResourceId, uint32_t>, Use> imageUses;
+        std::map<ResourceId, Use> bufferUses;
+        for (const AccessDecl& a : pass.accesses) {
+            const ResourceDecl& res = desc.resources[a.resource];
+            const AccessInfo info = accessInfo(a.access, pass.kind, res.kind);
+            if (res.kind == ResourceKind::Buffer) {
+                Use& u = bufferUses[a.resource];
+                u.stage |= info.stage;
+                u.access |= info.access;
+                u.write |= info.write;
+                continue;
+            }
+            const uint32_t mips = graph.resources[a.resource].mipLevels;
+            const uint32_t end = a.range.mipCount == kAllMips ? mips : a.range.baseMip + a.range.mipCount;
+            for (uint32_t m = a.range.baseMip; m < end; ++m) {
+                Use& u = imageUses[{a.resource, m}];
+                u.stage |= info.stage;
+                u.access |= info.access;
+                u.layout = info.layout;
+                u.write |= info.write;
+            }
+        }
+        for (const auto& [key, use] : imageUses) {
+            if (auto b = transition(images[key.first][key.second], use)) {
+                b->resource = key.first;
+                b->baseMip = key.second;
+                b->mipCount = 1;
+                appendMerged(passPlan.barriers.images, *b);
+            }
+        }
+        for (const auto& [r, use] : bufferUses)
+            if (auto b = bufferTransition(buffers[r], use)) {
+                b->resource = r;
+                passPlan.barriers.buffers.push_back(*b);
+            }
+
+        // Attachments: load what earlier passes wrote, clear or discard otherwise; store only
+        // what someone reads later or what leaves the graph.
+        for (const AccessDecl& a : pass.accesses) {
+            if (!isAttachment(a.access))
+                continue;
+            const ResourceDecl& res = desc.resources[a.resource];
+            AttachmentPlan att;
+            att.resource = a.resource;
+            att.mip = a.range.baseMip;
+            att.depth = a.access != Access::ColorAttachment;
+            att.layout = accessInfo(a.access, pass.kind, res.kind).layout;
+            const bool hasContent = a.version > 0 || (res.imported && res.importedState.hasContent) ||
+                                    res.historyOf != kInvalidId;
+            if (a.clear) {
+                att.load = VK_ATTACHMENT_LOAD_OP_CLEAR;
+                att.clear = *a.clear;
+            } else {
+                att.load = hasContent ? VK_ATTACHMENT_LOAD_OP_LOAD : VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+            }
+            if (a.access == Access::DepthRead) {
+                att.store = VK_ATTACHMENT_STORE_OP_NONE;
+            } else {
+                const bool leaves =
+                    res.imported || res.hasHistory ||
+                    std::any_of(desc.outputs.begin(), desc.outputs.end(),
+                                [&](const OutputDecl& o) { return o.resource == a.resource; });
+                att.store = leaves || contentUsedLater(index, graph.culled, a)
+                                ? VK_ATTACHMENT_STORE_OP_STORE
+                                : VK_ATTACHMENT_STORE_OP_DONT_CARE;
+            }
+            const Extent& e = graph.resources[a.resource].extent;
+            passPlan.renderExtent = {std::max(1u, e.width >> att.mip), std::max(1u, e.height >> att.mip)};
+            passPlan.attachments.push_back(att);
+        }
+    }
+
+    // Leave imported resources as declared, and history for the next frame to read.
+    for (ResourceId r = 0; r < desc.resources.size(); ++r) {
+        const ResourceDecl& res = desc.resources[r];
+        Use final;
+        if (res.imported && res.importedState.finalLayout != VK_IMAGE_LAYOUT_UNDEFINED) {
+            final.layout = res.importedState.finalLayout;
+            final.stage = res.importedState.finalStage;
+            final.access = res.importedState.finalAccess;
+        } else if (res.imported && res.kind == ResourceKind::Buffer) {
+            final.stage = res.importedState.finalStage;
+            final.access = res.importedState.finalAccess;
+        } else if (res.hasHistory && graph.resources[r].used) {
+            final.layout = res.historyLayout;
+            final.stage = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
+            final.access = VK_ACCESS_2_MEMORY_READ_BIT;
+        } else {
+            continue;
+        }
+        if (res.kind == ResourceKind::Buffer) {
+            BufferState& s = buffers[r];
+            if (s.writeStage != VK_PIPELINE_STAGE_2_NONE && graph.resources[r].used)
+                graph.finalBarriers.buffers.push_back(
+                    {r, s.writeStage | s.readStages, s.writeAccess, final.stage, final.access});
+            continue;
+        }
+        for (uint32_t m = 0; m < images[r].size(); ++m) {
+            SubresourceState& s = images[r][m];
+            const bool pendingWrite = s.writeStage != VK_PIPELINE_STAGE_2_NONE;
+            if (s.layout == final.layout && (!pendingWrite || !graph.resources[r].used))
+                continue;
+            ImageBarrier b;
+            b.resource = r;
+            b.baseMip = m;
+            b.srcStage = s.writeStage | s.readStages;
+            b.srcAccess = s.writeAccess;
+            b.dstStage = final.stage;
+            b.dstAccess = final.access;
+            b.oldLayout = s.layout;
+            b.newLayout = final.layout;
+            appendMerged(graph.finalBarriers.images, b);
+        }
+    }
+}
+
+} // namespace glint::graph::detail

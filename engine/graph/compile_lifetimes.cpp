@@ -1,0 +1,48 @@
+// Phase 4: lifetimes. For every resource that a kept pass touches: extent, mips, usage
+// flags derived from its accesses, and the first and last pass (in execution order).
+#include "graph/access_info.h"
+#include "graph/compile_phases.h"
+
+#include <algorithm>
+
+namespace glint::graph::detail {
+
+void planLifetimes(const GraphDesc& desc, CompiledGraph& graph) {
+    graph.resources.assign(desc.resources.size(), ResourcePlan{});
+    for (ResourceId r = 0; r < desc.resources.size(); ++r) {
+        const ResourceDecl& res = desc.resources[r];
+        ResourcePlan& plan = graph.resources[r];
+        if (res.kind == ResourceKind::Texture) {
+            // A history pair swaps its two images every frame, so both take the desc of `current`.
+            const ResourceDecl& shape = res.historyOf != kInvalidId ? desc.resources[res.historyOf] : res;
+            plan.extent = textureExtent(desc, shape);
+            plan.mipLevels = textureMips(desc, shape);
+            plan.layers = shape.texture.layers;
+        }
+        plan.aliasable = !res.imported && !res.hasHistory && res.historyOf == kInvalidId;
+    }
+    for (uint32_t i = 0; i < graph.passes.size(); ++i) {
+        const PassDecl& pass = desc.passes[graph.passes[i].pass];
+        for (const AccessDecl& a : pass.accesses) {
+            ResourcePlan& plan = graph.resources[a.resource];
+            const AccessInfo info = accessInfo(a.access, pass.kind, desc.resources[a.resource].kind);
+            plan.used = true;
+            plan.imageUsage |= info.imageUsage;
+            plan.bufferUsage |= info.bufferUsage;
+            plan.firstUse = std::min(plan.firstUse, i);
+            plan.lastUse = plan.lastUse == kInvalidId ? i : std::max(plan.lastUse, i);
+        }
+    }
+    // The two images of a history pair trade roles, so each needs the other's usage too,
+    // plus transfer-dst for the clear that gives the first frame a defined history.
+    for (ResourceId r = 0; r < desc.resources.size(); ++r) {
+        const ResourceId current = desc.resources[r].historyOf;
+        if (current == kInvalidId)
+            continue;
+        const VkImageUsageFlags both = graph.resources[r].imageUsage | graph.resources[current].imageUsage |
+                                       VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+        graph.resources[r].imageUsage = graph.resources[current].imageUsage = both;
+    }
+}
+
+} // namespace glint::graph::detail

@@ -1,0 +1,244 @@
+// Phase 1: validate. Builds the version index and rejects graphs that cannot run, with
+// messages that name the pass and the resource.
+#include "gpu/format.h"
+#include "graph/access_info.h"
+#include "graph/compile_phases.h"
+
+#include <algorithm>
+#include <map>
+
+namespace glint::graph::detail {
+
+std::string passLabel(const GraphDesc& desc, PassId pass) {
+    return "pass '" + desc.passes[pass].name + "'";
+}
+
+std::string resourceLabel(const GraphDesc& desc, ResourceId resource) {
+    return "resource '" + desc.resources[resource].name + "'";
+}
+
+bool needsContent(const AccessDecl& a) {
+    if (!isWrite(a.access))
+        return true;
+    // A write to a later version keeps what earlier passes wrote (attachment loads, writes
+    // to single mips); the compiler treats that content as read.
+    if (a.access == Access::StorageWrite || a.access == Access::TransferDst)
+        return a.version > 0;
+    if (isAttachment(a.access))
+        return a.version > 0 && !a.clear;
+    return true; // read-write
+}
+
+namespace {
+
+[[noreturn]] void fail(const std::string& message) {
+    throw GraphError("render graph: " + message);
+}
+
+bool hasInitialContent(const ResourceDecl& r) {
+    return (r.imported && r.importedState.hasContent) || r.historyOf != kInvalidId;
+}
+
+void checkAccessAgainstFormat(const GraphDesc& desc, PassId p, const AccessDecl& a) {
+    const ResourceDecl& r = desc.resources[a.resource];
+    const std::string where =
+        passLabel(desc, p) + " " + accessName(a.access) + " of " + resourceLabel(desc, a.resource);
+    if (!validFor(a.access, r.kind))
+        fail(where + ": access is not valid for a " +
+             (r.kind == ResourceKind::Texture ? "texture" : "buffer"));
+    if (isAttachment(a.access) && desc.passes[p].kind != PassKind::Graphics)
+        fail(where + ": attachments need a graphics pass");
+    if (r.kind != ResourceKind::Texture)
+        return;
+    const gpu::FormatInfo* info = nullptr;
+    try {
+        info = &gpu::formatInfo(r.texture.format);
+    } catch (const Error& e) {
+        fail(resourceLabel(desc, a.resource) + ": " + e.what());
+    }
+    const std::string fmt(info->name);
+    switch (a.access) {
+    case Access::StorageRead:
+    case Access::StorageWrite:
+    case Access::StorageReadWrite:
+        if (info->depth)
+            fail(where + ": storage access to depth format " + fmt);
+        if (!info->storageCapable)
+            fail(where + ": format " + fmt + " cannot be a storage image");
+        break;
+    case Access::ColorAttachment:
+        if (info->depth)
+            fail(where + ": color attachment with depth format " + fmt);
+        break;
+    case Access::DepthAttachment:
+    case Access::DepthRead:
+        if (!info->depth)
+            fail(where + ": depth attachment with color format " + fmt);
+        break;
+    default:
+        break;
+    }
+    const uint32_t mips = textureMips(desc, r);
+    if (a.range.baseMip >= mips ||
+        (a.range.mipCount != kAllMips && a.range.baseMip + a.range.mipCount > mips))
+        fail(where + ": mip range starting at " + std::to_string(a.range.baseMip) + " exceeds its " +
+             std::to_string(mips) + " mip level(s)");
+    if (isAttachment(a.access) && a.range.mipCount != 1 && mips > 1)
+        fail(where + ": an attachment must name exactly one mip");
+}
+
+void checkPassConsistency(const GraphDesc& desc, PassId p) {
+    const PassDecl& pass = desc.passes[p];
+    // Same subresource in two layouts within one pass is impossible to satisfy.
+    std::map<std::pair<ResourceId, uint32_t>, std::pair<VkImageLayout, Access>> layouts;
+    std::optional<std::pair<Extent, ResourceId>> attachmentExtent;
+    for (const AccessDecl& a : pass.accesses) {
+        const ResourceDecl& r = desc.resources[a.resource];
+        if (r.kind != ResourceKind::Texture)
+            continue;
+        const VkImageLayout layout = accessInfo(a.access, pass.kind, r.kind).layout;
+        const uint32_t mips = textureMips(desc, r);
+        const uint32_t end = a.range.mipCount == kAllMips ? mips : a.range.baseMip + a.range.mipCount;
+        for (uint32_t m = a.range.baseMip; m < end; ++m) {
+            auto [it, inserted] = layouts.try_emplace({a.resource, m}, layout, a.access);
+            if (!inserted && it->second.first != layout)
+                fail(passLabel(desc, p) + " uses mip " + std::to_string(m) + " of " +
+                     resourceLabel(desc, a.resource) + " as both " + accessName(it->second.second) + " and " +
+                     accessName(a.access) + ", which need different image layouts");
+        }
+        if (isAttachment(a.access)) {
+            const Extent base = textureExtent(desc, r);
+            const Extent e{std::max(1u, base.width >> a.range.baseMip),
+                           std::max(1u, base.height >> a.range.baseMip)};
+            if (!attachmentExtent)
+                attachmentExtent = {e, a.resource};
+            else if (!(attachmentExtent->first == e))
+                fail(passLabel(desc, p) + ": attachment " + resourceLabel(desc, a.resource) + " is " +
+                     std::to_string(e.width) + "x" + std::to_string(e.height) + " but " +
+                     resourceLabel(desc, attachmentExtent->second) + " is " +
+                     std::to_string(attachmentExtent->first.width) + "x" +
+                     std::to_string(attachmentExtent->first.height) + "; attachments of one pass must match");
+        }
+    }
+}
+
+std::string describeCycle(const GraphDesc& desc, const std::vector<std::vector<PassId>>& edges,
+                          const std::vector<bool>& remaining) {
+    // Every remaining node lies on or leads into a cycle: walk until a node repeats.
+    PassId start = 0;
+    while (!remaining[start])
+        ++start;
+    std::vector<PassId> path;
+    std::vector<int> seenAt(desc.passes.size(), -1);
+    PassId node = start;
+    while (seenAt[node] < 0) {
+        seenAt[node] = static_cast<int>(path.size());
+        path.push_back(node);
+        for (PassId next : edges[node])
+            if (remaining[next]) {
+                node = next;
+                break;
+            }
+    }
+    std::string text;
+    for (std::size_t i = static_cast<std::size_t>(seenAt[node]); i < path.size(); ++i)
+        text += "'" + desc.passes[path[i]].name + "' -> ";
+    return text + "'" + desc.passes[node].name + "'";
+}
+
+} // namespace
+
+GraphIndex validate(const GraphDesc& desc) {
+    if (desc.outputExtent.width == 0 || desc.outputExtent.height == 0)
+        fail("output extent is 0x0");
+    GraphIndex index;
+    index.versions.resize(desc.resources.size());
+    for (ResourceId r = 0; r < desc.resources.size(); ++r) {
+        const ResourceDecl& res = desc.resources[r];
+        if (res.historyOf != kInvalidId && (res.historyOf >= desc.resources.size() ||
+                                            desc.resources[res.historyOf].kind != ResourceKind::Texture))
+            fail(resourceLabel(desc, r) + ": history of an unknown or non-texture resource");
+        if (res.kind == ResourceKind::Buffer && res.buffer.size == 0 && !res.imported)
+            fail(resourceLabel(desc, r) + ": buffer of size 0");
+        if (res.kind == ResourceKind::Texture && !res.imported) {
+            const Extent e = textureExtent(desc, res);
+            if (e.width == 0 || e.height == 0)
+                fail(resourceLabel(desc, r) + ": texture extent is 0");
+        }
+    }
+    for (const OutputDecl& o : desc.outputs)
+        if (o.resource >= desc.resources.size())
+            fail("output names an unknown resource id " + std::to_string(o.resource));
+
+    auto use = [&](ResourceId r, uint32_t version) -> VersionUse& {
+        auto& versions = index.versions[r];
+        if (versions.size() <= version)
+            versions.resize(version + 1);
+        return versions[version];
+    };
+    for (PassId p = 0; p < desc.passes.size(); ++p) {
+        const PassDecl& pass = desc.passes[p];
+        for (const AccessDecl& a : pass.accesses) {
+            if (a.resource >= desc.resources.size())
+                fail(passLabel(desc, p) + " accesses an unknown resource id " + std::to_string(a.resource));
+            checkAccessAgainstFormat(desc, p, a);
+            if (isWrite(a.access)) {
+                VersionUse& next = use(a.resource, a.version + 1);
+                if (next.producer != kInvalidId && next.producer != p)
+                    fail(resourceLabel(desc, a.resource) + ": version " + std::to_string(a.version) +
+                         " is written by both " + passLabel(desc, next.producer) + " and " +
+                         passLabel(desc, p) + "; write the handle the first write returned");
+                next.producer = p;
+                auto& over = use(a.resource, a.version).overwriters;
+                if (std::find(over.begin(), over.end(), p) == over.end())
+                    over.push_back(p);
+            }
+            if (needsContent(a)) {
+                auto& readers = use(a.resource, a.version).readers;
+                if (std::find(readers.begin(), readers.end(), p) == readers.end())
+                    readers.push_back(p);
+            }
+        }
+        checkPassConsistency(desc, p);
+    }
+    // Reads of content that nobody produced.
+    for (PassId p = 0; p < desc.passes.size(); ++p)
+        for (const AccessDecl& a : desc.passes[p].accesses) {
+            if (!needsContent(a))
+                continue;
+            const ResourceDecl& res = desc.resources[a.resource];
+            if (a.version == 0 && !hasInitialContent(res))
+                fail(passLabel(desc, p) + " reads " + resourceLabel(desc, a.resource) +
+                     ", but no pass writes it (and it is not imported with content)");
+            if (a.version > 0 && index.versions[a.resource][a.version].producer == kInvalidId)
+                fail(passLabel(desc, p) + " uses version " + std::to_string(a.version) + " of " +
+                     resourceLabel(desc, a.resource) + ", which no pass writes");
+        }
+    // Cycles (possible only in hand-built descriptions: versioned handles prevent them).
+    const std::vector<bool> none(desc.passes.size(), false);
+    const auto edges = dependencyEdges(desc, index, none);
+    std::vector<uint32_t> indegree(desc.passes.size(), 0);
+    for (const auto& out : edges)
+        for (PassId to : out)
+            ++indegree[to];
+    std::vector<PassId> ready;
+    for (PassId p = 0; p < desc.passes.size(); ++p)
+        if (indegree[p] == 0)
+            ready.push_back(p);
+    std::vector<bool> remaining(desc.passes.size(), true);
+    std::size_t done = 0;
+    while (!ready.empty()) {
+        const PassId p = ready.back();
+        ready.pop_back();
+        remaining[p] = false;
+        ++done;
+        for (PassId to : edges[p])
+            if (--indegree[to] == 0)
+                ready.push_back(to);
+    }
+    if (done != desc.passes.size())
+        fail("cycle detected: " + describeCycle(desc, edges, remaining));
+    return index;
+}
+
+} // namespace glint::graph::detail

@@ -1,0 +1,266 @@
+#include "graph/executor.h"
+
+#include "core/log.h"
+#include "gpu/buffer.h"
+#include "gpu/context.h"
+#include "gpu/format.h"
+
+#include <algorithm>
+
+namespace glint::graph {
+namespace {
+
+gpu::ImageDesc imageDescFor(const ResourceDecl& decl, const ResourcePlan& plan) {
+    gpu::ImageDesc d;
+    d.name = decl.name;
+    d.format = decl.texture.format;
+    d.width = plan.extent.width;
+    d.height = plan.extent.height;
+    d.mipLevels = plan.mipLevels;
+    d.arrayLayers = plan.layers;
+    d.usage = plan.imageUsage;
+    return d;
+}
+
+VkImageSubresourceRange rangeOf(const gpu::Image& image, uint32_t baseMip, uint32_t mipCount) {
+    return {gpu::aspectFlags(image.desc().format), baseMip, mipCount, 0, image.desc().arrayLayers};
+}
+
+void recordBarriers(VkCommandBuffer cmd, const BarrierBatch& batch,
+                    const std::vector<PhysicalResource>& physical) {
+    if (batch.empty())
+        return;
+    std::vector<VkImageMemoryBarrier2> images;
+    std::vector<VkBufferMemoryBarrier2> buffers;
+    for (const ImageBarrier& b : batch.images) {
+        const gpu::Image& image = *physical[b.resource].image;
+        VkImageMemoryBarrier2 v{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
+        v.srcStageMask = b.srcStage;
+        v.srcAccessMask = b.srcAccess;
+        v.dstStageMask = b.dstStage;
+        v.dstAccessMask = b.dstAccess;
+        v.oldLayout = b.oldLayout;
+        v.newLayout = b.newLayout;
+        v.srcQueueFamilyIndex = v.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+        v.image = image.handle();
+        v.subresourceRange = rangeOf(image, b.baseMip, b.mipCount);
+        images.push_back(v);
+    }
+    for (const BufferBarrier& b : batch.buffers) {
+        VkBufferMemoryBarrier2 v{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER_2};
+        v.srcStageMask = b.srcStage;
+        v.srcAccessMask = b.srcAccess;
+        v.dstStageMask = b.dstStage;
+        v.dstAccessMask = b.dstAccess;
+        v.srcQueueFamilyIndex = v.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+        v.buffer = physical[b.resource].buffer->handle();
+        v.size = VK_WHOLE_SIZE;
+        buffers.push_back(v);
+    }
+    VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+    dep.imageMemoryBarrierCount = static_cast<uint32_t>(images.size());
+    dep.pImageMemoryBarriers = images.data();
+    dep.bufferMemoryBarrierCount = static_cast<uint32_t>(buffers.size());
+    dep.pBufferMemoryBarriers = buffers.data();
+    vkCmdPipelineBarrier2(cmd, &dep);
+}
+
+std::string describe(const ResourceDecl& d, const ResourcePlan& p) {
+    return d.name + "|" + std::to_string(int(d.kind)) + "|" + std::to_string(int(d.texture.format)) + "|" +
+           std::to_string(p.extent.width) + "x" + std::to_string(p.extent.height) + "|" +
+           std::to_string(p.mipLevels) + "|" + std::to_string(p.layers) + "|" + std::to_string(p.imageUsage) +
+           "|" + std::to_string(p.bufferUsage) + "|" + std::to_string(d.buffer.size);
+}
+
+} // namespace
+
+GraphExecutor::GraphExecutor(gpu::Context& context) : context_(context) {}
+GraphExecutor::~GraphExecutor() = default;
+
+gpu::Image* GraphExecutor::physicalImage(ResourceId id) const {
+    return id < physical_.size() ? physical_[id].image : nullptr;
+}
+
+void GraphExecutor::allocateTransients(const RenderGraph& graph) {
+    const GraphDesc& desc = graph.desc();
+    std::string signature;
+    for (const MemoryBlockPlan& b : plan_.memory.blocks)
+        signature += "B" + std::to_string(b.size) + ":" + std::to_string(b.memoryTypeBits) + ";";
+    for (ResourceId r = 0; r < desc.resources.size(); ++r) {
+        const ResourcePlan& p = plan_.resources[r];
+        if (p.used && p.aliasable)
+            signature += describe(desc.resources[r], p) + "@" + std::to_string(p.memoryBlock) + "+" +
+                         std::to_string(p.memoryOffset) + ";";
+    }
+    if (signature == transientSignature_)
+        return;                                     // same plan as last frame: keep everything
+    context_.submitAndWait([](VkCommandBuffer) {}); // nothing in flight uses the old ones
+    transientImages_.clear();
+    transientBuffers_.clear();
+    blocks_.clear();
+    for (const MemoryBlockPlan& b : plan_.memory.blocks)
+        blocks_.push_back(context_.allocator().allocate(b.size, b.memoryTypeBits, gpu::MemoryUsage::GpuOnly));
+    for (ResourceId r = 0; r < desc.resources.size(); ++r) {
+        const ResourcePlan& p = plan_.resources[r];
+        if (!p.used || !p.aliasable)
+            continue;
+        const ResourceDecl& d = desc.resources[r];
+        if (d.kind == ResourceKind::Texture)
+            transientImages_[r] = std::make_unique<gpu::Image>(context_, imageDescFor(d, p),
+                                                               blocks_[p.memoryBlock], p.memoryOffset);
+        else
+            transientBuffers_[r] = std::make_unique<gpu::Buffer>(context_, d.buffer.size, p.bufferUsage,
+                                                                 blocks_[p.memoryBlock], p.memoryOffset);
+    }
+    transientSignature_ = signature;
+    ++allocations_;
+}
+
+void GraphExecutor::bindHistories(const RenderGraph& graph, VkCommandBuffer cmd) {
+    const GraphDesc& desc = graph.desc();
+    for (ResourceId previous = 0; previous < desc.resources.size(); ++previous) {
+        const ResourceId current = desc.resources[previous].historyOf;
+        if (current == kInvalidId)
+            continue;
+        const ResourceDecl& decl = desc.resources[current];
+        const gpu::ImageDesc imageDesc = imageDescFor(decl, plan_.resources[current]);
+        HistoryPair& pair = histories_[decl.name];
+        const std::string signature = describe(decl, plan_.resources[current]);
+        if (pair.signature != signature) {
+            pair.images[0] = std::make_unique<gpu::Image>(context_, imageDesc);
+            pair.images[1] = std::make_unique<gpu::Image>(context_, imageDesc);
+            pair.signature = signature;
+            pair.initialized = false;
+        } else {
+            std::swap(pair.images[0], pair.images[1]); // last frame's current becomes this frame's previous
+        }
+        physical_[current].image = pair.images[0].get();
+        physical_[previous].image = pair.images[1].get();
+        if (pair.initialized)
+            continue;
+        // First frame: the history holds zeros, in the layout the plan expects it in.
+        gpu::Image& image = *pair.images[1];
+        const VkImageSubresourceRange range = image.fullRange();
+        VkImageMemoryBarrier2 toClear{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
+        toClear.dstStageMask = VK_PIPELINE_STAGE_2_CLEAR_BIT;
+        toClear.dstAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+        toClear.newLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
+        toClear.image = image.handle();
+        toClear.subresourceRange = range;
+        VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+        dep.imageMemoryBarrierCount = 1;
+        dep.pImageMemoryBarriers = &toClear;
+        vkCmdPipelineBarrier2(cmd, &dep);
+        if (gpu::isDepthFormat(image.desc().format)) {
+            VkClearDepthStencilValue zero{0.0f, 0};
+            vkCmdClearDepthStencilImage(cmd, image.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &zero, 1,
+                                        &range);
+        } else {
+            VkClearColorValue zero{};
+            vkCmdClearColorImage(cmd, image.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &zero, 1, &range);
+        }
+        VkImageMemoryBarrier2 toHistory = toClear;
+        toHistory.srcStageMask = VK_PIPELINE_STAGE_2_CLEAR_BIT;
+        toHistory.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+        toHistory.dstStageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
+        toHistory.dstAccessMask = VK_ACCESS_2_MEMORY_READ_BIT;
+        toHistory.oldLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
+        toHistory.newLayout = decl.historyLayout;
+        dep.pImageMemoryBarriers = &toHistory;
+        vkCmdPipelineBarrier2(cmd, &dep);
+        pair.initialized = true;
+    }
+}
+
+void GraphExecutor::record(const RenderGraph& graph, VkCommandBuffer cmd) {
+    const GraphDesc& desc = graph.desc();
+    timer_->reset(cmd);
+    bindHistories(graph, cmd);
+    std::vector<uint32_t> regions;
+    for (const PassPlan& plan : plan_.passes) {
+        const PassDecl& pass = desc.passes[plan.pass];
+        recordBarriers(cmd, plan.barriers, physical_);
+        regions.push_back(timer_->begin(cmd, pass.name));
+        const bool rendering = pass.kind == PassKind::Graphics && !plan.attachments.empty();
+        if (rendering) {
+            std::vector<VkRenderingAttachmentInfo> colors;
+            VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+            bool hasDepth = false;
+            for (const AttachmentPlan& a : plan.attachments) {
+                VkRenderingAttachmentInfo info{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+                info.imageView = physical_[a.resource].image->mipView(a.mip);
+                info.imageLayout = a.layout;
+                info.loadOp = a.load;
+                info.storeOp = a.store;
+                if (a.depth) {
+                    info.clearValue.depthStencil = {a.clear.depth, 0};
+                    depth = info;
+                    hasDepth = true;
+                } else {
+                    std::copy(a.clear.color, a.clear.color + 4, info.clearValue.color.float32);
+                    colors.push_back(info);
+                }
+            }
+            VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
+            info.renderArea = {{0, 0}, {plan.renderExtent.width, plan.renderExtent.height}};
+            info.layerCount = 1;
+            info.colorAttachmentCount = static_cast<uint32_t>(colors.size());
+            info.pColorAttachments = colors.data();
+            info.pDepthAttachment = hasDepth ? &depth : nullptr;
+            vkCmdBeginRendering(cmd, &info);
+            const VkViewport viewport{0, 0, float(plan.renderExtent.width), float(plan.renderExtent.height),
+                                      0, 1};
+            const VkRect2D scissor{{0, 0}, {plan.renderExtent.width, plan.renderExtent.height}};
+            vkCmdSetViewport(cmd, 0, 1, &viewport);
+            vkCmdSetScissor(cmd, 0, 1, &scissor);
+        }
+        PassContext ctx(context_, cmd, physical_, pass, plan.renderExtent);
+        if (const ExecuteFn& fn = graph.executeFn(plan.pass))
+            fn(ctx);
+        if (rendering)
+            vkCmdEndRendering(cmd);
+        timer_->end(cmd, regions.back());
+    }
+    recordBarriers(cmd, plan_.finalBarriers, physical_);
+}
+
+const CompiledGraph& GraphExecutor::execute(const RenderGraph& graph, const ExecuteOptions& options) {
+    const GraphDesc& desc = graph.desc();
+    CompileOptions compileOptions;
+    compileOptions.aliasing = options.aliasing;
+    plan_ = compileGraph(
+        desc, compileOptions, [&](ResourceId, const ResourceDecl& decl, const ResourcePlan& plan) {
+            const VkMemoryRequirements req =
+                decl.kind == ResourceKind::Texture
+                    ? gpu::Image::memoryRequirements(context_, imageDescFor(decl, plan))
+                    : gpu::Buffer::memoryRequirements(context_, decl.buffer.size, plan.bufferUsage);
+            return MemoryRequirements{req.size, req.alignment, req.memoryTypeBits};
+        });
+    allocateTransients(graph);
+    physical_.assign(desc.resources.size(), {});
+    for (ResourceId r = 0; r < desc.resources.size(); ++r) {
+        if (auto it = transientImages_.find(r); it != transientImages_.end())
+            physical_[r].image = it->second.get();
+        if (auto it = transientBuffers_.find(r); it != transientBuffers_.end())
+            physical_[r].buffer = it->second.get();
+        if (graph.importedImage(r))
+            physical_[r].image = graph.importedImage(r);
+        if (graph.importedBuffer(r))
+            physical_[r].buffer = graph.importedBuffer(r);
+        const ResourceDecl& decl = desc.resources[r];
+        if (decl.imported && plan_.resources[r].used && !physical_[r].image && !physical_[r].buffer)
+            throw GraphError("render graph: imported resource '" + decl.name +
+                             "' has no Vulkan object to run with");
+    }
+    const auto regionsNeeded = static_cast<uint32_t>(std::max<std::size_t>(1, plan_.passes.size()));
+    if (!timer_ || timer_->capacity() < regionsNeeded)
+        timer_ = std::make_unique<gpu::GpuTimer>(context_, regionsNeeded);
+    context_.submitAndWait([&](VkCommandBuffer cmd) { record(graph, cmd); });
+    timings_.clear();
+    for (const gpu::TimedRegion& r : timer_->results())
+        timings_.push_back({r.name, r.milliseconds, r.beginTicks, r.endTicks});
+    ++frame_;
+    return plan_;
+}
+
+} // namespace glint::graph

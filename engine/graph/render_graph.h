@@ -1,0 +1,113 @@
+#pragma once
+// The declaration API. A frame builds a RenderGraph: resources, then passes whose setup
+// step declares accesses (through PassBuilder) and whose execute step records commands
+// (through PassContext). Writing a resource returns a new versioned handle; the graph
+// derives order, barriers, layouts, usage flags and memory from these declarations.
+#include "graph/graph_desc.h"
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace glint::gpu {
+class Buffer;
+class Image;
+} // namespace glint::gpu
+
+namespace glint::graph {
+
+class PassContext;
+
+struct TextureHandle {
+    ResourceId id = kInvalidId;
+    uint32_t version = 0;
+    bool valid() const { return id != kInvalidId; }
+};
+
+struct BufferHandle {
+    ResourceId id = kInvalidId;
+    uint32_t version = 0;
+    bool valid() const { return id != kInvalidId; }
+};
+
+// `previous` reads what `current` held at the end of the last frame (zero on the first).
+struct HistoryTexture {
+    TextureHandle current;
+    TextureHandle previous;
+};
+
+class PassBuilder {
+public:
+    TextureHandle sample(TextureHandle texture, SubresourceRange range = {});
+    TextureHandle readStorage(TextureHandle texture, SubresourceRange range = {});
+    [[nodiscard]] TextureHandle writeStorage(TextureHandle texture, SubresourceRange range = {});
+    [[nodiscard]] TextureHandle readWriteStorage(TextureHandle texture, SubresourceRange range = {});
+    [[nodiscard]] TextureHandle colorAttachment(TextureHandle texture, std::optional<ClearValue> clear = {},
+                                                uint32_t mip = 0);
+    [[nodiscard]] TextureHandle depthAttachment(TextureHandle texture, std::optional<ClearValue> clear = {});
+    TextureHandle depthReadOnly(TextureHandle texture);
+    TextureHandle copySource(TextureHandle texture);
+    [[nodiscard]] TextureHandle copyDestination(TextureHandle texture);
+
+    BufferHandle read(BufferHandle buffer, Access access);
+    [[nodiscard]] BufferHandle write(BufferHandle buffer, Access access);
+
+    // The pass does something outside the graph (e.g. a readback): never cull it.
+    void sideEffect();
+
+private:
+    friend class RenderGraph;
+    PassBuilder(GraphDesc& desc, PassId pass) : desc_(desc), pass_(pass) {}
+    uint32_t declare(ResourceId id, uint32_t version, Access access, SubresourceRange range,
+                     std::optional<ClearValue> clear);
+    GraphDesc& desc_;
+    PassId pass_;
+};
+
+using ExecuteFn = std::function<void(PassContext&)>;
+
+class RenderGraph {
+public:
+    explicit RenderGraph(Extent outputExtent);
+
+    TextureHandle createTexture(std::string name, const TextureDesc& desc);
+    BufferHandle createBuffer(std::string name, const BufferDesc& desc);
+    TextureHandle importTexture(std::string name, gpu::Image& image, const ImportedState& state);
+    // Declares an import by shape only (graph tests without a device; such a graph cannot run).
+    TextureHandle importTexture(std::string name, VkFormat format, Extent extent, uint32_t mips,
+                                const ImportedState& state);
+    BufferHandle importBuffer(std::string name, gpu::Buffer& buffer, const ImportedState& state);
+    HistoryTexture createHistoryTexture(std::string name, const TextureDesc& desc,
+                                        VkImageLayout historyLayout = VK_IMAGE_LAYOUT_READ_ONLY_OPTIMAL);
+
+    // Data holds the pass's handles: filled by setup, read by execute.
+    template <class Data, class Setup, class Execute>
+    const Data& addPass(std::string name, PassKind kind, Setup&& setup, Execute&& execute) {
+        auto data = std::make_shared<Data>();
+        addPass(
+            std::move(name), kind, [&](PassBuilder& builder) { setup(builder, *data); },
+            [data, exec = std::forward<Execute>(execute)](PassContext& ctx) { exec(*data, ctx); });
+        return *data;
+    }
+    PassId addPass(std::string name, PassKind kind, const std::function<void(PassBuilder&)>& setup,
+                   ExecuteFn execute);
+
+    // The passes producing this resource's last version survive culling.
+    void markOutput(TextureHandle texture);
+    void markOutput(BufferHandle buffer);
+
+    const GraphDesc& desc() const { return desc_; }
+    const ExecuteFn& executeFn(PassId pass) const { return execute_[pass]; }
+    gpu::Image* importedImage(ResourceId id) const { return importedImages_[id]; }
+    gpu::Buffer* importedBuffer(ResourceId id) const { return importedBuffers_[id]; }
+
+private:
+    ResourceId addResource(ResourceDecl decl);
+    GraphDesc desc_;
+    std::vector<ExecuteFn> execute_;
+    std::vector<gpu::Image*> importedImages_;
+    std::vector<gpu::Buffer*> importedBuffers_;
+};
+
+} // namespace glint::graph

@@ -1,0 +1,284 @@
+// Small graphs run on lavapipe with synchronization validation: exact pixels, zero
+// validation messages (the GpuTest guard), aliasing on and off, per-mip barriers,
+// history across frames, resource reuse and per-pass timing.
+#include "gpu/image.h"
+#include "gpu/pipeline.h"
+#include "gpu/readback.h"
+#include "gpu_test.h"
+#include "graph/executor.h"
+
+#include <algorithm>
+#include <cmath>
+
+using glint::testing::GpuTest;
+using namespace glint;
+using namespace glint::graph;
+
+namespace {
+
+constexpr uint32_t kW = 48, kH = 40;
+
+ImportedState toTransferSrc() {
+    ImportedState s;
+    s.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+    s.hasContent = false;
+    s.finalLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+    s.finalStage = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
+    s.finalAccess = VK_ACCESS_2_TRANSFER_READ_BIT;
+    return s;
+}
+
+void dispatch2d(VkCommandBuffer cmd, Extent e) {
+    vkCmdDispatch(cmd, (e.width + 7) / 8, (e.height + 7) / 8, 1);
+}
+
+struct Pipelines {
+    explicit Pipelines(gpu::Context& ctx)
+        : pattern(ctx, "test_pattern.comp", {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}}, 12),
+          invert(ctx, "test_invert.comp",
+                 {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}}, 0),
+          copy(ctx, [] {
+              gpu::GraphicsPipelineDesc d;
+              d.vertexShader = "fullscreen.vert";
+              d.fragmentShader = "test_copy.frag";
+              d.bindings = {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}};
+              d.colorFormats = {VK_FORMAT_R8G8B8A8_UNORM};
+              return d;
+          }()) {}
+    gpu::ComputePipeline pattern;
+    gpu::ComputePipeline invert;
+    gpu::GraphicsPipeline copy;
+};
+
+// pattern -> invert -> invert -> copy (graphics) -> imported output. The first and
+// third textures never live at the same time, so with aliasing they share memory.
+const CompiledGraph& runChain(gpu::Context& ctx, GraphExecutor& executor, Pipelines& p, gpu::Image& output,
+                              bool aliasing) {
+    RenderGraph g({kW, kH});
+    TextureDesc desc{VK_FORMAT_R8G8B8A8_UNORM};
+    auto a = g.createTexture("pattern", desc);
+    auto b = g.createTexture("inverted", desc);
+    auto c = g.createTexture("restored", desc);
+    auto out = g.importTexture("output", output, toTransferSrc());
+    g.addPass(
+        "pattern", PassKind::Compute, [&](PassBuilder& pb) { a = pb.writeStorage(a); },
+        [&, a](PassContext& pc) {
+            const uint32_t params[3] = {kW, kH, 5};
+            vkCmdBindPipeline(pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, p.pattern.handle());
+            gpu::DescriptorWriter()
+                .storageImage(0, pc.view(a))
+                .push(ctx, pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, p.pattern.layout());
+            vkCmdPushConstants(pc.cmd(), p.pattern.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, 12, params);
+            dispatch2d(pc.cmd(), pc.extent(a));
+        });
+    auto invertPass = [&](const char* name, TextureHandle& src, TextureHandle& dst) {
+        g.addPass(
+            name, PassKind::Compute,
+            [&](PassBuilder& pb) {
+                pb.sample(src);
+                dst = pb.writeStorage(dst);
+            },
+            [&, s = src, d = dst](PassContext& pc) {
+                vkCmdBindPipeline(pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, p.invert.handle());
+                gpu::DescriptorWriter()
+                    .sampledImage(0, pc.view(s), ctx.sampler(gpu::SamplerKind::NearestClamp),
+                                  VK_IMAGE_LAYOUT_READ_ONLY_OPTIMAL)
+                    .storageImage(1, pc.view(d))
+                    .push(ctx, pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, p.invert.layout());
+                dispatch2d(pc.cmd(), pc.extent(d));
+            });
+    };
+    invertPass("invert", a, b);
+    invertPass("restore", b, c);
+    g.addPass(
+        "copy", PassKind::Graphics,
+        [&](PassBuilder& pb) {
+            pb.sample(c);
+            out = pb.colorAttachment(out);
+        },
+        [&, c](PassContext& pc) {
+            vkCmdBindPipeline(pc.cmd(), VK_PIPELINE_BIND_POINT_GRAPHICS, p.copy.handle());
+            gpu::DescriptorWriter()
+                .sampledImage(0, pc.view(c), ctx.sampler(gpu::SamplerKind::NearestClamp),
+                              VK_IMAGE_LAYOUT_READ_ONLY_OPTIMAL)
+                .push(ctx, pc.cmd(), VK_PIPELINE_BIND_POINT_GRAPHICS, p.copy.layout());
+            vkCmdDraw(pc.cmd(), 3, 1, 0, 0);
+        });
+    ExecuteOptions options;
+    options.aliasing = aliasing;
+    return executor.execute(g, options);
+}
+
+std::size_t wrongPatternTexels(const gpu::HostImage& img) {
+    std::size_t wrong = 0;
+    for (uint32_t y = 0; y < img.height; ++y)
+        for (uint32_t x = 0; x < img.width; ++x) {
+            const uint8_t* t = img.texel<uint8_t>(x, y);
+            wrong += t[0] != uint8_t((x * 7 + 5) & 255) || t[1] != uint8_t((y * 13) & 255) ||
+                     t[2] != uint8_t((x ^ y) & 255) || t[3] != 255;
+        }
+    return wrong;
+}
+
+} // namespace
+
+TEST_F(GpuTest, GraphComputeThenGraphicsGivesExactPixelsWithAndWithoutAliasing) {
+    auto& ctx = context();
+    Pipelines pipelines(ctx);
+    for (bool aliasing : {true, false}) {
+        SCOPED_TRACE(aliasing ? "aliasing on" : "aliasing off");
+        gpu::Image output(ctx, {"output", VK_FORMAT_R8G8B8A8_UNORM, kW, kH, 1, 1,
+                                VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT});
+        GraphExecutor executor(ctx);
+        const CompiledGraph& plan = runChain(ctx, executor, pipelines, output, aliasing);
+        if (aliasing) {
+            EXPECT_LT(plan.memory.bytesWithAliasing, plan.memory.bytesWithoutAliasing);
+        } else {
+            EXPECT_EQ(plan.memory.bytesWithAliasing, plan.memory.bytesWithoutAliasing);
+        }
+        const auto pixels =
+            gpu::readImage(ctx, output, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                           VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+        EXPECT_EQ(wrongPatternTexels(pixels), 0u);
+    }
+}
+
+TEST_F(GpuTest, GraphReusesResourcesAndTimesEveryPassInOrder) {
+    auto& ctx = context();
+    Pipelines pipelines(ctx);
+    gpu::Image output(ctx, {"output", VK_FORMAT_R8G8B8A8_UNORM, kW, kH, 1, 1,
+                            VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT});
+    GraphExecutor executor(ctx);
+    for (int frame = 0; frame < 3; ++frame)
+        runChain(ctx, executor, pipelines, output, true);
+    EXPECT_EQ(executor.allocationCount(), 1u) << "an unchanged plan must not reallocate";
+    const auto& timings = executor.timings();
+    ASSERT_EQ(timings.size(), 4u);
+    const char* names[] = {"pattern", "invert", "restore", "copy"};
+    for (std::size_t i = 0; i < timings.size(); ++i) {
+        EXPECT_EQ(timings[i].name, names[i]);
+        EXPECT_LE(timings[i].beginTicks, timings[i].endTicks);
+        if (i > 0) {
+            EXPECT_LE(timings[i - 1].endTicks, timings[i].beginTicks);
+        }
+    }
+    const auto pixels = gpu::readImage(ctx, output, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                                       VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+    EXPECT_EQ(wrongPatternTexels(pixels), 0u);
+}
+
+TEST_F(GpuTest, GraphPlacesBarriersBetweenMipLevels) {
+    auto& ctx = context();
+    constexpr uint32_t size = 32, mips = 6;
+    gpu::Image pyramid(ctx, {"pyramid", VK_FORMAT_R32_SFLOAT, size, size, mips, 1,
+                             VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT});
+    gpu::ComputePipeline fill(ctx, "test_fill_r32f.comp", {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}}, 0);
+    gpu::ComputePipeline reduce(
+        ctx, "test_min_reduce.comp",
+        {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}, {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}}, 0);
+    ImportedState state;
+    state.hasContent = false;
+    state.finalLayout = VK_IMAGE_LAYOUT_GENERAL;
+    state.finalStage = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
+    state.finalAccess = VK_ACCESS_2_MEMORY_READ_BIT;
+    RenderGraph g({size, size});
+    auto h = g.importTexture("pyramid", pyramid, state);
+    g.addPass(
+        "mip0", PassKind::Compute, [&](PassBuilder& b) { h = b.writeStorage(h, SubresourceRange::mip(0)); },
+        [&, h](PassContext& pc) {
+            vkCmdBindPipeline(pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, fill.handle());
+            gpu::DescriptorWriter()
+                .storageImage(0, pc.mipView(h, 0))
+                .push(ctx, pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, fill.layout());
+            dispatch2d(pc.cmd(), pc.extent(h, 0));
+        });
+    for (uint32_t mip = 1; mip < mips; ++mip)
+        g.addPass(
+            "mip" + std::to_string(mip), PassKind::Compute,
+            [&](PassBuilder& b) {
+                b.readStorage(h, SubresourceRange::mip(mip - 1));
+                h = b.writeStorage(h, SubresourceRange::mip(mip));
+            },
+            [&, h, mip](PassContext& pc) {
+                vkCmdBindPipeline(pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, reduce.handle());
+                gpu::DescriptorWriter()
+                    .storageImage(0, pc.mipView(h, mip - 1))
+                    .storageImage(1, pc.mipView(h, mip))
+                    .push(ctx, pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, reduce.layout());
+                dispatch2d(pc.cmd(), pc.extent(h, mip));
+            });
+    GraphExecutor executor(ctx);
+    executor.execute(g);
+
+    std::vector<float> expected(size * size);
+    for (uint32_t y = 0; y < size; ++y)
+        for (uint32_t x = 0; x < size; ++x)
+            expected[y * size + x] = float((x * 37 + y * 91) % 101) / 101.0f;
+    for (uint32_t mip = 0, w = size; mip < mips; ++mip, w /= 2) {
+        const auto level =
+            gpu::readImage(ctx, pyramid, VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
+                           VK_ACCESS_2_MEMORY_READ_BIT, mip);
+        std::size_t wrong = 0;
+        for (uint32_t y = 0; y < w; ++y)
+            for (uint32_t x = 0; x < w; ++x)
+                wrong += *level.texel<float>(x, y) != expected[y * w + x];
+        EXPECT_EQ(wrong, 0u) << "mip " << mip;
+        std::vector<float> next((w / 2) * (w / 2));
+        for (uint32_t y = 0; y < w / 2; ++y)
+            for (uint32_t x = 0; x < w / 2; ++x)
+                next[y * (w / 2) + x] =
+                    std::min({expected[2 * y * w + 2 * x], expected[2 * y * w + 2 * x + 1],
+                              expected[(2 * y + 1) * w + 2 * x], expected[(2 * y + 1) * w + 2 * x + 1]});
+        expected = next;
+    }
+}
+
+TEST_F(GpuTest, HistoryTextureCarriesLastFramesValue) {
+    auto& ctx = context();
+    gpu::ComputePipeline step(ctx, "test_history.comp",
+                              {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}, {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}},
+                              0);
+    GraphExecutor executor(ctx);
+    gpu::Image output(ctx, {"counter-out", VK_FORMAT_R32_UINT, 16, 8, 1, 1,
+                            VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT});
+    for (uint32_t frame = 1; frame <= 3; ++frame) {
+        RenderGraph g({16, 8});
+        auto history = g.createHistoryTexture("counter", {VK_FORMAT_R32_UINT}, VK_IMAGE_LAYOUT_GENERAL);
+        g.addPass(
+            "count", PassKind::Compute,
+            [&](PassBuilder& b) {
+                b.readStorage(history.previous);
+                history.current = b.writeStorage(history.current);
+            },
+            [&, history](PassContext& pc) {
+                vkCmdBindPipeline(pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, step.handle());
+                gpu::DescriptorWriter()
+                    .storageImage(0, pc.view(history.previous))
+                    .storageImage(1, pc.view(history.current))
+                    .push(ctx, pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, step.layout());
+                dispatch2d(pc.cmd(), pc.extent(history.current));
+            });
+        // Read the history back through the graph: a transfer pass copies it out.
+        auto out = g.importTexture("counter-out", output, toTransferSrc());
+        g.addPass(
+            "export", PassKind::Transfer,
+            [&](PassBuilder& b) {
+                b.copySource(history.current);
+                out = b.copyDestination(out);
+            },
+            [&, history, out](PassContext& pc) {
+                VkImageCopy region{};
+                region.srcSubresource = region.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+                region.extent = {16, 8, 1};
+                vkCmdCopyImage(pc.cmd(), pc.image(history.current).handle(),
+                               VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, pc.image(out).handle(),
+                               VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+            });
+        executor.execute(g);
+        const auto value =
+            gpu::readImage(ctx, output, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                           VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+        EXPECT_EQ(*value.texel<uint32_t>(0, 0), frame);
+        EXPECT_EQ(*value.texel<uint32_t>(15, 7), frame);
+    }
+}

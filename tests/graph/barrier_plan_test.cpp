@@ -1,0 +1,136 @@
+// Barrier plans compared with golden text (DragonJoker/RenderGraph style): the whole
+// plan of a deferred frame with a per-mip pyramid, and of a history resource.
+#include "graph/graph_export.h"
+#include "graph_fixtures.h"
+
+using namespace glint::graph;
+using glint::testing::compile;
+using glint::testing::expectMatchesGolden;
+using glint::testing::noop;
+
+namespace {
+
+ImportedState outputState() {
+    ImportedState s;
+    s.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+    s.hasContent = false;
+    s.finalLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+    s.finalStage = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
+    s.finalAccess = VK_ACCESS_2_TRANSFER_READ_BIT;
+    return s;
+}
+
+RenderGraph deferredFrame() {
+    RenderGraph g({64, 32});
+    auto albedo = g.createTexture("albedo", {VK_FORMAT_R8G8B8A8_UNORM});
+    auto normal = g.createTexture("normal-mask", {VK_FORMAT_R16G16B16A16_SFLOAT});
+    auto depth = g.createTexture("depth", {VK_FORMAT_D32_SFLOAT});
+    auto hdr = g.createTexture("scene-color", {VK_FORMAT_R16G16B16A16_SFLOAT});
+    auto hiz = g.createTexture("hiz", {VK_FORMAT_R32_SFLOAT, TextureSize::relative(), kAllMips});
+    auto ssr = g.createTexture("ssr", {VK_FORMAT_R16G16B16A16_SFLOAT});
+    auto out = g.importTexture("output", VK_FORMAT_R8G8B8A8_UNORM, {64, 32}, 1, outputState());
+    g.addPass(
+        "gbuffer", PassKind::Graphics,
+        [&](PassBuilder& b) {
+            albedo = b.colorAttachment(albedo, ClearValue::rgba(0, 0, 0, 1));
+            normal = b.colorAttachment(normal, ClearValue::rgba(0, 0, 0, 0));
+            depth = b.depthAttachment(depth, ClearValue::depthValue(1.0f));
+        },
+        noop);
+    g.addPass(
+        "lighting", PassKind::Graphics,
+        [&](PassBuilder& b) {
+            b.sample(albedo);
+            b.sample(normal);
+            b.sample(depth);
+            hdr = b.colorAttachment(hdr);
+        },
+        noop);
+    g.addPass(
+        "hiz-mip0", PassKind::Compute,
+        [&](PassBuilder& b) {
+            b.sample(depth);
+            hiz = b.writeStorage(hiz, SubresourceRange::mip(0));
+        },
+        noop);
+    for (uint32_t mip = 1; mip < 7; ++mip)
+        g.addPass(
+            "hiz-mip" + std::to_string(mip), PassKind::Compute,
+            [&](PassBuilder& b) {
+                b.readStorage(hiz, SubresourceRange::mip(mip - 1));
+                hiz = b.writeStorage(hiz, SubresourceRange::mip(mip));
+            },
+            noop);
+    g.addPass(
+        "ssr", PassKind::Compute,
+        [&](PassBuilder& b) {
+            b.sample(hdr);
+            b.sample(depth);
+            b.sample(normal);
+            b.sample(hiz);
+            ssr = b.writeStorage(ssr);
+        },
+        noop);
+    g.addPass(
+        "composite", PassKind::Compute,
+        [&](PassBuilder& b) {
+            b.sample(ssr);
+            out = b.writeStorage(out);
+        },
+        noop);
+    return g;
+}
+
+} // namespace
+
+TEST(BarrierPlan, DeferredFrameMatchesGolden) {
+    const RenderGraph g = deferredFrame();
+    expectMatchesGolden("graph/deferred_frame.txt", planText(g.desc(), compile(g)));
+}
+
+TEST(BarrierPlan, HistoryResourceMatchesGolden) {
+    RenderGraph g({16, 16});
+    auto history = g.createHistoryTexture("accum", {VK_FORMAT_R16G16B16A16_SFLOAT});
+    auto color = g.createTexture("color", {VK_FORMAT_R16G16B16A16_SFLOAT});
+    g.addPass(
+        "render", PassKind::Graphics, [&](PassBuilder& b) { color = b.colorAttachment(color); }, noop);
+    g.addPass(
+        "accumulate", PassKind::Compute,
+        [&](PassBuilder& b) {
+            b.sample(color);
+            b.sample(history.previous);
+            history.current = b.writeStorage(history.current);
+        },
+        noop);
+    const auto c = compile(g);
+    EXPECT_FALSE(c.resources[history.current.id].aliasable);
+    EXPECT_FALSE(c.resources[history.previous.id].aliasable);
+    expectMatchesGolden("graph/history.txt", planText(g.desc(), c));
+}
+
+TEST(BarrierPlan, AttachmentOpsFollowFirstAndLastUse) {
+    const RenderGraph g = deferredFrame();
+    const auto c = compile(g);
+    const PassPlan& gbuffer = c.passes[0];
+    ASSERT_EQ(gbuffer.attachments.size(), 3u);
+    for (const AttachmentPlan& a : gbuffer.attachments) {
+        EXPECT_EQ(a.load, VK_ATTACHMENT_LOAD_OP_CLEAR);
+        EXPECT_EQ(a.store, VK_ATTACHMENT_STORE_OP_STORE); // read by lighting / ssr
+    }
+    const PassPlan& lighting = c.passes[1];
+    ASSERT_EQ(lighting.attachments.size(), 1u);
+    EXPECT_EQ(lighting.attachments[0].load, VK_ATTACHMENT_LOAD_OP_DONT_CARE); // first use, no clear asked
+    EXPECT_EQ(lighting.renderExtent, (Extent{64, 32}));
+}
+
+TEST(BarrierPlan, OneBarrierBatchPerPassAndMipsMerged) {
+    const RenderGraph g = deferredFrame();
+    const auto c = compile(g);
+    const PassPlan& ssr = c.passes[c.orderOf(9)];
+    // The whole pyramid goes GENERAL -> READ_ONLY for the tracer: one merged range per
+    // identical transition, never one barrier per mip when they match.
+    std::size_t hizBarriers = 0;
+    for (const ImageBarrier& b : ssr.barriers.images)
+        hizBarriers += g.desc().resources[b.resource].name == "hiz";
+    EXPECT_LE(hizBarriers, 2u);
+}
