@@ -25,6 +25,10 @@ add_library(glint_warnings INTERFACE)
 target_compile_options(glint_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor
   # `VkFooInfo info{VK_STRUCTURE_TYPE_FOO}` zero-fills the rest on purpose: the idiomatic Vulkan form.
   -Wno-missing-field-initializers)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  # GCC 12 at -O3 reports -Wrestrict inside libstdc++'s string concatenation (GCC bug 105329).
+  target_compile_options(glint_warnings INTERFACE -Wno-restrict)
+endif()
 if(GLINT_WARNINGS_AS_ERRORS)
   target_compile_options(glint_warnings INTERFACE -Werror)
 endif()

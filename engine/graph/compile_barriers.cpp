@@ -129,6 +129,14 @@ bool contentUsedLater(const GraphIndex& index, const std::vector<bool>& culled, 
     return false;
 }
 
+template <class Key> Use& findOrAdd(std::vector<std::pair<Key, Use>>& uses, const Key& key) {
+    for (auto& [k, u] : uses)
+        if (k == key)
+            return u;
+    uses.push_back({key, Use{}});
+    return uses.back().second;
+}
+
 } // namespace
 
 void planBarriers(const GraphDesc& desc, const GraphIndex& index, CompiledGraph& graph) {
@@ -154,16 +162,19 @@ void planBarriers(const GraphDesc& desc, const GraphIndex& index, CompiledGraph&
             images[r].assign(plan.mipLevels, initial);
     }
 
+    // Per pass, accesses merged per subresource (one pass, one state change); vectors,
+    // reused across passes, because a pass touches few resources.
+    std::vector<std::pair<std::pair<ResourceId, uint32_t>, Use>> imageUses;
+    std::vector<std::pair<ResourceId, Use>> bufferUses;
     for (PassPlan& passPlan : graph.passes) {
         const PassDecl& pass = desc.passes[passPlan.pass];
-        // Merge the pass's accesses per subresource first: one pass, one state change.
-        std::map<std::pair<ResourceId, uint32_t>, Use> imageUses;
-        std::map<ResourceId, Use> bufferUses;
+        imageUses.clear();
+        bufferUses.clear();
         for (const AccessDecl& a : pass.accesses) {
             const ResourceDecl& res = desc.resources[a.resource];
             const AccessInfo info = accessInfo(a.access, pass.kind, res.kind);
             if (res.kind == ResourceKind::Buffer) {
-                Use& u = bufferUses[a.resource];
+                Use& u = findOrAdd(bufferUses, a.resource);
                 u.stage |= info.stage;
                 u.access |= info.access;
                 u.write |= info.write;
@@ -172,13 +183,15 @@ void planBarriers(const GraphDesc& desc, const GraphIndex& index, CompiledGraph&
             const uint32_t mips = graph.resources[a.resource].mipLevels;
             const uint32_t end = a.range.mipCount == kAllMips ? mips : a.range.baseMip + a.range.mipCount;
             for (uint32_t m = a.range.baseMip; m < end; ++m) {
-                Use& u = imageUses[{a.resource, m}];
+                Use& u = findOrAdd(imageUses, std::pair{a.resource, m});
                 u.stage |= info.stage;
                 u.access |= info.access;
                 u.layout = info.layout;
                 u.write |= info.write;
             }
         }
+        std::sort(imageUses.begin(), imageUses.end(),
+                  [](const auto& x, const auto& y) { return x.first < y.first; });
         for (const auto& [key, use] : imageUses) {
             if (auto b = transition(images[key.first][key.second], use)) {
                 b->resource = key.first;

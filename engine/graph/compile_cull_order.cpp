@@ -74,11 +74,12 @@ std::vector<bool> cull(const GraphDesc& desc, const GraphIndex& index) {
 }
 
 std::vector<PassId> order(const GraphDesc& desc, const GraphIndex& index, const std::vector<bool>& culled) {
-    const auto edges = dependencyEdges(desc, index, culled);
+    const auto& edges = index.edges; // of all passes; culled ones are skipped below
     std::vector<uint32_t> indegree(desc.passes.size(), 0);
     for (PassId p = 0; p < desc.passes.size(); ++p)
-        for (PassId to : edges[p])
-            ++indegree[to];
+        if (!culled[p])
+            for (PassId to : edges[p])
+                ++indegree[to];
     // Kahn's algorithm; among ready passes the earliest declared goes first, so the same
     // declarations always give the same order, and it follows the author's intent.
     std::priority_queue<PassId, std::vector<PassId>, std::greater<>> ready;
@@ -91,7 +92,7 @@ std::vector<PassId> order(const GraphDesc& desc, const GraphIndex& index, const 
         ready.pop();
         result.push_back(p);
         for (PassId to : edges[p])
-            if (--indegree[to] == 0)
+            if (!culled[to] && --indegree[to] == 0)
                 ready.push(to);
     }
     return result;

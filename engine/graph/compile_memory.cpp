@@ -1,108 +1,43 @@
-// Phase 6: memory plan. Transient resources whose lifetimes do not overlap share memory:
-// each is placed at the lowest aligned offset of a block (one block per memory-type set)
-// that no lifetime-overlapping resident occupies. Larger resources are placed first.
-// Resources that take over memory get their first barriers extended to wait for the
-// previous residents' last accesses.
+// Phase 6: memory plan. Transient resources whose lifetimes do not overlap share memory.
+// Resources are visited in order of first use; each takes the smallest free slot (a
+// range of a block whose last occupant is done) that fits it, growing the slot at the
+// end of the block if that one is free, else a new slot is appended. O(n log n), so a
+// thousand-pass graph plans in microseconds. A resource that takes over a slot waits,
+// in its first barriers, for the previous occupant's last accesses.
 #include "graph/access_info.h"
 #include "graph/compile_phases.h"
 
 #include <algorithm>
 #include <map>
+#include <queue>
 
 namespace glint::graph::detail {
 namespace {
+
+constexpr VkAccessFlags2 kWriteBits =
+    VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT |
+    VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_TRANSFER_WRITE_BIT;
 
 VkDeviceSize alignUp(VkDeviceSize value, VkDeviceSize alignment) {
     return alignment <= 1 ? value : (value + alignment - 1) / alignment * alignment;
 }
 
-bool lifetimesOverlap(const ResourcePlan& a, const ResourcePlan& b) {
-    return a.firstUse <= b.lastUse && b.firstUse <= a.lastUse;
-}
-
-struct Placed {
-    ResourceId id;
-    VkDeviceSize offset;
-    VkDeviceSize size;
+struct Slot {
+    VkDeviceSize offset = 0;
+    VkDeviceSize size = 0;
+    ResourceId occupant = kInvalidId;
 };
 
-// Lowest offset >= 0, aligned, where [offset, offset+size) misses every conflicting range.
-VkDeviceSize findOffset(const std::vector<Placed>& conflicts, VkDeviceSize size, VkDeviceSize alignment) {
-    std::vector<VkDeviceSize> candidates{0};
-    for (const Placed& c : conflicts)
-        candidates.push_back(alignUp(c.offset + c.size, alignment));
-    std::sort(candidates.begin(), candidates.end());
-    for (VkDeviceSize offset : candidates) {
-        const bool clear = std::none_of(conflicts.begin(), conflicts.end(), [&](const Placed& c) {
-            return offset < c.offset + c.size && c.offset < offset + size;
-        });
-        if (clear)
-            return offset;
-    }
-    return candidates.back(); // unreachable: the last candidate is past every conflict
-}
+struct BlockState {
+    std::vector<Slot> slots;
+    std::multimap<VkDeviceSize, uint32_t> freeBySize; // slot size -> slot index
+    VkDeviceSize end = 0;
+};
 
-// Every stage and write access the resource sees in the graph: what a successor in the
-// same memory must wait for.
-std::pair<VkPipelineStageFlags2, VkAccessFlags2> allAccesses(const GraphDesc& desc,
-                                                             const CompiledGraph& graph, ResourceId r) {
+struct StageAccess {
     VkPipelineStageFlags2 stages = 0;
     VkAccessFlags2 writes = 0;
-    for (const PassPlan& plan : graph.passes) {
-        const PassDecl& pass = desc.passes[plan.pass];
-        for (const AccessDecl& a : pass.accesses)
-            if (a.resource == r) {
-                const AccessInfo info = accessInfo(a.access, pass.kind, desc.resources[r].kind);
-                stages |= info.stage;
-                if (info.write)
-                    writes |=
-                        info.access &
-                        (VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT |
-                         VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_TRANSFER_WRITE_BIT);
-            }
-    }
-    return {stages, writes};
-}
-
-void waitForPreviousResidents(const GraphDesc& desc, CompiledGraph& graph, ResourceId r) {
-    ResourcePlan& plan = graph.resources[r];
-    VkPipelineStageFlags2 stages = 0;
-    VkAccessFlags2 access = 0;
-    for (ResourceId before : plan.aliasedAfter) {
-        auto [s, a] = allAccesses(desc, graph, before);
-        stages |= s;
-        access |= a;
-    }
-    if (desc.resources[r].kind == ResourceKind::Texture) {
-        // First touch of each mip (a transition from UNDEFINED) is where the memory changes hands.
-        for (PassPlan& pass : graph.passes)
-            for (ImageBarrier& b : pass.barriers.images)
-                if (b.resource == r && b.oldLayout == VK_IMAGE_LAYOUT_UNDEFINED) {
-                    b.srcStage |= stages;
-                    b.srcAccess |= access;
-                }
-        return;
-    }
-    PassPlan& first = graph.passes[plan.firstUse];
-    for (BufferBarrier& b : first.barriers.buffers)
-        if (b.resource == r) {
-            b.srcStage |= stages;
-            b.srcAccess |= access;
-            return;
-        }
-    const PassDecl& pass = desc.passes[first.pass];
-    BufferBarrier b;
-    b.resource = r;
-    b.srcStage = stages;
-    b.srcAccess = access;
-    for (const AccessDecl& a : pass.accesses)
-        if (a.resource == r) {
-            const AccessInfo info = accessInfo(a.access, pass.kind, ResourceKind::Buffer);
-            b.dstStage |= info.stage;
-            b.dstAccess |= info.access;
-        }
-    first.barriers.buffers.push_back(b);
-}
+};
 
 } // namespace
 
@@ -117,59 +52,137 @@ void planMemory(const GraphDesc& desc, const CompileOptions& options, const Requ
         if (!plan.used || !plan.aliasable)
             continue;
         reqs[r] = requirements(r, desc.resources[r], plan);
+        reqs[r].alignment = std::max<VkDeviceSize>(1, reqs[r].alignment);
         plan.memorySize = reqs[r].size;
         memory.bytesWithoutAliasing += reqs[r].size;
         transient.push_back(r);
     }
-    std::stable_sort(transient.begin(), transient.end(),
-                     [&](ResourceId a, ResourceId b) { return reqs[a].size > reqs[b].size; });
+    std::stable_sort(transient.begin(), transient.end(), [&](ResourceId a, ResourceId b) {
+        return graph.resources[a].firstUse < graph.resources[b].firstUse;
+    });
 
+    std::vector<BlockState> blocks;
     std::map<uint32_t, uint32_t> blockForTypeBits;
-    std::vector<std::vector<Placed>> placed;
+    // Occupied slots by the pass index after which they become free.
+    using Release = std::pair<uint32_t, std::pair<uint32_t, uint32_t>>; // lastUse, (block, slot)
+    std::priority_queue<Release, std::vector<Release>, std::greater<>> busy;
+
     for (ResourceId r : transient) {
         ResourcePlan& plan = graph.resources[r];
-        uint32_t block = kInvalidId;
-        if (options.aliasing) {
-            auto it = blockForTypeBits.find(reqs[r].memoryTypeBits);
-            if (it != blockForTypeBits.end())
-                block = it->second;
+        const MemoryRequirements& req = reqs[r];
+        while (!busy.empty() && busy.top().first < plan.firstUse) {
+            const auto [block, slot] = busy.top().second;
+            busy.pop();
+            blocks[block].freeBySize.emplace(blocks[block].slots[slot].size, slot);
         }
-        if (block == kInvalidId) {
-            block = static_cast<uint32_t>(memory.blocks.size());
-            memory.blocks.push_back({0, reqs[r].memoryTypeBits, {}});
-            placed.emplace_back();
+        uint32_t blockIndex = kInvalidId;
+        if (options.aliasing)
+            if (auto it = blockForTypeBits.find(req.memoryTypeBits); it != blockForTypeBits.end())
+                blockIndex = it->second;
+        if (blockIndex == kInvalidId) {
+            blockIndex = static_cast<uint32_t>(blocks.size());
+            blocks.emplace_back();
+            memory.blocks.push_back({0, req.memoryTypeBits, {}});
             if (options.aliasing)
-                blockForTypeBits[reqs[r].memoryTypeBits] = block;
+                blockForTypeBits[req.memoryTypeBits] = blockIndex;
         }
-        std::vector<Placed> conflicts;
-        for (const Placed& p : placed[block])
-            if (lifetimesOverlap(graph.resources[p.id], plan))
-                conflicts.push_back(p);
-        const VkDeviceSize offset =
-            findOffset(conflicts, reqs[r].size, std::max<VkDeviceSize>(1, reqs[r].alignment));
-        plan.memoryBlock = block;
-        plan.memoryOffset = offset;
-        placed[block].push_back({r, offset, reqs[r].size});
-        MemoryBlockPlan& b = memory.blocks[block];
-        b.size = std::max(b.size, offset + reqs[r].size);
-        b.residents.push_back(r);
+        BlockState& block = blocks[blockIndex];
+        uint32_t slotIndex = kInvalidId;
+        for (auto it = block.freeBySize.lower_bound(req.size); it != block.freeBySize.end(); ++it)
+            if (block.slots[it->second].offset % req.alignment == 0) {
+                slotIndex = it->second;
+                block.freeBySize.erase(it);
+                break;
+            }
+        if (slotIndex == kInvalidId && !block.slots.empty()) {
+            // The last slot of the block may be free: grow it instead of leaving a hole.
+            const auto last = static_cast<uint32_t>(block.slots.size() - 1);
+            Slot& tail = block.slots[last];
+            for (auto it = block.freeBySize.begin(); it != block.freeBySize.end(); ++it)
+                if (it->second == last && tail.offset % req.alignment == 0) {
+                    block.freeBySize.erase(it);
+                    tail.size = req.size;
+                    block.end = tail.offset + tail.size;
+                    slotIndex = last;
+                    break;
+                }
+        }
+        if (slotIndex == kInvalidId) {
+            const VkDeviceSize offset = alignUp(block.end, req.alignment);
+            block.slots.push_back({offset, req.size, kInvalidId});
+            block.end = offset + req.size;
+            slotIndex = static_cast<uint32_t>(block.slots.size() - 1);
+        }
+        Slot& slot = block.slots[slotIndex];
+        if (slot.occupant != kInvalidId)
+            plan.aliasedAfter.push_back(slot.occupant);
+        slot.occupant = r;
+        plan.memoryBlock = blockIndex;
+        plan.memoryOffset = slot.offset;
+        memory.blocks[blockIndex].residents.push_back(r);
+        memory.blocks[blockIndex].size = std::max(memory.blocks[blockIndex].size, block.end);
+        busy.push({plan.lastUse, {blockIndex, slotIndex}});
     }
     for (const MemoryBlockPlan& b : memory.blocks)
         memory.bytesWithAliasing += b.size;
-    // Residents sharing bytes never share time: the later one waits for the earlier one.
-    for (const auto& residents : placed)
-        for (const Placed& a : residents)
-            for (const Placed& b : residents) {
-                const bool sharesMemory =
-                    a.id != b.id && a.offset < b.offset + b.size && b.offset < a.offset + a.size;
-                if (sharesMemory && graph.resources[a.id].lastUse < graph.resources[b.id].firstUse)
-                    graph.resources[b.id].aliasedAfter.push_back(a.id);
+
+    // A new occupant's first barriers wait for everything the previous one did.
+    std::vector<StageAccess> uses(desc.resources.size());
+    for (const PassPlan& p : graph.passes) {
+        const PassDecl& pass = desc.passes[p.pass];
+        for (const AccessDecl& a : pass.accesses) {
+            const AccessInfo info = accessInfo(a.access, pass.kind, desc.resources[a.resource].kind);
+            uses[a.resource].stages |= info.stage;
+            uses[a.resource].writes |= info.access & kWriteBits;
+        }
+    }
+    auto waitFor = [&](ResourceId r) {
+        StageAccess w;
+        for (ResourceId before : graph.resources[r].aliasedAfter) {
+            w.stages |= uses[before].stages;
+            w.writes |= uses[before].writes;
+        }
+        return w;
+    };
+    std::vector<bool> bufferBarrierFound(desc.resources.size(), false);
+    for (uint32_t i = 0; i < graph.passes.size(); ++i) {
+        PassPlan& p = graph.passes[i];
+        for (ImageBarrier& b : p.barriers.images)
+            if (b.oldLayout == VK_IMAGE_LAYOUT_UNDEFINED &&
+                !graph.resources[b.resource].aliasedAfter.empty()) {
+                const StageAccess w = waitFor(b.resource); // first touch of a mip: the memory changes hands
+                b.srcStage |= w.stages;
+                b.srcAccess |= w.writes;
             }
-    for (ResourceId r : transient)
-        std::sort(graph.resources[r].aliasedAfter.begin(), graph.resources[r].aliasedAfter.end());
-    for (ResourceId r : transient)
-        if (!graph.resources[r].aliasedAfter.empty())
-            waitForPreviousResidents(desc, graph, r);
+        for (BufferBarrier& b : p.barriers.buffers)
+            if (graph.resources[b.resource].firstUse == i &&
+                !graph.resources[b.resource].aliasedAfter.empty()) {
+                const StageAccess w = waitFor(b.resource);
+                b.srcStage |= w.stages;
+                b.srcAccess |= w.writes;
+                bufferBarrierFound[b.resource] = true;
+            }
+    }
+    for (ResourceId r : transient) {
+        const ResourcePlan& plan = graph.resources[r];
+        if (desc.resources[r].kind != ResourceKind::Buffer || plan.aliasedAfter.empty() ||
+            bufferBarrierFound[r])
+            continue;
+        PassPlan& first = graph.passes[plan.firstUse];
+        const PassDecl& pass = desc.passes[first.pass];
+        BufferBarrier b;
+        b.resource = r;
+        const StageAccess w = waitFor(r);
+        b.srcStage = w.stages;
+        b.srcAccess = w.writes;
+        for (const AccessDecl& a : pass.accesses)
+            if (a.resource == r) {
+                const AccessInfo info = accessInfo(a.access, pass.kind, ResourceKind::Buffer);
+                b.dstStage |= info.stage;
+                b.dstAccess |= info.access;
+            }
+        first.barriers.buffers.push_back(b);
+    }
 }
 
 } // namespace glint::graph::detail

@@ -15,6 +15,7 @@ struct VersionUse {
 
 struct GraphIndex {
     std::vector<std::vector<VersionUse>> versions; // [resource][version]
+    std::vector<std::vector<PassId>> edges;        // dependencyEdges() of all passes
 };
 
 // Dependency edges between passes: producer -> user, and reader -> next writer (WAR).

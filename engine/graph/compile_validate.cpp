@@ -41,13 +41,15 @@ bool hasInitialContent(const ResourceDecl& r) {
 
 void checkAccessAgainstFormat(const GraphDesc& desc, PassId p, const AccessDecl& a) {
     const ResourceDecl& r = desc.resources[a.resource];
-    const std::string where =
-        passLabel(desc, p) + " " + accessName(a.access) + " of " + resourceLabel(desc, a.resource);
+    // Messages are built only on failure: this runs for every access of every frame.
+    auto where = [&] {
+        return passLabel(desc, p) + " " + accessName(a.access) + " of " + resourceLabel(desc, a.resource);
+    };
     if (!validFor(a.access, r.kind))
-        fail(where + ": access is not valid for a " +
+        fail(where() + ": access is not valid for a " +
              (r.kind == ResourceKind::Texture ? "texture" : "buffer"));
     if (isAttachment(a.access) && desc.passes[p].kind != PassKind::Graphics)
-        fail(where + ": attachments need a graphics pass");
+        fail(where() + ": attachments need a graphics pass");
     if (r.kind != ResourceKind::Texture)
         return;
     const gpu::FormatInfo* info = nullptr;
@@ -56,24 +58,24 @@ void checkAccessAgainstFormat(const GraphDesc& desc, PassId p, const AccessDecl&
     } catch (const Error& e) {
         fail(resourceLabel(desc, a.resource) + ": " + e.what());
     }
-    const std::string fmt(info->name);
+    auto fmt = [&] { return std::string(info->name); };
     switch (a.access) {
     case Access::StorageRead:
     case Access::StorageWrite:
     case Access::StorageReadWrite:
         if (info->depth)
-            fail(where + ": storage access to depth format " + fmt);
+            fail(where() + ": storage access to depth format " + fmt());
         if (!info->storageCapable)
-            fail(where + ": format " + fmt + " cannot be a storage image");
+            fail(where() + ": format " + fmt() + " cannot be a storage image");
         break;
     case Access::ColorAttachment:
         if (info->depth)
-            fail(where + ": color attachment with depth format " + fmt);
+            fail(where() + ": color attachment with depth format " + fmt());
         break;
     case Access::DepthAttachment:
     case Access::DepthRead:
         if (!info->depth)
-            fail(where + ": depth attachment with color format " + fmt);
+            fail(where() + ": depth attachment with color format " + fmt());
         break;
     default:
         break;
@@ -81,16 +83,24 @@ void checkAccessAgainstFormat(const GraphDesc& desc, PassId p, const AccessDecl&
     const uint32_t mips = textureMips(desc, r);
     if (a.range.baseMip >= mips ||
         (a.range.mipCount != kAllMips && a.range.baseMip + a.range.mipCount > mips))
-        fail(where + ": mip range starting at " + std::to_string(a.range.baseMip) + " exceeds its " +
+        fail(where() + ": mip range starting at " + std::to_string(a.range.baseMip) + " exceeds its " +
              std::to_string(mips) + " mip level(s)");
     if (isAttachment(a.access) && a.range.mipCount != 1 && mips > 1)
-        fail(where + ": an attachment must name exactly one mip");
+        fail(where() + ": an attachment must name exactly one mip");
 }
 
-void checkPassConsistency(const GraphDesc& desc, PassId p) {
+struct SubresourceUse {
+    ResourceId resource;
+    uint32_t mip;
+    VkImageLayout layout;
+    Access access;
+};
+
+// `layouts` is scratch space reused across passes (compile runs every frame).
+void checkPassConsistency(const GraphDesc& desc, PassId p, std::vector<SubresourceUse>& layouts) {
     const PassDecl& pass = desc.passes[p];
+    layouts.clear();
     // Same subresource in two layouts within one pass is impossible to satisfy.
-    std::map<std::pair<ResourceId, uint32_t>, std::pair<VkImageLayout, Access>> layouts;
     std::optional<std::pair<Extent, ResourceId>> attachmentExtent;
     for (const AccessDecl& a : pass.accesses) {
         const ResourceDecl& r = desc.resources[a.resource];
@@ -100,10 +110,14 @@ void checkPassConsistency(const GraphDesc& desc, PassId p) {
         const uint32_t mips = textureMips(desc, r);
         const uint32_t end = a.range.mipCount == kAllMips ? mips : a.range.baseMip + a.range.mipCount;
         for (uint32_t m = a.range.baseMip; m < end; ++m) {
-            auto [it, inserted] = layouts.try_emplace({a.resource, m}, layout, a.access);
-            if (!inserted && it->second.first != layout)
+            auto it = std::find_if(layouts.begin(), layouts.end(), [&](const SubresourceUse& u) {
+                return u.resource == a.resource && u.mip == m;
+            });
+            if (it == layouts.end())
+                layouts.push_back({a.resource, m, layout, a.access});
+            else if (it->layout != layout)
                 fail(passLabel(desc, p) + " uses mip " + std::to_string(m) + " of " +
-                     resourceLabel(desc, a.resource) + " as both " + accessName(it->second.second) + " and " +
+                     resourceLabel(desc, a.resource) + " as both " + accessName(it->access) + " and " +
                      accessName(a.access) + ", which need different image layouts");
         }
         if (isAttachment(a.access)) {
@@ -176,6 +190,7 @@ GraphIndex validate(const GraphDesc& desc) {
             versions.resize(version + 1);
         return versions[version];
     };
+    std::vector<SubresourceUse> scratch;
     for (PassId p = 0; p < desc.passes.size(); ++p) {
         const PassDecl& pass = desc.passes[p];
         for (const AccessDecl& a : pass.accesses) {
@@ -199,7 +214,7 @@ GraphIndex validate(const GraphDesc& desc) {
                     readers.push_back(p);
             }
         }
-        checkPassConsistency(desc, p);
+        checkPassConsistency(desc, p, scratch);
     }
     // Reads of content that nobody produced.
     for (PassId p = 0; p < desc.passes.size(); ++p)
@@ -216,7 +231,8 @@ GraphIndex validate(const GraphDesc& desc) {
         }
     // Cycles (possible only in hand-built descriptions: versioned handles prevent them).
     const std::vector<bool> none(desc.passes.size(), false);
-    const auto edges = dependencyEdges(desc, index, none);
+    index.edges = dependencyEdges(desc, index, none);
+    const auto& edges = index.edges;
     std::vector<uint32_t> indegree(desc.passes.size(), 0);
     for (const auto& out : edges)
         for (PassId to : out)
