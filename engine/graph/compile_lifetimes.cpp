@@ -7,16 +7,15 @@
 
 namespace glint::graph::detail {
 
-void planLifetimes(const GraphDesc& desc, CompiledGraph& graph) {
+void planLifetimes(const GraphDesc& desc, const GraphIndex& index, CompiledGraph& graph) {
     graph.resources.assign(desc.resources.size(), ResourcePlan{});
     for (ResourceId r = 0; r < desc.resources.size(); ++r) {
         const ResourceDecl& res = desc.resources[r];
         ResourcePlan& plan = graph.resources[r];
         if (res.kind == ResourceKind::Texture) {
-            // A history pair swaps its two images every frame, so both take the desc of `current`.
             const ResourceDecl& shape = res.historyOf != kInvalidId ? desc.resources[res.historyOf] : res;
-            plan.extent = textureExtent(desc, shape);
-            plan.mipLevels = textureMips(desc, shape);
+            plan.extent = index.extents[r];
+            plan.mipLevels = index.mips[r];
             plan.layers = shape.texture.layers;
         }
         plan.aliasable = !res.imported && !res.hasHistory && res.historyOf == kInvalidId;

@@ -30,7 +30,7 @@ struct Slot {
 
 struct BlockState {
     std::vector<Slot> slots;
-    std::multimap<VkDeviceSize, uint32_t> freeBySize; // slot size -> slot index
+    std::vector<std::pair<VkDeviceSize, uint32_t>> freeBySize; // (slot size, slot index), sorted
     VkDeviceSize end = 0;
 };
 
@@ -73,7 +73,9 @@ void planMemory(const GraphDesc& desc, const CompileOptions& options, const Requ
         while (!busy.empty() && busy.top().first < plan.firstUse) {
             const auto [block, slot] = busy.top().second;
             busy.pop();
-            blocks[block].freeBySize.emplace(blocks[block].slots[slot].size, slot);
+            auto& free = blocks[block].freeBySize;
+            const std::pair<VkDeviceSize, uint32_t> entry{blocks[block].slots[slot].size, slot};
+            free.insert(std::lower_bound(free.begin(), free.end(), entry), entry);
         }
         uint32_t blockIndex = kInvalidId;
         if (options.aliasing)
@@ -88,7 +90,9 @@ void planMemory(const GraphDesc& desc, const CompileOptions& options, const Requ
         }
         BlockState& block = blocks[blockIndex];
         uint32_t slotIndex = kInvalidId;
-        for (auto it = block.freeBySize.lower_bound(req.size); it != block.freeBySize.end(); ++it)
+        for (auto it = std::lower_bound(block.freeBySize.begin(), block.freeBySize.end(),
+                                        std::pair<VkDeviceSize, uint32_t>{req.size, 0});
+             it != block.freeBySize.end(); ++it)
             if (block.slots[it->second].offset % req.alignment == 0) {
                 slotIndex = it->second;
                 block.freeBySize.erase(it);

@@ -16,6 +16,8 @@ struct VersionUse {
 struct GraphIndex {
     std::vector<std::vector<VersionUse>> versions; // [resource][version]
     std::vector<std::vector<PassId>> edges;        // dependencyEdges() of all passes
+    std::vector<Extent> extents;                   // per texture, as created
+    std::vector<uint32_t> mips;                    // per texture, as created
 };
 
 // Dependency edges between passes: producer -> user, and reader -> next writer (WAR).
@@ -28,7 +30,7 @@ bool needsContent(const AccessDecl& access);
 GraphIndex validate(const GraphDesc& desc);
 std::vector<bool> cull(const GraphDesc& desc, const GraphIndex& index);
 std::vector<PassId> order(const GraphDesc& desc, const GraphIndex& index, const std::vector<bool>& culled);
-void planLifetimes(const GraphDesc& desc, CompiledGraph& graph);
+void planLifetimes(const GraphDesc& desc, const GraphIndex& index, CompiledGraph& graph);
 void planBarriers(const GraphDesc& desc, const GraphIndex& index, CompiledGraph& graph);
 void planMemory(const GraphDesc& desc, const CompileOptions& options, const RequirementsFn& requirements,
                 CompiledGraph& graph);

@@ -39,7 +39,7 @@ bool hasInitialContent(const ResourceDecl& r) {
     return (r.imported && r.importedState.hasContent) || r.historyOf != kInvalidId;
 }
 
-void checkAccessAgainstFormat(const GraphDesc& desc, PassId p, const AccessDecl& a) {
+void checkAccessAgainstFormat(const GraphDesc& desc, const GraphIndex& index, PassId p, const AccessDecl& a) {
     const ResourceDecl& r = desc.resources[a.resource];
     // Messages are built only on failure: this runs for every access of every frame.
     auto where = [&] {
@@ -80,7 +80,7 @@ void checkAccessAgainstFormat(const GraphDesc& desc, PassId p, const AccessDecl&
     default:
         break;
     }
-    const uint32_t mips = textureMips(desc, r);
+    const uint32_t mips = index.mips[a.resource];
     if (a.range.baseMip >= mips ||
         (a.range.mipCount != kAllMips && a.range.baseMip + a.range.mipCount > mips))
         fail(where() + ": mip range starting at " + std::to_string(a.range.baseMip) + " exceeds its " +
@@ -97,7 +97,8 @@ struct SubresourceUse {
 };
 
 // `layouts` is scratch space reused across passes (compile runs every frame).
-void checkPassConsistency(const GraphDesc& desc, PassId p, std::vector<SubresourceUse>& layouts) {
+void checkPassConsistency(const GraphDesc& desc, const GraphIndex& index, PassId p,
+                          std::vector<SubresourceUse>& layouts) {
     const PassDecl& pass = desc.passes[p];
     layouts.clear();
     // Same subresource in two layouts within one pass is impossible to satisfy.
@@ -107,7 +108,7 @@ void checkPassConsistency(const GraphDesc& desc, PassId p, std::vector<Subresour
         if (r.kind != ResourceKind::Texture)
             continue;
         const VkImageLayout layout = accessInfo(a.access, pass.kind, r.kind).layout;
-        const uint32_t mips = textureMips(desc, r);
+        const uint32_t mips = index.mips[a.resource];
         const uint32_t end = a.range.mipCount == kAllMips ? mips : a.range.baseMip + a.range.mipCount;
         for (uint32_t m = a.range.baseMip; m < end; ++m) {
             auto it = std::find_if(layouts.begin(), layouts.end(), [&](const SubresourceUse& u) {
@@ -121,7 +122,7 @@ void checkPassConsistency(const GraphDesc& desc, PassId p, std::vector<Subresour
                      accessName(a.access) + ", which need different image layouts");
         }
         if (isAttachment(a.access)) {
-            const Extent base = textureExtent(desc, r);
+            const Extent base = index.extents[a.resource];
             const Extent e{std::max(1u, base.width >> a.range.baseMip),
                            std::max(1u, base.height >> a.range.baseMip)};
             if (!attachmentExtent)
@@ -167,15 +168,24 @@ GraphIndex validate(const GraphDesc& desc) {
         fail("output extent is 0x0");
     GraphIndex index;
     index.versions.resize(desc.resources.size());
+    index.extents.resize(desc.resources.size());
+    index.mips.resize(desc.resources.size(), 1);
     for (ResourceId r = 0; r < desc.resources.size(); ++r) {
         const ResourceDecl& res = desc.resources[r];
+        if (res.kind == ResourceKind::Texture) {
+            // A history pair swaps its two images every frame, so both take the shape of `current`.
+            const ResourceDecl& shape =
+                res.historyOf < desc.resources.size() ? desc.resources[res.historyOf] : res;
+            index.extents[r] = textureExtent(desc, shape);
+            index.mips[r] = textureMips(desc, shape);
+        }
         if (res.historyOf != kInvalidId && (res.historyOf >= desc.resources.size() ||
                                             desc.resources[res.historyOf].kind != ResourceKind::Texture))
             fail(resourceLabel(desc, r) + ": history of an unknown or non-texture resource");
         if (res.kind == ResourceKind::Buffer && res.buffer.size == 0 && !res.imported)
             fail(resourceLabel(desc, r) + ": buffer of size 0");
         if (res.kind == ResourceKind::Texture && !res.imported) {
-            const Extent e = textureExtent(desc, res);
+            const Extent e = index.extents[r];
             if (e.width == 0 || e.height == 0)
                 fail(resourceLabel(desc, r) + ": texture extent is 0");
         }
@@ -196,7 +206,7 @@ GraphIndex validate(const GraphDesc& desc) {
         for (const AccessDecl& a : pass.accesses) {
             if (a.resource >= desc.resources.size())
                 fail(passLabel(desc, p) + " accesses an unknown resource id " + std::to_string(a.resource));
-            checkAccessAgainstFormat(desc, p, a);
+            checkAccessAgainstFormat(desc, index, p, a);
             if (isWrite(a.access)) {
                 VersionUse& next = use(a.resource, a.version + 1);
                 if (next.producer != kInvalidId && next.producer != p)
@@ -214,7 +224,7 @@ GraphIndex validate(const GraphDesc& desc) {
                     readers.push_back(p);
             }
         }
-        checkPassConsistency(desc, p, scratch);
+        checkPassConsistency(desc, index, p, scratch);
     }
     // Reads of content that nobody produced.
     for (PassId p = 0; p < desc.passes.size(); ++p)

@@ -47,7 +47,7 @@ CompiledGraph compileGraph(const GraphDesc& desc, const CompileOptions& options,
         plan.queue = desc.passes[p].queue;
         graph.passes.push_back(std::move(plan));
     }
-    detail::planLifetimes(desc, graph);
+    detail::planLifetimes(desc, index, graph);
     detail::planBarriers(desc, index, graph);
     detail::planMemory(desc, options, requirements, graph);
     return graph;
