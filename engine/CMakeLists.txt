@@ -28,11 +28,19 @@ add_library(glint_engine
   graph/pass_context.cpp
   graph/render_graph.cpp
   graph/vk_names.cpp
+  io/image_compare.cpp
   io/image_convert.cpp
   io/png.cpp
+  scene/builtin_scenes.cpp
+  scene/frame_uniforms.cpp
+  scene/gltf_accessors.cpp
+  scene/gltf_loader.cpp
+  scene/mesh_builders.cpp
+  scene/scene.cpp
+  scene/scene_gpu.cpp
 )
 add_library(glint::engine ALIAS glint_engine)
 target_include_directories(glint_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(glint_engine
-  PUBLIC Vulkan::Vulkan glm::glm spdlog::spdlog
+  PUBLIC Vulkan::Vulkan glm::glm spdlog::spdlog TinyGLTF::TinyGLTF
   PRIVATE glint_warnings glint_shaders nlohmann_json::nlohmann_json ${GLINT_STB_LIBRARY})

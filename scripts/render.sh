@@ -5,4 +5,4 @@ cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 cmake --preset release >/dev/null
 cmake --build --preset release
-./build/release/samples/hello/glint-hello --out glint-hello.png "$@"
+./build/release/samples/glint-deferred "$@"

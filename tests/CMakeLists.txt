@@ -32,3 +32,23 @@ file(GLOB glint_gpu_tests CONFIGURE_DEPENDS gpu/*.cpp)
 add_executable(glint_gpu_tests ${glint_gpu_tests})
 target_link_libraries(glint_gpu_tests PRIVATE glint_test_support GTest::gtest_main glint_warnings)
 gtest_discover_tests(glint_gpu_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${GLINT_TEST_ENV}" TIMEOUT 300)
+
+# Image tests: both pipelines and glTF loading, on lavapipe with validation.
+file(GLOB glint_image_tests CONFIGURE_DEPENDS image/*.cpp)
+add_executable(glint_image_tests ${glint_image_tests})
+target_compile_definitions(glint_image_tests PRIVATE
+  GLINT_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+  GLINT_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/test-output")
+target_link_libraries(glint_image_tests PRIVATE glint_test_support glint::passes GTest::gtest_main glint_warnings)
+gtest_discover_tests(glint_image_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${GLINT_TEST_ENV}" TIMEOUT 300)
+
+# A bad scene file makes the samples fail with a message that names it, not crash.
+if(GLINT_BUILD_SAMPLES)
+  add_test(NAME sample_reports_missing_scene_file
+           COMMAND glint-deferred --scene /nonexistent/scene.gltf --size 64x36 --out ${CMAKE_CURRENT_BINARY_DIR}/x.png)
+  set_tests_properties(sample_reports_missing_scene_file PROPERTIES
+    ENVIRONMENT "${GLINT_TEST_ENV}"
+    PASS_REGULAR_EXPRESSION "glint-deferred: error: glTF '/nonexistent/scene.gltf': no such file")
+  add_test(NAME sample_rejects_bad_size COMMAND glint-forward --size 0x10)
+  set_tests_properties(sample_rejects_bad_size PROPERTIES WILL_FAIL TRUE)
+endif()

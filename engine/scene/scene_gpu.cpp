@@ -1,0 +1,107 @@
+#include "scene/scene_gpu.h"
+
+#include "core/error.h"
+#include "gpu/context.h"
+
+#include <cstring>
+
+namespace glint::scene {
+namespace {
+
+std::unique_ptr<gpu::Buffer> deviceBuffer(gpu::Context& ctx, const void* data, VkDeviceSize bytes,
+                                          VkBufferUsageFlags usage) {
+    gpu::Buffer staging(ctx, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, gpu::MemoryUsage::Upload);
+    staging.upload(data, bytes);
+    auto buffer = std::make_unique<gpu::Buffer>(ctx, bytes, usage | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                                gpu::MemoryUsage::GpuOnly);
+    ctx.submitAndWait([&](VkCommandBuffer cmd) {
+        const VkBufferCopy region{0, 0, bytes};
+        vkCmdCopyBuffer(cmd, staging.handle(), buffer->handle(), 1, &region);
+        VkBufferMemoryBarrier2 b{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER_2};
+        b.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
+        b.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+        b.dstStageMask = VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT | VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT;
+        b.dstAccessMask = VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT | VK_ACCESS_2_INDEX_READ_BIT;
+        b.buffer = buffer->handle();
+        b.size = VK_WHOLE_SIZE;
+        VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+        dep.bufferMemoryBarrierCount = 1;
+        dep.pBufferMemoryBarriers = &b;
+        vkCmdPipelineBarrier2(cmd, &dep);
+    });
+    return buffer;
+}
+
+std::unique_ptr<gpu::Image> uploadTexture(gpu::Context& ctx, const TextureData& t) {
+    auto image = std::make_unique<gpu::Image>(
+        ctx, gpu::ImageDesc{t.name.empty() ? "texture" : t.name, VK_FORMAT_R8G8B8A8_SRGB, t.width, t.height,
+                            1, 1, VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT});
+    gpu::Buffer staging(ctx, t.rgba8.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT, gpu::MemoryUsage::Upload);
+    staging.upload(t.rgba8.data(), t.rgba8.size());
+    ctx.submitAndWait([&](VkCommandBuffer cmd) {
+        VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
+        b.dstStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
+        b.dstAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+        b.newLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
+        b.image = image->handle();
+        b.subresourceRange = image->fullRange();
+        VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+        dep.imageMemoryBarrierCount = 1;
+        dep.pImageMemoryBarriers = &b;
+        vkCmdPipelineBarrier2(cmd, &dep);
+        VkBufferImageCopy region{};
+        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+        region.imageExtent = {t.width, t.height, 1};
+        vkCmdCopyBufferToImage(cmd, staging.handle(), image->handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                               1, &region);
+        // From here on the texture is read-only, in the layout every scene shader samples it in.
+        b.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
+        b.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+        b.dstStageMask = VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT;
+        b.dstAccessMask = VK_ACCESS_2_SHADER_SAMPLED_READ_BIT;
+        b.oldLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
+        b.newLayout = VK_IMAGE_LAYOUT_READ_ONLY_OPTIMAL;
+        vkCmdPipelineBarrier2(cmd, &dep);
+    });
+    return image;
+}
+
+} // namespace
+
+SceneGpu::SceneGpu(gpu::Context& context, const Scene& scene) : scene_(scene) {
+    std::vector<Vertex> vertices;
+    std::vector<uint32_t> indices;
+    std::vector<std::pair<uint32_t, int32_t>> meshRanges; // first index, vertex offset
+    for (const Mesh& m : scene.meshes) {
+        meshRanges.push_back({static_cast<uint32_t>(indices.size()), static_cast<int32_t>(vertices.size())});
+        vertices.insert(vertices.end(), m.vertices.begin(), m.vertices.end());
+        indices.insert(indices.end(), m.indices.begin(), m.indices.end());
+    }
+    if (vertices.empty() || indices.empty())
+        throw Error("scene '" + scene.name + "' has nothing to draw");
+    vertices_ = deviceBuffer(context, vertices.data(), vertices.size() * sizeof(Vertex),
+                             VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
+    indices_ = deviceBuffer(context, indices.data(), indices.size() * sizeof(uint32_t),
+                            VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+    for (const TextureData& t : scene.textures)
+        textures_.push_back(uploadTexture(context, t));
+    textures_.push_back(uploadTexture(context, TextureData{"white", 1, 1, {255, 255, 255, 255}}));
+    for (const Instance& inst : scene.instances) {
+        const Mesh& m = scene.meshes[inst.mesh];
+        draws_.push_back({meshRanges[inst.mesh].first, static_cast<uint32_t>(m.indices.size()),
+                          meshRanges[inst.mesh].second, m.material, inst.transform});
+    }
+}
+
+VkImageView SceneGpu::baseColorView(uint32_t material) const {
+    const int32_t t = scene_.materials.at(material).baseColorTexture;
+    return t >= 0 ? textures_.at(static_cast<std::size_t>(t))->view() : textures_.back()->view();
+}
+
+DrawConstants SceneGpu::constants(const DrawItem& draw) const {
+    const Material& m = scene_.materials.at(draw.material);
+    return {draw.transform, m.baseColor,
+            glm::vec4(m.metallic, m.roughness, m.reflectionMask, m.baseColorTexture >= 0 ? 1.0f : 0.0f)};
+}
+
+} // namespace glint::scene

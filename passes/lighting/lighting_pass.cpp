@@ -1,0 +1,57 @@
+#include "lighting/lighting_pass.h"
+
+#include "common/formats.h"
+#include "gpu/context.h"
+#include "graph/pass_context.h"
+#include "scene/frame_uniforms.h"
+
+namespace glint::passes {
+
+using namespace graph;
+
+namespace {
+gpu::GraphicsPipelineDesc lightingPipeline() {
+    gpu::GraphicsPipelineDesc d;
+    d.vertexShader = "fullscreen.vert";
+    d.fragmentShader = "lighting.frag";
+    d.bindings = {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER},
+                  {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
+                  {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
+                  {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
+                  {4, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}};
+    d.colorFormats = {kSceneColorFormat};
+    return d;
+}
+} // namespace
+
+LightingPass::LightingPass(gpu::Context& context) : pipeline_(context, lightingPipeline()) {}
+
+TextureHandle LightingPass::addTo(RenderGraph& graph, const Inputs& in) const {
+    TextureHandle color = graph.createTexture("scene-color", {kSceneColorFormat});
+    graph.addPass(
+        "lighting", PassKind::Graphics,
+        [&](PassBuilder& b) {
+            b.read(in.frameUniforms, Access::UniformRead);
+            b.sample(in.albedo);
+            b.sample(in.material);
+            b.sample(in.normalMask);
+            b.sample(in.depth);
+            color = b.colorAttachment(color); // every pixel is written: no clear needed
+        },
+        [this, in](PassContext& ctx) {
+            const VkSampler nearest = ctx.gpu().sampler(gpu::SamplerKind::NearestClamp);
+            const VkImageLayout ro = VK_IMAGE_LAYOUT_READ_ONLY_OPTIMAL;
+            vkCmdBindPipeline(ctx.cmd(), VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
+            gpu::DescriptorWriter()
+                .uniformBuffer(0, ctx.buffer(in.frameUniforms), 0, sizeof(scene::FrameUniforms))
+                .sampledImage(1, ctx.view(in.albedo), nearest, ro)
+                .sampledImage(2, ctx.view(in.material), nearest, ro)
+                .sampledImage(3, ctx.view(in.normalMask), nearest, ro)
+                .sampledImage(4, ctx.view(in.depth), nearest, ro)
+                .push(ctx.gpu(), ctx.cmd(), VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.layout());
+            vkCmdDraw(ctx.cmd(), 3, 1, 0, 0);
+        });
+    return color;
+}
+
+} // namespace glint::passes

@@ -1,0 +1,94 @@
+#include "sample_app.h"
+
+#include "common/formats.h"
+#include "core/error.h"
+#include "gpu/readback.h"
+#include "graph/graph_export.h"
+#include "io/image_convert.h"
+#include "scene/builtin_scenes.h"
+#include "scene/frame_uniforms.h"
+#include "scene/gltf_loader.h"
+
+#include <cstdio>
+
+namespace glint::samples {
+
+SampleApp::SampleApp(const SampleOptions& options) : options_(options) {
+    gpu::ContextOptions contextOptions;
+    contextOptions.deviceFilter = options.device;
+    context_ = std::make_unique<gpu::Context>(contextOptions);
+    const scene::Scene scene =
+        options.scene == "temple" ? scene::makeTempleScene() : scene::loadGltf(options.scene);
+    scene_ = std::make_unique<scene::SceneGpu>(*context_, scene);
+    uniforms_ = std::make_unique<gpu::Buffer>(*context_, sizeof(scene::FrameUniforms),
+                                              VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, gpu::MemoryUsage::Upload);
+    output_ = std::make_unique<gpu::Image>(
+        *context_, gpu::ImageDesc{"output", passes::kOutputFormat, options.width, options.height, 1, 1,
+                                  VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT});
+    executor_ = std::make_unique<graph::GraphExecutor>(*context_);
+}
+
+void SampleApp::run(const std::function<void(graph::RenderGraph&, const FrameInputs&)>& buildFrame) {
+    const scene::FrameUniforms uniforms =
+        scene::makeFrameUniforms(scene_->scene(), options_.width, options_.height);
+    graph::ExecuteOptions executeOptions;
+    executeOptions.aliasing = !options_.noAliasing;
+    std::unique_ptr<graph::RenderGraph> last;
+    for (uint32_t frame = 0; frame < options_.frames; ++frame) {
+        uniforms_->upload(&uniforms, sizeof(uniforms)); // the previous frame has completed
+        auto graph = std::make_unique<graph::RenderGraph>(graph::Extent{options_.width, options_.height});
+        graph::ImportedState uniformState;
+        uniformState.initialStage = VK_PIPELINE_STAGE_2_HOST_BIT;
+        uniformState.initialAccess = VK_ACCESS_2_HOST_WRITE_BIT;
+        graph::ImportedState outputState;
+        outputState.hasContent = false;
+        outputState.finalLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+        outputState.finalStage = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
+        outputState.finalAccess = VK_ACCESS_2_TRANSFER_READ_BIT;
+        FrameInputs inputs{graph->importBuffer("frame-uniforms", *uniforms_, uniformState),
+                           graph->importTexture("output", *output_, outputState)};
+        buildFrame(*graph, inputs);
+        executor_->execute(*graph, executeOptions);
+        last = std::move(graph);
+    }
+    const graph::CompiledGraph& plan = executor_->plan();
+    const auto pixels = gpu::readImage(*context_, *output_, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                                       VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+    io::writePng(options_.out, io::toRgba8(pixels));
+    if (!options_.dot.empty())
+        graph::writeTextFile(options_.dot, graph::exportDot(last->desc(), plan));
+    if (!options_.json.empty())
+        graph::writeTextFile(options_.json, graph::exportJson(last->desc(), plan));
+
+    std::printf("device: %s (%s)\n", context_->deviceName().c_str(), context_->driverDescription().c_str());
+    std::printf("scene: %s, %ux%u, %u frame(s)\n", scene_->scene().name.c_str(), options_.width,
+                options_.height, options_.frames);
+    std::printf("passes (GPU time of the last frame%s):\n",
+                context_->isCpuDevice() ? "; CPU device: timestamps are CPU time" : "");
+    double total = 0.0;
+    for (const graph::PassTiming& t : executor_->timings()) {
+        std::printf("  %-16s %9.3f ms\n", t.name.c_str(), t.milliseconds);
+        total += t.milliseconds;
+    }
+    std::printf("  %-16s %9.3f ms\n", "total", total);
+    std::size_t culled = 0;
+    for (bool c : plan.culled)
+        culled += c;
+    std::printf("culled passes: %zu\n", culled);
+    std::printf("transient memory: %.2f MiB with aliasing, %.2f MiB without (%zu block(s))\n",
+                double(plan.memory.bytesWithAliasing) / (1024.0 * 1024.0),
+                double(plan.memory.bytesWithoutAliasing) / (1024.0 * 1024.0), plan.memory.blocks.size());
+    std::printf("wrote %s\n", options_.out.c_str());
+}
+
+int guardedMain(const std::string& program, const std::function<void()>& body) {
+    try {
+        body();
+        return 0;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "%s: error: %s\n", program.c_str(), e.what());
+        return 1;
+    }
+}
+
+} // namespace glint::samples

@@ -1,0 +1,47 @@
+#pragma once
+// What both samples share around their graph: device, scene loading and upload, the
+// frame uniforms and output image imported into each frame's graph, running frames,
+// writing the PNG and graph exports, and the report (device, per-pass GPU time, memory).
+#include "gpu/buffer.h"
+#include "gpu/context.h"
+#include "gpu/image.h"
+#include "graph/executor.h"
+#include "graph/render_graph.h"
+#include "sample_options.h"
+#include "scene/scene_gpu.h"
+
+#include <functional>
+#include <memory>
+
+namespace glint::samples {
+
+// The handles a frame's graph starts from.
+struct FrameInputs {
+    graph::BufferHandle frameUniforms;
+    graph::TextureHandle output; // R8G8B8A8_SRGB, what the PNG is made of
+};
+
+class SampleApp {
+public:
+    explicit SampleApp(const SampleOptions& options);
+
+    gpu::Context& context() { return *context_; }
+    const scene::SceneGpu& scene() const { return *scene_; }
+
+    // Renders options.frames frames, each graph built by `buildFrame` (which must write
+    // FrameInputs::output), then writes the PNG and exports and prints the report.
+    void run(const std::function<void(graph::RenderGraph&, const FrameInputs&)>& buildFrame);
+
+private:
+    SampleOptions options_;
+    std::unique_ptr<gpu::Context> context_;
+    std::unique_ptr<scene::SceneGpu> scene_;
+    std::unique_ptr<gpu::Buffer> uniforms_;
+    std::unique_ptr<gpu::Image> output_;
+    std::unique_ptr<graph::GraphExecutor> executor_;
+};
+
+// Runs `body`, turning glint errors into a message on stderr and exit code 1.
+int guardedMain(const std::string& program, const std::function<void()>& body);
+
+} // namespace glint::samples

@@ -1,0 +1,25 @@
+#pragma once
+// Command-line options shared by glint-deferred and glint-forward.
+#include <cstdint>
+#include <optional>
+#include <string>
+
+namespace glint::samples {
+
+struct SampleOptions {
+    std::string scene = "temple"; // "temple" or a .gltf/.glb path
+    uint32_t width = 1280;
+    uint32_t height = 720;
+    std::string out;
+    std::string dot;  // compiled graph as Graphviz DOT ("" = none)
+    std::string json; // compiled graph as JSON ("" = none)
+    uint32_t frames = 1;
+    std::string device;
+    bool noAliasing = false;
+};
+
+// Parses argv; on --help or a bad option prints to stdout/stderr and returns the exit
+// code to leave with.
+std::optional<int> parseOptions(int argc, char** argv, const std::string& program, SampleOptions& options);
+
+} // namespace glint::samples
