@@ -7,6 +7,8 @@ add_library(glint_passes
   gbuffer/gbuffer_pass.cpp
   lighting/lighting_pass.cpp
   normal_mask/normal_mask_pass.cpp
+  ssr/ssr_pass.cpp
+  ssr/ssr_settings.cpp
 )
 add_library(glint::passes ALIAS glint_passes)
 target_include_directories(glint_passes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -17,6 +17,9 @@ struct Rgba8Image {
     }
 };
 
+// The two images next to each other (left | right), heights must match.
+Rgba8Image sideBySide(const Rgba8Image& left, const Rgba8Image& right);
+
 // Both throw glint::Error naming the file on failure.
 void writePng(const std::string& path, const Rgba8Image& image);
 Rgba8Image readPng(const std::string& path);

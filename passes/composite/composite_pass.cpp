@@ -23,9 +23,9 @@ gpu::GraphicsPipelineDesc compositePipeline() {
 CompositePass::CompositePass(gpu::Context& context) : pipeline_(context, compositePipeline()) {}
 
 TextureHandle CompositePass::addTo(RenderGraph& graph, TextureHandle hdr, TextureHandle output,
-                                   const CompositeSettings& settings) const {
+                                   const CompositeSettings& settings, const std::string& name) const {
     graph.addPass(
-        "composite", PassKind::Graphics,
+        name, PassKind::Graphics,
         [&](PassBuilder& b) {
             b.sample(hdr);
             output = b.colorAttachment(output);

@@ -3,6 +3,8 @@
 #include "gpu/pipeline.h"
 #include "graph/render_graph.h"
 
+#include <string>
+
 namespace glint::passes {
 
 struct CompositeSettings {
@@ -14,7 +16,8 @@ public:
     explicit CompositePass(gpu::Context& context);
     // `output` must be an R8G8B8A8_SRGB texture (typically imported); returns its new version.
     graph::TextureHandle addTo(graph::RenderGraph& graph, graph::TextureHandle hdr,
-                               graph::TextureHandle output, const CompositeSettings& settings = {}) const;
+                               graph::TextureHandle output, const CompositeSettings& settings = {},
+                               const std::string& name = "composite") const;
 
 private:
     gpu::GraphicsPipeline pipeline_;

@@ -25,6 +25,11 @@ SampleApp::SampleApp(const SampleOptions& options) : options_(options) {
     output_ = std::make_unique<gpu::Image>(
         *context_, gpu::ImageDesc{"output", passes::kOutputFormat, options.width, options.height, 1, 1,
                                   VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT});
+    if (options.compare)
+        comparison_ = std::make_unique<gpu::Image>(
+            *context_,
+            gpu::ImageDesc{"comparison", passes::kOutputFormat, options.width, options.height, 1, 1,
+                           VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT});
     executor_ = std::make_unique<graph::GraphExecutor>(*context_);
 }
 
@@ -46,15 +51,24 @@ void SampleApp::run(const std::function<void(graph::RenderGraph&, const FrameInp
         outputState.finalStage = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
         outputState.finalAccess = VK_ACCESS_2_TRANSFER_READ_BIT;
         FrameInputs inputs{graph->importBuffer("frame-uniforms", *uniforms_, uniformState),
-                           graph->importTexture("output", *output_, outputState)};
+                           graph->importTexture("output", *output_, outputState),
+                           {}};
+        if (comparison_)
+            inputs.comparison = graph->importTexture("comparison", *comparison_, outputState);
         buildFrame(*graph, inputs);
         executor_->execute(*graph, executeOptions);
         last = std::move(graph);
     }
     const graph::CompiledGraph& plan = executor_->plan();
-    const auto pixels = gpu::readImage(*context_, *output_, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                                       VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
-    io::writePng(options_.out, io::toRgba8(pixels));
+    auto read = [&](const gpu::Image& image) {
+        return io::toRgba8(gpu::readImage(*context_, image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                                          VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
+                                          VK_ACCESS_2_TRANSFER_READ_BIT));
+    };
+    io::Rgba8Image image = read(*output_);
+    if (comparison_)
+        image = io::sideBySide(image, read(*comparison_));
+    io::writePng(options_.out, image);
     if (!options_.dot.empty())
         graph::writeTextFile(options_.dot, graph::exportDot(last->desc(), plan));
     if (!options_.json.empty())

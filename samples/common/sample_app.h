@@ -18,7 +18,8 @@ namespace glint::samples {
 // The handles a frame's graph starts from.
 struct FrameInputs {
     graph::BufferHandle frameUniforms;
-    graph::TextureHandle output; // R8G8B8A8_SRGB, what the PNG is made of
+    graph::TextureHandle output;     // R8G8B8A8_SRGB, what the PNG is made of
+    graph::TextureHandle comparison; // with --compare: the right half (SSR off); else invalid
 };
 
 class SampleApp {
@@ -38,6 +39,7 @@ private:
     std::unique_ptr<scene::SceneGpu> scene_;
     std::unique_ptr<gpu::Buffer> uniforms_;
     std::unique_ptr<gpu::Image> output_;
+    std::unique_ptr<gpu::Image> comparison_;
     std::unique_ptr<graph::GraphExecutor> executor_;
 };
 

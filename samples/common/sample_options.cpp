@@ -21,10 +21,46 @@ std::optional<int> parseOptions(int argc, char** argv, const std::string& progra
     app.add_option("--device", options.device, "use the Vulkan device whose name contains this");
     app.add_flag("--no-aliasing", options.noAliasing,
                  "give every transient resource its own memory (debugging)");
+    std::string ssr = "linear-v2", view = "final";
+    passes::SsrSettings ssrSettings;
+    app.add_option("--ssr", ssr, "off | linear-v0 | linear-v1 | linear-v2 | hiz")->capture_default_str();
+    app.add_option("--view", view, "final | reflection | hitmask | steps")->capture_default_str();
+    app.add_flag("--compare", options.compare, "write SSR on (left) and off (right) side by side");
+    app.add_option("--max-iterations", ssrSettings.maxIterations, "SSR iteration cap")->capture_default_str();
+    app.add_option("--thickness", ssrSettings.maxThickness, "SSR hit thickness in clip-space depth")
+        ->capture_default_str();
+    app.add_option("--edge-fade", ssrSettings.edgeFade, "fade reflections near the screen border (fraction)")
+        ->capture_default_str();
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
         return app.exit(e);
+    }
+    if (ssr == "off") {
+        options.ssr.reset();
+    } else if (auto tracer = passes::parseTracer(ssr)) {
+        ssrSettings.tracer = *tracer;
+        options.ssr = ssrSettings;
+    } else {
+        std::fprintf(stderr, "%s: unknown --ssr '%s' (off, linear-v0, linear-v1, linear-v2, hiz)\n",
+                     program.c_str(), ssr.c_str());
+        return 2;
+    }
+    if (auto v = passes::parseView(view)) {
+        if (options.ssr)
+            options.ssr->view = *v;
+        else if (*v != passes::SsrView::Final) {
+            std::fprintf(stderr, "%s: --view %s needs SSR on\n", program.c_str(), view.c_str());
+            return 2;
+        }
+    } else {
+        std::fprintf(stderr, "%s: unknown --view '%s' (final, reflection, hitmask, steps)\n", program.c_str(),
+                     view.c_str());
+        return 2;
+    }
+    if (options.compare && !options.ssr) {
+        std::fprintf(stderr, "%s: --compare needs SSR on\n", program.c_str());
+        return 2;
     }
     const std::regex pattern(R"((\d+)x(\d+))");
     std::smatch m;

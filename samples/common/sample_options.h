@@ -1,5 +1,7 @@
 #pragma once
 // Command-line options shared by glint-deferred and glint-forward.
+#include "ssr/ssr_settings.h"
+
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -16,6 +18,8 @@ struct SampleOptions {
     uint32_t frames = 1;
     std::string device;
     bool noAliasing = false;
+    std::optional<passes::SsrSettings> ssr = passes::SsrSettings{}; // nullopt: --ssr off
+    bool compare = false;                                           // write SSR on | off side by side
 };
 
 // Parses argv; on --help or a bad option prints to stdout/stderr and returns the exit

@@ -1,8 +1,9 @@
-// glint-deferred: G-buffer -> deferred lighting -> composite, rendered to a PNG.
+// glint-deferred: G-buffer -> deferred lighting -> SSR -> composite, rendered to a PNG.
 #include "composite/composite_pass.h"
 #include "gbuffer/gbuffer_pass.h"
 #include "lighting/lighting_pass.h"
 #include "sample_app.h"
+#include "ssr/ssr_pass.h"
 
 using namespace glint;
 
@@ -15,13 +16,20 @@ int main(int argc, char** argv) {
         samples::SampleApp app(options);
         const passes::GBufferPass gbuffer(app.context());
         const passes::LightingPass lighting(app.context());
+        passes::SsrPass ssr(app.context());
         const passes::CompositePass composite(app.context());
 
         app.run([&](graph::RenderGraph& graph, const samples::FrameInputs& frame) {
             const auto g = gbuffer.addTo(graph, {app.scene(), frame.frameUniforms});
-            const auto color =
+            const auto lit =
                 lighting.addTo(graph, {g.albedo, g.material, g.normalMask, g.depth, frame.frameUniforms});
-            composite.addTo(graph, color, frame.output);
+            auto shown = lit;
+            if (options.ssr) // SSR is this one call; the G-buffer already holds its inputs
+                shown =
+                    ssr.addTo(graph, {lit, g.depth, g.normalMask, frame.frameUniforms}, *options.ssr).color;
+            composite.addTo(graph, shown, frame.output);
+            if (frame.comparison.valid())
+                composite.addTo(graph, lit, frame.comparison, {}, "composite-no-ssr");
         });
     });
 }

@@ -1,7 +1,9 @@
-// glint-forward: forward shading -> composite, rendered to a PNG.
+// glint-forward: forward shading -> normal/mask pre-pass -> SSR -> composite, to a PNG.
 #include "composite/composite_pass.h"
 #include "forward/forward_pass.h"
+#include "normal_mask/normal_mask_pass.h"
 #include "sample_app.h"
+#include "ssr/ssr_pass.h"
 
 using namespace glint;
 
@@ -13,11 +15,22 @@ int main(int argc, char** argv) {
     return samples::guardedMain("glint-forward", [&] {
         samples::SampleApp app(options);
         const passes::ForwardPass forward(app.context());
+        const passes::NormalMaskPass normalMask(app.context());
+        passes::SsrPass ssr(app.context());
         const passes::CompositePass composite(app.context());
 
         app.run([&](graph::RenderGraph& graph, const samples::FrameInputs& frame) {
-            const auto f = forward.addTo(graph, {app.scene(), frame.frameUniforms});
-            composite.addTo(graph, f.color, frame.output);
+            const passes::SceneInputs sceneInputs{app.scene(), frame.frameUniforms};
+            const auto f = forward.addTo(graph, sceneInputs);
+            auto shown = f.color;
+            if (options.ssr) { // forward pays for SSR with the normal/mask pre-pass
+                const auto normals = normalMask.addTo(graph, sceneInputs, f.depth);
+                shown =
+                    ssr.addTo(graph, {f.color, f.depth, normals, frame.frameUniforms}, *options.ssr).color;
+            }
+            composite.addTo(graph, shown, frame.output);
+            if (frame.comparison.valid())
+                composite.addTo(graph, f.color, frame.comparison, {}, "composite-no-ssr");
         });
     });
 }

@@ -12,33 +12,38 @@ using glint::testing::Pipeline;
 
 namespace {
 constexpr uint32_t kW = 320, kH = 180;
+
+glint::testing::RenderResult render(glint::gpu::Context& ctx, const scene::Scene& s, Pipeline p) {
+    glint::testing::RenderOptions o;
+    o.pipeline = p;
+    o.width = kW;
+    o.height = kH;
+    return glint::testing::renderScene(ctx, s, o);
 }
+} // namespace
 
 TEST_F(GpuTest, DeferredTempleMatchesGolden) {
-    const auto r =
-        glint::testing::renderScene(context(), scene::makeTempleScene(), Pipeline::Deferred, kW, kH);
-    EXPECT_EQ(r.passCount, 3u);
+    const auto r = render(context(), scene::makeTempleScene(), Pipeline::Deferred);
+    EXPECT_EQ(r.timings.size(), 3u);
     glint::testing::expectImageMatchesGolden("temple_deferred", r.image);
 }
 
 TEST_F(GpuTest, ForwardTempleMatchesGolden) {
-    const auto r =
-        glint::testing::renderScene(context(), scene::makeTempleScene(), Pipeline::Forward, kW, kH);
-    EXPECT_EQ(r.passCount, 2u);
+    const auto r = render(context(), scene::makeTempleScene(), Pipeline::Forward);
+    EXPECT_EQ(r.timings.size(), 2u);
     glint::testing::expectImageMatchesGolden("temple_forward", r.image);
 }
 
 TEST_F(GpuTest, DeferredAndForwardAgree) {
     const scene::Scene temple = scene::makeTempleScene();
-    const auto deferred = glint::testing::renderScene(context(), temple, Pipeline::Deferred, kW, kH);
-    const auto forward = glint::testing::renderScene(context(), temple, Pipeline::Forward, kW, kH);
+    const auto deferred = render(context(), temple, Pipeline::Deferred);
+    const auto forward = render(context(), temple, Pipeline::Forward);
     glint::testing::expectImagesAgree("temple_deferred_vs_forward", deferred.image, forward.image);
 }
 
 TEST_F(GpuTest, TempleShowsTempleSphereAndFloor) {
     // Guards against a silently wrong image that a regenerated golden would hide.
-    const auto r =
-        glint::testing::renderScene(context(), scene::makeTempleScene(), Pipeline::Deferred, kW, kH);
+    const auto r = render(context(), scene::makeTempleScene(), Pipeline::Deferred);
     const uint8_t* sky = r.image.at(kW / 2, 5);
     const uint8_t* sphere = r.image.at(218, 100);
     const uint8_t* column = r.image.at(142, 75);
@@ -57,7 +62,7 @@ TEST_F(GpuTest, GltfTexturedCubeShowsItsTexture) {
         glint::testing::writeModel(glint::testing::texturedCubeModel(), path);
         const scene::Scene cube = scene::loadGltf(path);
         ASSERT_EQ(cube.textures.size(), 1u);
-        const auto r = glint::testing::renderScene(context(), cube, Pipeline::Deferred, kW, kH);
+        const auto r = render(context(), cube, Pipeline::Deferred);
         std::size_t red = 0, blue = 0;
         for (uint32_t y = kH / 4; y < 3 * kH / 4; ++y)
             for (uint32_t x = kW / 4; x < 3 * kW / 4; ++x) {

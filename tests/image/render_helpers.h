@@ -1,21 +1,37 @@
 #pragma once
-// Renders a scene through the same pass compositions as the samples, for image tests.
+// Renders a scene through the same pass compositions as the samples, for image tests,
+// and can capture intermediate targets (copied out through the graph by transfer passes).
 #include "gpu/context.h"
+#include "gpu/readback.h"
+#include "graph/executor.h"
 #include "io/png.h"
+#include "scene/frame_uniforms.h"
 #include "scene/scene.h"
+#include "ssr/ssr_pass.h"
 
-#include <functional>
+#include <optional>
 
 namespace glint::testing {
 
 enum class Pipeline { Deferred, Forward };
 
-struct RenderResult {
-    io::Rgba8Image image;
-    std::size_t passCount = 0;
+struct RenderOptions {
+    Pipeline pipeline = Pipeline::Deferred;
+    uint32_t width = 320;
+    uint32_t height = 180;
+    std::optional<passes::SsrSettings> ssr; // nullopt: SSR off
+    bool capture = false;                   // read back depth, normal+mask, scene color, SSR color and hits
 };
 
-RenderResult renderScene(gpu::Context& context, const scene::Scene& scene, Pipeline pipeline, uint32_t width,
-                         uint32_t height);
+struct RenderResult {
+    io::Rgba8Image image;
+    std::vector<graph::PassTiming> timings;
+    scene::FrameUniforms uniforms{};
+    // With RenderOptions::capture:
+    gpu::HostImage depth, normalMask, sceneColor, ssrColor, hits;
+    passes::SsrStatistics statistics;
+};
+
+RenderResult renderScene(gpu::Context& context, const scene::Scene& scene, const RenderOptions& options);
 
 } // namespace glint::testing

@@ -1,0 +1,192 @@
+#include "ssr/ssr_pass.h"
+
+#include "common/formats.h"
+#include "core/error.h"
+#include "gpu/context.h"
+#include "graph/pass_context.h"
+#include "scene/frame_uniforms.h"
+
+#include <cmath>
+
+namespace glint::passes {
+
+using namespace graph;
+
+namespace {
+
+struct SsrParams {
+    glm::vec4 fallbackColor;
+    int32_t maxIterations;
+    float maxThickness;
+    float edgeFade;
+};
+
+constexpr VkDeviceSize kStatisticsBytes = sizeof(SsrStatistics);
+
+void dispatchFor(VkCommandBuffer cmd, Extent e) {
+    vkCmdDispatch(cmd, (e.width + 7) / 8, (e.height + 7) / 8, 1);
+}
+
+} // namespace
+
+void validateSettings(const SsrSettings& s) {
+    if (s.tracer == SsrTracer::HiZ)
+        throw Error(
+            "SSR pass: the 'hiz' tracer is not available in this build yet; use linear-v0, linear-v1 or "
+            "linear-v2");
+    if (s.maxIterations < 1)
+        throw Error("SSR pass: maxIterations must be at least 1 (got " + std::to_string(s.maxIterations) +
+                    ")");
+    if (!(s.maxThickness > 0.0f) || !std::isfinite(s.maxThickness))
+        throw Error("SSR pass: maxThickness must be a positive number");
+    if (s.edgeFade < 0.0f || s.edgeFade > 0.5f)
+        throw Error("SSR pass: edgeFade must be within [0, 0.5]");
+}
+
+SsrPass::SsrPass(gpu::Context& context) : context_(context) {}
+SsrPass::~SsrPass() = default;
+
+const gpu::ComputePipeline& SsrPass::tracePipeline(const SsrSettings& settings, bool instrumented,
+                                                   bool reflection) {
+    const uint32_t tracer = static_cast<uint32_t>(settings.tracer);
+    const uint32_t key = tracer | (instrumented ? 0x10u : 0u) | (reflection ? 0x20u : 0u);
+    auto& slot = pipelines_[key];
+    if (!slot) {
+        std::vector<gpu::DescriptorBinding> bindings{{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER},
+                                                     {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
+                                                     {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
+                                                     {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
+                                                     {4, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}};
+        if (reflection)
+            bindings.push_back({5, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE});
+        if (instrumented) {
+            bindings.push_back({6, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE});
+            bindings.push_back({7, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER});
+        }
+        const std::string shader = std::string("ssr") + (instrumented ? "_instrumented" : "") +
+                                   (reflection ? "_reflection" : "") + ".comp";
+        slot = std::make_unique<gpu::ComputePipeline>(context_, shader, bindings, sizeof(SsrParams),
+                                                      std::vector<gpu::SpecializationConstant>{{0, tracer}});
+    }
+    return *slot;
+}
+
+const gpu::ComputePipeline& SsrPass::debugViewPipeline(SsrView view) {
+    auto& slot = pipelines_[0x100u | static_cast<uint32_t>(view)];
+    if (!slot)
+        slot = std::make_unique<gpu::ComputePipeline>(
+            context_, "ssr_debug_view.comp",
+            std::vector<gpu::DescriptorBinding>{{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
+                                                {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},
+                                                {2, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},
+                                                {3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER}},
+            0, std::vector<gpu::SpecializationConstant>{{0, view == SsrView::HitMask ? 1u : 2u}});
+    return *slot;
+}
+
+SsrOutputs SsrPass::addTo(RenderGraph& graph, const SsrInputs& in, const SsrSettings& settings) {
+    validateSettings(settings);
+    const bool instrumented =
+        settings.instrument || settings.view == SsrView::HitMask || settings.view == SsrView::Steps;
+    const bool writeReflection = settings.view == SsrView::Reflection;
+    const gpu::ComputePipeline& trace = tracePipeline(settings, instrumented, writeReflection);
+
+    SsrOutputs out;
+    out.color = graph.createTexture("ssr-color", {kSceneColorFormat});
+    if (writeReflection)
+        out.reflection = graph.createTexture("ssr-reflection", {kSceneColorFormat});
+    BufferHandle statistics;
+    if (instrumented) {
+        out.hits = graph.createTexture("ssr-hits", {VK_FORMAT_R32G32B32A32_SFLOAT});
+        statistics = graph.createBuffer("ssr-statistics", {kStatisticsBytes});
+        graph.addPass(
+            "ssr-statistics-clear", PassKind::Transfer,
+            [&](PassBuilder& b) { statistics = b.write(statistics, Access::TransferDst); },
+            [statistics](PassContext& ctx) {
+                vkCmdFillBuffer(ctx.cmd(), ctx.buffer(statistics), 0, kStatisticsBytes, 0);
+            });
+    }
+    const SsrParams params{settings.fallbackColor, settings.maxIterations, settings.maxThickness,
+                           settings.edgeFade};
+    graph.addPass(
+        "ssr", PassKind::Compute,
+        [&](PassBuilder& b) {
+            b.read(in.frameUniforms, Access::UniformRead);
+            b.sample(in.sceneColor);
+            b.sample(in.depth);
+            b.sample(in.normalMask);
+            out.color = b.writeStorage(out.color);
+            if (writeReflection)
+                out.reflection = b.writeStorage(out.reflection);
+            if (instrumented) {
+                out.hits = b.writeStorage(out.hits);
+                statistics = b.write(statistics, Access::StorageReadWrite);
+            }
+        },
+        [&trace, in, out, statistics, params, instrumented, writeReflection](PassContext& ctx) {
+            const VkSampler nearest = ctx.gpu().sampler(gpu::SamplerKind::NearestClamp);
+            const VkImageLayout ro = VK_IMAGE_LAYOUT_READ_ONLY_OPTIMAL;
+            gpu::DescriptorWriter w;
+            w.uniformBuffer(0, ctx.buffer(in.frameUniforms), 0, sizeof(scene::FrameUniforms))
+                .sampledImage(1, ctx.view(in.sceneColor), nearest, ro)
+                .sampledImage(2, ctx.view(in.depth), nearest, ro)
+                .sampledImage(3, ctx.view(in.normalMask), nearest, ro)
+                .storageImage(4, ctx.view(out.color));
+            if (writeReflection)
+                w.storageImage(5, ctx.view(out.reflection));
+            if (instrumented)
+                w.storageImage(6, ctx.view(out.hits))
+                    .storageBuffer(7, ctx.buffer(statistics), 0, kStatisticsBytes);
+            vkCmdBindPipeline(ctx.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, trace.handle());
+            w.push(ctx.gpu(), ctx.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, trace.layout());
+            vkCmdPushConstants(ctx.cmd(), trace.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params),
+                               &params);
+            dispatchFor(ctx.cmd(), ctx.extent(out.color));
+        });
+
+    if (instrumented && in.statisticsReadback.valid()) {
+        BufferHandle readback = in.statisticsReadback;
+        graph.addPass(
+            "ssr-statistics-readback", PassKind::Transfer,
+            [&](PassBuilder& b) {
+                b.read(statistics, Access::TransferSrc);
+                readback = b.write(readback, Access::TransferDst);
+            },
+            [statistics, readback](PassContext& ctx) {
+                const VkBufferCopy region{0, 0, kStatisticsBytes};
+                vkCmdCopyBuffer(ctx.cmd(), ctx.buffer(statistics), ctx.buffer(readback), 1, &region);
+            });
+    }
+
+    if (settings.view == SsrView::Reflection) {
+        out.color = out.reflection;
+    } else if (settings.view == SsrView::HitMask || settings.view == SsrView::Steps) {
+        const gpu::ComputePipeline& view = debugViewPipeline(settings.view);
+        TextureHandle shown =
+            graph.createTexture(std::string("ssr-view-") + viewName(settings.view), {kSceneColorFormat});
+        graph.addPass(
+            "ssr-debug-view", PassKind::Compute,
+            [&](PassBuilder& b) {
+                b.sample(in.sceneColor);
+                b.readStorage(out.hits);
+                b.read(statistics, Access::StorageRead);
+                shown = b.writeStorage(shown);
+            },
+            [&view, in, out, statistics, shown](PassContext& ctx) {
+                vkCmdBindPipeline(ctx.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, view.handle());
+                gpu::DescriptorWriter()
+                    .sampledImage(0, ctx.view(in.sceneColor),
+                                  ctx.gpu().sampler(gpu::SamplerKind::NearestClamp),
+                                  VK_IMAGE_LAYOUT_READ_ONLY_OPTIMAL)
+                    .storageImage(1, ctx.view(out.hits))
+                    .storageImage(2, ctx.view(shown))
+                    .storageBuffer(3, ctx.buffer(statistics), 0, kStatisticsBytes)
+                    .push(ctx.gpu(), ctx.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, view.layout());
+                dispatchFor(ctx.cmd(), ctx.extent(shown));
+            });
+        out.color = shown;
+    }
+    return out;
+}
+
+} // namespace glint::passes

@@ -1,0 +1,62 @@
+#pragma once
+// Screen-space reflections as one compute pass (plus small helper passes for the debug
+// views and statistics). Adding SSR to a pipeline is one call with three inputs; the
+// pass never knows which pipeline produced them.
+#include "gpu/pipeline.h"
+#include "graph/render_graph.h"
+#include "ssr/ssr_settings.h"
+
+#include <map>
+#include <memory>
+
+namespace glint::passes {
+
+struct SsrInputs {
+    graph::TextureHandle sceneColor; // linear HDR (kSceneColorFormat)
+    graph::TextureHandle depth;      // D32, clip-space depth in [0,1]
+    graph::TextureHandle normalMask; // world normal xyz, reflection mask w
+    graph::BufferHandle frameUniforms;
+    // Optional: a host-visible buffer of sizeof(SsrStatistics) that receives this frame's
+    // statistics (instrumented runs only).
+    graph::BufferHandle statisticsReadback;
+};
+
+struct SsrOutputs {
+    graph::TextureHandle color;      // what settings.view asks for (scene + reflection by default)
+    graph::TextureHandle reflection; // reflection color only (valid for the Reflection view)
+    graph::TextureHandle hits;       // RGBA32F: hit uv, status, samples (instrumented only)
+};
+
+// Status values in SsrOutputs::hits.z.
+enum class SsrStatus : int { NotReflective = 0, NotTraced = 1, Miss = 2, Hit = 3 };
+
+// Mirrors the shader's statistics buffer.
+struct SsrStatistics {
+    uint32_t maxSamples = 0;
+    uint32_t tracedPixels = 0;
+    uint32_t hitPixels = 0;
+    uint32_t totalSamplesLow = 0;
+    uint32_t totalSamplesHigh = 0;
+    uint64_t totalSamples() const { return (uint64_t(totalSamplesHigh) << 32) | totalSamplesLow; }
+};
+
+class SsrPass {
+public:
+    explicit SsrPass(gpu::Context& context);
+    ~SsrPass();
+
+    // Throws glint::Error naming the pass if the settings are invalid.
+    SsrOutputs addTo(graph::RenderGraph& graph, const SsrInputs& inputs, const SsrSettings& settings);
+
+private:
+    const gpu::ComputePipeline& tracePipeline(const SsrSettings& settings, bool instrumented,
+                                              bool reflection);
+    const gpu::ComputePipeline& debugViewPipeline(SsrView view);
+
+    gpu::Context& context_;
+    std::map<uint32_t, std::unique_ptr<gpu::ComputePipeline>> pipelines_;
+};
+
+void validateSettings(const SsrSettings& settings);
+
+} // namespace glint::passes
