@@ -5,6 +5,7 @@ add_library(glint_passes
   composite/composite_pass.cpp
   forward/forward_pass.cpp
   gbuffer/gbuffer_pass.cpp
+  hiz/hiz_pass.cpp
   lighting/lighting_pass.cpp
   normal_mask/normal_mask_pass.cpp
   ssr/ssr_pass.cpp

@@ -30,10 +30,8 @@ void dispatchFor(VkCommandBuffer cmd, Extent e) {
 } // namespace
 
 void validateSettings(const SsrSettings& s) {
-    if (s.tracer == SsrTracer::HiZ)
-        throw Error(
-            "SSR pass: the 'hiz' tracer is not available in this build yet; use linear-v0, linear-v1 or "
-            "linear-v2");
+    if (s.hizStopLevel < 0 || s.hizStartLevel < s.hizStopLevel)
+        throw Error("SSR pass: Hi-Z levels need 0 <= hizStopLevel <= hizStartLevel");
     if (s.maxIterations < 1)
         throw Error("SSR pass: maxIterations must be at least 1 (got " + std::to_string(s.maxIterations) +
                     ")");
@@ -49,14 +47,18 @@ SsrPass::~SsrPass() = default;
 const gpu::ComputePipeline& SsrPass::tracePipeline(const SsrSettings& settings, bool instrumented,
                                                    bool reflection) {
     const uint32_t tracer = static_cast<uint32_t>(settings.tracer);
-    const uint32_t key = tracer | (instrumented ? 0x10u : 0u) | (reflection ? 0x20u : 0u);
+    const bool hiz = settings.tracer == SsrTracer::HiZ;
+    const uint32_t key =
+        tracer | (instrumented ? 0x10u : 0u) | (reflection ? 0x20u : 0u) |
+        (hiz ? (uint32_t(settings.hizStartLevel) << 8 | uint32_t(settings.hizStopLevel) << 16 |
+                (settings.traceTowardCamera ? 1u << 24 : 0u))
+             : 0u);
     auto& slot = pipelines_[key];
     if (!slot) {
-        std::vector<gpu::DescriptorBinding> bindings{{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER},
-                                                     {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
-                                                     {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
-                                                     {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
-                                                     {4, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}};
+        std::vector<gpu::DescriptorBinding> bindings{
+            {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER},         {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
+            {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
+            {4, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},          {8, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}};
         if (reflection)
             bindings.push_back({5, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE});
         if (instrumented) {
@@ -65,8 +67,12 @@ const gpu::ComputePipeline& SsrPass::tracePipeline(const SsrSettings& settings, 
         }
         const std::string shader = std::string("ssr") + (instrumented ? "_instrumented" : "") +
                                    (reflection ? "_reflection" : "") + ".comp";
-        slot = std::make_unique<gpu::ComputePipeline>(context_, shader, bindings, sizeof(SsrParams),
-                                                      std::vector<gpu::SpecializationConstant>{{0, tracer}});
+        slot = std::make_unique<gpu::ComputePipeline>(
+            context_, shader, bindings, sizeof(SsrParams),
+            std::vector<gpu::SpecializationConstant>{{0, tracer},
+                                                     {1, uint32_t(settings.hizStartLevel)},
+                                                     {2, uint32_t(settings.hizStopLevel)},
+                                                     {3, settings.traceTowardCamera ? 1u : 0u}});
     }
     return *slot;
 }
@@ -86,6 +92,9 @@ const gpu::ComputePipeline& SsrPass::debugViewPipeline(SsrView view) {
 
 SsrOutputs SsrPass::addTo(RenderGraph& graph, const SsrInputs& in, const SsrSettings& settings) {
     validateSettings(settings);
+    const bool hiz = settings.tracer == SsrTracer::HiZ;
+    if (hiz && !in.hiz.valid())
+        throw Error("SSR pass: the 'hiz' tracer needs SsrInputs::hiz (add the Hi-Z pass: HiZPass::addTo)");
     const bool instrumented =
         settings.instrument || settings.view == SsrView::HitMask || settings.view == SsrView::Steps;
     const bool writeReflection = settings.view == SsrView::Reflection;
@@ -115,7 +124,10 @@ SsrOutputs SsrPass::addTo(RenderGraph& graph, const SsrInputs& in, const SsrSett
             b.sample(in.sceneColor);
             b.sample(in.depth);
             b.sample(in.normalMask);
+            if (hiz)
+                b.sample(in.hiz);
             out.color = b.writeStorage(out.color);
+
             if (writeReflection)
                 out.reflection = b.writeStorage(out.reflection);
             if (instrumented) {
@@ -123,7 +135,7 @@ SsrOutputs SsrPass::addTo(RenderGraph& graph, const SsrInputs& in, const SsrSett
                 statistics = b.write(statistics, Access::StorageReadWrite);
             }
         },
-        [&trace, in, out, statistics, params, instrumented, writeReflection](PassContext& ctx) {
+        [&trace, in, out, statistics, params, instrumented, writeReflection, hiz](PassContext& ctx) {
             const VkSampler nearest = ctx.gpu().sampler(gpu::SamplerKind::NearestClamp);
             const VkImageLayout ro = VK_IMAGE_LAYOUT_READ_ONLY_OPTIMAL;
             gpu::DescriptorWriter w;
@@ -131,7 +143,9 @@ SsrOutputs SsrPass::addTo(RenderGraph& graph, const SsrInputs& in, const SsrSett
                 .sampledImage(1, ctx.view(in.sceneColor), nearest, ro)
                 .sampledImage(2, ctx.view(in.depth), nearest, ro)
                 .sampledImage(3, ctx.view(in.normalMask), nearest, ro)
-                .storageImage(4, ctx.view(out.color));
+                .storageImage(4, ctx.view(out.color))
+                // Linear tracers never read binding 8; the depth buffer stands in for the pyramid.
+                .sampledImage(8, ctx.view(hiz ? in.hiz : in.depth), nearest, ro);
             if (writeReflection)
                 w.storageImage(5, ctx.view(out.reflection));
             if (instrumented)

@@ -19,6 +19,7 @@ struct SsrInputs {
     // Optional: a host-visible buffer of sizeof(SsrStatistics) that receives this frame's
     // statistics (instrumented runs only).
     graph::BufferHandle statisticsReadback;
+    graph::TextureHandle hiz; // the Hi-Z pass's pyramid; needed by (only) the hiz tracer
 };
 
 struct SsrOutputs {

@@ -31,6 +31,10 @@ struct SsrSettings {
     // Also write the hit buffer (hit position, status, samples) and step statistics;
     // implied by the HitMask and Steps views. Same tracer code, one extra specialization.
     bool instrument = false;
+    // Hi-Z tracer only.
+    int hizStartLevel = 2;
+    int hizStopLevel = 0;
+    bool traceTowardCamera = false; // the author's backward-ray handling; off: such rays are not traced
 };
 
 const char* tracerName(SsrTracer tracer);

@@ -1,6 +1,7 @@
 // glint-deferred: G-buffer -> deferred lighting -> SSR -> composite, rendered to a PNG.
 #include "composite/composite_pass.h"
 #include "gbuffer/gbuffer_pass.h"
+#include "hiz/hiz_pass.h"
 #include "lighting/lighting_pass.h"
 #include "sample_app.h"
 #include "ssr/ssr_pass.h"
@@ -16,6 +17,7 @@ int main(int argc, char** argv) {
         samples::SampleApp app(options);
         const passes::GBufferPass gbuffer(app.context());
         const passes::LightingPass lighting(app.context());
+        const passes::HiZPass hiz(app.context());
         passes::SsrPass ssr(app.context());
         const passes::CompositePass composite(app.context());
 
@@ -24,9 +26,13 @@ int main(int argc, char** argv) {
             const auto lit =
                 lighting.addTo(graph, {g.albedo, g.material, g.normalMask, g.depth, frame.frameUniforms});
             auto shown = lit;
-            if (options.ssr) // SSR is this one call; the G-buffer already holds its inputs
-                shown =
-                    ssr.addTo(graph, {lit, g.depth, g.normalMask, frame.frameUniforms}, *options.ssr).color;
+            if (options.ssr) { // SSR is one call (two with the Hi-Z tracer's pyramid)
+                const auto pyramid = options.ssr->tracer == passes::SsrTracer::HiZ ? hiz.addTo(graph, g.depth)
+                                                                                   : graph::TextureHandle{};
+                shown = ssr.addTo(graph, {lit, g.depth, g.normalMask, frame.frameUniforms, {}, pyramid},
+                                  *options.ssr)
+                            .color;
+            }
             composite.addTo(graph, shown, frame.output);
             if (frame.comparison.valid())
                 composite.addTo(graph, lit, frame.comparison, {}, "composite-no-ssr");

@@ -1,6 +1,7 @@
 // glint-forward: forward shading -> normal/mask pre-pass -> SSR -> composite, to a PNG.
 #include "composite/composite_pass.h"
 #include "forward/forward_pass.h"
+#include "hiz/hiz_pass.h"
 #include "normal_mask/normal_mask_pass.h"
 #include "sample_app.h"
 #include "ssr/ssr_pass.h"
@@ -16,6 +17,7 @@ int main(int argc, char** argv) {
         samples::SampleApp app(options);
         const passes::ForwardPass forward(app.context());
         const passes::NormalMaskPass normalMask(app.context());
+        const passes::HiZPass hiz(app.context());
         passes::SsrPass ssr(app.context());
         const passes::CompositePass composite(app.context());
 
@@ -25,8 +27,11 @@ int main(int argc, char** argv) {
             auto shown = f.color;
             if (options.ssr) { // forward pays for SSR with the normal/mask pre-pass
                 const auto normals = normalMask.addTo(graph, sceneInputs, f.depth);
-                shown =
-                    ssr.addTo(graph, {f.color, f.depth, normals, frame.frameUniforms}, *options.ssr).color;
+                const auto pyramid = options.ssr->tracer == passes::SsrTracer::HiZ ? hiz.addTo(graph, f.depth)
+                                                                                   : graph::TextureHandle{};
+                shown = ssr.addTo(graph, {f.color, f.depth, normals, frame.frameUniforms, {}, pyramid},
+                                  *options.ssr)
+                            .color;
             }
             composite.addTo(graph, shown, frame.output);
             if (frame.comparison.valid())

@@ -40,7 +40,9 @@ SsrRay computePositionAndReflection(ivec2 pixel, vec3 normalVS) {
     vec3 p = ray.positionTS, d = ray.directionTS;
     float dist = d.x >= 0.0 ? (1.0 - p.x) / d.x : -p.x / d.x;
     dist = min(dist, d.y < 0.0 ? -p.y / d.y : (1.0 - p.y) / d.y);
-    dist = min(dist, (1.0 - p.z) / d.z);
+    // Depth exit: the far plane for rays away from the camera (the seed's case), the near
+    // plane for rays toward it (traced only by the Hi-Z tracer, on request).
+    dist = min(dist, d.z > 0.0 ? (1.0 - p.z) / d.z : d.z < 0.0 ? -p.z / d.z : 1e30);
     ray.maxDistance = dist;
     return ray;
 }

@@ -35,9 +35,13 @@ vec3 rayAt(LinearTrace t, int k) {
     return r;
 }
 
+// Background pixels (depth 1: nothing was drawn) are never hit: a ray that reaches the
+// far plane there is a miss and gets the fallback (sky) colour. The seed's listing lets
+// such rays "hit" the far plane; excluding them makes sky reflections the same in every
+// tracer instead of depending on rounding at z = 1.
 bool isHit(vec3 rayTS, float depth, float maxThickness) {
     float thickness = rayTS.z - depth;
-    return thickness >= 0.0 && thickness < maxThickness;
+    return depth < 1.0 && thickness >= 0.0 && thickness < maxThickness;
 }
 
 // v0: one sample per iteration, `if (hit) break`.
@@ -93,10 +97,11 @@ int traceLinearV2(LinearTrace t, float maxThickness, inout uint samples) {
         float d1 = depthAt(r1.xy);
         float d0 = depthAt(r0.xy);
         float t3 = r3.z - d3, t2 = r2.z - d2, t1 = r1.z - d1, t0 = r0.z - d0;
-        hitIndex = (i + 3 < t.limit && t3 >= 0.0 && t3 < maxThickness) ? i + 3 : hitIndex;
-        hitIndex = (i + 2 < t.limit && t2 >= 0.0 && t2 < maxThickness) ? i + 2 : hitIndex;
-        hitIndex = (i + 1 < t.limit && t1 >= 0.0 && t1 < maxThickness) ? i + 1 : hitIndex;
-        hitIndex = (t0 >= 0.0 && t0 < maxThickness) ? i : hitIndex;
+        hitIndex = (i + 3 < t.limit && d3 < 1.0 && t3 >= 0.0 && t3 < maxThickness) ? i + 3 : hitIndex;
+        hitIndex = (i + 2 < t.limit && d2 < 1.0 && t2 >= 0.0 && t2 < maxThickness) ? i + 2 : hitIndex;
+        hitIndex = (i + 1 < t.limit && d1 < 1.0 && t1 >= 0.0 && t1 < maxThickness) ? i + 1 : hitIndex;
+        hitIndex = (d0 < 1.0 && t0 >= 0.0 && t0 < maxThickness) ? i : hitIndex;
+
         if (hitIndex != -1)
             break;
     }

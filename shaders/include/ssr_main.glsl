@@ -1,9 +1,13 @@
 // The body of the SSR compute shader; ssr*.comp choose its compile-time variant.
+#include "ssr_hiz.glsl"
 #include "ssr_linear.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
 
-layout(constant_id = 0) const int kTracer = 2; // 0, 1, 2: linear v0, v1, v2
+layout(constant_id = 0) const int kTracer = 2;   // 0, 1, 2: linear v0, v1, v2; 3: Hi-Z
+layout(constant_id = 1) const int kHiZStartLevel = 2;
+layout(constant_id = 2) const int kHiZStopLevel = 0;
+layout(constant_id = 3) const bool kTraceTowardCamera = false; // Hi-Z only: trace rays toward the camera backward
 // SSR_INSTRUMENTED: also write the hit buffer and step statistics.
 // SSR_WRITE_REFLECTION: also write the reflection-only image.
 // They are compile-time switches (thin wrapper files) rather than specialization
@@ -69,14 +73,24 @@ void main() {
     float status = kStatusNotTraced;
     vec2 hitUv = vec2(0.0);
     uint samples = 0u;
-    if (ray.directionTS.z > 0.0) { // only rays moving away from the camera
-        LinearTrace trace = setUpLinearTrace(ray, params.maxIterations);
-        int hitIndex = kTracer == 0 ? traceLinearV0(trace, params.maxThickness, samples)
-                     : kTracer == 1 ? traceLinearV1(trace, params.maxThickness, samples)
-                                    : traceLinearV2(trace, params.maxThickness, samples);
+    bool traced = ray.directionTS.z > 0.0 || (kTracer == 3 && kTraceTowardCamera && ray.directionTS.z < 0.0);
+    if (traced) { // by default only rays moving away from the camera, as in the seed
+        bool found = false;
+        vec3 hit = vec3(0.0);
+        if (kTracer == 3) {
+            found = traceHiZ(ray, params.maxIterations, params.maxThickness, kHiZStartLevel, kHiZStopLevel, hit,
+                             samples);
+        } else {
+            LinearTrace trace = setUpLinearTrace(ray, params.maxIterations);
+            int hitIndex = kTracer == 0 ? traceLinearV0(trace, params.maxThickness, samples)
+                         : kTracer == 1 ? traceLinearV1(trace, params.maxThickness, samples)
+                                        : traceLinearV2(trace, params.maxThickness, samples);
+            found = hitIndex >= 0;
+            if (found)
+                hit = rayAt(trace, hitIndex);
+        }
         status = kStatusMiss;
-        if (hitIndex >= 0) {
-            vec3 hit = rayAt(trace, hitIndex);
+        if (found) {
             hitUv = hit.xy;
             status = kStatusHit;
             reflection = mix(params.fallbackColor, texelFetch(sceneColorTexture, texelOf(hit.xy), 0),

@@ -6,7 +6,9 @@
 #include "gbuffer/gbuffer_pass.h"
 #include "gpu/buffer.h"
 #include "gpu/image.h"
+#include "graph/compiler.h"
 #include "graph/pass_context.h"
+#include "hiz/hiz_pass.h"
 #include "io/image_convert.h"
 #include "lighting/lighting_pass.h"
 #include "normal_mask/normal_mask_pass.h"
@@ -27,14 +29,17 @@ graph::ImportedState leaveForTransfer() {
     return s;
 }
 
-// Copies a graph texture into an imported image so the test can read it afterwards.
+// Copies a graph texture (every mip) into an imported image so the test can read it.
 struct Capture {
     std::unique_ptr<gpu::Image> image;
+    uint32_t mips = 1;
+
     void add(gpu::Context& ctx, graph::RenderGraph& graph, graph::TextureHandle source, VkFormat format,
-             const std::string& name) {
+             const std::string& name, uint32_t mipCount = 1) {
         const graph::Extent e = graph.desc().outputExtent;
+        mips = mipCount;
         image = std::make_unique<gpu::Image>(
-            ctx, gpu::ImageDesc{name, format, e.width, e.height, 1, 1,
+            ctx, gpu::ImageDesc{name, format, e.width, e.height, mipCount, 1,
                                 VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT});
         auto target = graph.importTexture(name, *image, leaveForTransfer());
         graph.addPass(
@@ -43,21 +48,26 @@ struct Capture {
                 b.copySource(source);
                 target = b.copyDestination(target);
             },
-            [source, target, e, format](graph::PassContext& pc) {
-                VkImageCopy region{};
+            [source, target, format, mipCount](graph::PassContext& pc) {
                 const VkImageAspectFlags aspect =
                     format == VK_FORMAT_D32_SFLOAT ? VK_IMAGE_ASPECT_DEPTH_BIT : VK_IMAGE_ASPECT_COLOR_BIT;
-                region.srcSubresource = region.dstSubresource = {aspect, 0, 0, 1};
-                region.extent = {e.width, e.height, 1};
+                std::vector<VkImageCopy> regions(mipCount);
+                for (uint32_t m = 0; m < mipCount; ++m) {
+                    regions[m].srcSubresource = regions[m].dstSubresource = {aspect, m, 0, 1};
+                    const graph::Extent me = pc.extent(source, m);
+                    regions[m].extent = {me.width, me.height, 1};
+                }
                 vkCmdCopyImage(pc.cmd(), pc.image(source).handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                               pc.image(target).handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+                               pc.image(target).handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, mipCount,
+                               regions.data());
             });
     }
-    gpu::HostImage read(gpu::Context& ctx) const {
+
+    gpu::HostImage read(gpu::Context& ctx, uint32_t mip = 0) const {
         if (!image)
             return {};
         return gpu::readImage(ctx, *image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                              VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+                              VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT, mip);
     }
 };
 
@@ -92,6 +102,8 @@ RenderResult renderScene(gpu::Context& ctx, const scene::Scene& scene, const Ren
     const passes::ForwardPass forward(ctx);
     const passes::NormalMaskPass normalMaskPass(ctx);
     passes::SsrPass ssr(ctx);
+    const passes::HiZPass hizPass(ctx);
+    graph::TextureHandle hiz;
     const passes::SceneInputs sceneInputs{sceneGpu, frameUniforms};
 
     graph::TextureHandle color, depth, normalMask;
@@ -115,11 +127,13 @@ RenderResult renderScene(gpu::Context& ctx, const scene::Scene& scene, const Ren
         const auto readback = settings.instrument
                                   ? graph.importBuffer("ssr-statistics-out", statistics, hostRead)
                                   : graph::BufferHandle{};
-        ssrOut = ssr.addTo(graph, {color, depth, normalMask, frameUniforms, readback}, settings);
+        if (settings.tracer == passes::SsrTracer::HiZ)
+            hiz = hizPass.addTo(graph, depth);
+        ssrOut = ssr.addTo(graph, {color, depth, normalMask, frameUniforms, readback, hiz}, settings);
         shown = ssrOut.color;
     }
     composite.addTo(graph, shown, out);
-    Capture captures[5];
+    Capture captures[6];
     if (options.capture) {
         captures[0].add(ctx, graph, depth, passes::kDepthFormat, "depth-copy");
         captures[1].add(ctx, graph, normalMask, passes::kNormalMaskFormat, "normal-mask-copy");
@@ -128,6 +142,9 @@ RenderResult renderScene(gpu::Context& ctx, const scene::Scene& scene, const Ren
             captures[3].add(ctx, graph, shown, passes::kSceneColorFormat, "ssr-color-copy");
             captures[4].add(ctx, graph, ssrOut.hits, VK_FORMAT_R32G32B32A32_SFLOAT, "ssr-hits-copy");
         }
+        if (hiz.valid())
+            captures[5].add(ctx, graph, hiz, passes::kHiZFormat, "hiz-copy",
+                            graph::textureMips(graph.desc(), graph.desc().resources[hiz.id]));
     }
     graph::GraphExecutor executor(ctx);
     executor.execute(graph);
@@ -140,6 +157,9 @@ RenderResult renderScene(gpu::Context& ctx, const scene::Scene& scene, const Ren
     result.sceneColor = captures[2].read(ctx);
     result.ssrColor = captures[3].read(ctx);
     result.hits = captures[4].read(ctx);
+    if (captures[5].image)
+        for (uint32_t m = 0; m < captures[5].mips; ++m)
+            result.hizLevels.push_back(captures[5].read(ctx, m));
     std::memcpy(&result.statistics, statistics.mapped(), sizeof(result.statistics));
     return result;
 }

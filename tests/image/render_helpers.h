@@ -29,6 +29,7 @@ struct RenderResult {
     scene::FrameUniforms uniforms{};
     // With RenderOptions::capture:
     gpu::HostImage depth, normalMask, sceneColor, ssrColor, hits;
+    std::vector<gpu::HostImage> hizLevels; // with the hiz tracer
     passes::SsrStatistics statistics;
 };
 

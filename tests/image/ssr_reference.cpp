@@ -69,8 +69,10 @@ std::vector<ReferenceHit> traceReference(const gpu::HostImage& depth, const gpu:
             result.status = passes::SsrStatus::Miss;
             for (int i = 0; i < limit; ++i) {
                 const glm::vec3 ray = start + step * float(i);
-                const float thickness = ray.z - grid.depthAt(glm::vec2(ray));
-                if (thickness >= 0.0f && thickness < settings.maxThickness) {
+                const float depthHere = grid.depthAt(glm::vec2(ray));
+                const float thickness = ray.z - depthHere;
+                if (depthHere < 1.0f && thickness >= 0.0f && thickness < settings.maxThickness) {
+
                     result.status = passes::SsrStatus::Hit;
                     result.uv = glm::vec2(ray);
                     break;
