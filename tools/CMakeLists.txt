@@ -1,6 +1,17 @@
 find_package(benchmark REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
 
 # Compile-time benchmark of the render graph (no GPU): synthetic graphs of 10, 100, 1000 passes.
 add_executable(glint-graph-bench bench/graph_compile_bench.cpp bench/synthetic_graph.cpp)
 target_include_directories(glint-graph-bench PRIVATE bench)
 target_link_libraries(glint-graph-bench PRIVATE glint::engine benchmark::benchmark glint_warnings)
+
+# GPU timing of SSR configurations: JSON + Markdown.
+add_executable(glint-bench bench/glint_bench.cpp bench/bench_config.cpp bench/bench_runner.cpp bench/bench_report.cpp)
+target_link_libraries(glint-bench PRIVATE glint::engine glint::passes CLI11::CLI11 nlohmann_json::nlohmann_json
+                                          glint_warnings)
+
+# Image comparison, as the image tests do it.
+add_executable(glint-imgdiff image_diff.cpp)
+target_link_libraries(glint-imgdiff PRIVATE glint::engine CLI11::CLI11 glint_warnings)

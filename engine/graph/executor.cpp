@@ -175,6 +175,7 @@ void GraphExecutor::bindHistories(const RenderGraph& graph, VkCommandBuffer cmd)
 void GraphExecutor::record(const RenderGraph& graph, VkCommandBuffer cmd) {
     const GraphDesc& desc = graph.desc();
     timer_->reset(cmd);
+    const uint32_t frameRegion = timer_->begin(cmd, "frame");
     bindHistories(graph, cmd);
     std::vector<uint32_t> regions;
     for (const PassPlan& plan : plan_.passes) {
@@ -222,6 +223,7 @@ void GraphExecutor::record(const RenderGraph& graph, VkCommandBuffer cmd) {
         timer_->end(cmd, regions.back());
     }
     recordBarriers(cmd, plan_.finalBarriers, physical_);
+    timer_->end(cmd, frameRegion);
 }
 
 const CompiledGraph& GraphExecutor::execute(const RenderGraph& graph, const ExecuteOptions& options) {
@@ -252,13 +254,17 @@ const CompiledGraph& GraphExecutor::execute(const RenderGraph& graph, const Exec
             throw GraphError("render graph: imported resource '" + decl.name +
                              "' has no Vulkan object to run with");
     }
-    const auto regionsNeeded = static_cast<uint32_t>(std::max<std::size_t>(1, plan_.passes.size()));
+    const auto regionsNeeded = static_cast<uint32_t>(plan_.passes.size() + 1); // + the whole frame
     if (!timer_ || timer_->capacity() < regionsNeeded)
         timer_ = std::make_unique<gpu::GpuTimer>(context_, regionsNeeded);
     context_.submitAndWait([&](VkCommandBuffer cmd) { record(graph, cmd); });
     timings_.clear();
-    for (const gpu::TimedRegion& r : timer_->results())
-        timings_.push_back({r.name, r.milliseconds, r.beginTicks, r.endTicks});
+    const std::vector<gpu::TimedRegion> regions = timer_->results();
+    frameMilliseconds_ = regions.front().milliseconds; // region 0 spans the frame
+    for (std::size_t i = 1; i < regions.size(); ++i)
+        timings_.push_back(
+            {regions[i].name, regions[i].milliseconds, regions[i].beginTicks, regions[i].endTicks});
+
     ++frame_;
     return plan_;
 }

@@ -45,6 +45,8 @@ public:
     const CompiledGraph& plan() const { return plan_; }
     // GPU time of every executed pass of the last frame, in execution order.
     const std::vector<PassTiming>& timings() const { return timings_; }
+    // GPU time of the whole last frame: first pass start to last barrier, barriers included.
+    double frameMilliseconds() const { return frameMilliseconds_; }
     uint64_t frameIndex() const { return frame_; }
     // How many times transient resources were (re)allocated: stays at 1 while plans repeat.
     uint32_t allocationCount() const { return allocations_; }
@@ -71,6 +73,8 @@ private:
     std::vector<PhysicalResource> physical_;
     std::unique_ptr<gpu::GpuTimer> timer_;
     std::vector<PassTiming> timings_;
+    double frameMilliseconds_ = 0.0;
+
     uint64_t frame_ = 0;
     uint32_t allocations_ = 0;
 };

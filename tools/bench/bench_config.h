@@ -1,0 +1,33 @@
+#pragma once
+// What glint-bench measures: every combination of size x tracer x iteration cap.
+#include "ssr/ssr_settings.h"
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace glint::bench {
+
+enum class PipelineKind { Deferred, Forward };
+
+struct BenchOptions {
+    std::vector<std::pair<uint32_t, uint32_t>> sizes{{1920, 1080}};
+    std::vector<std::optional<passes::SsrTracer>> tracers{passes::SsrTracer::LinearV2}; // nullopt: SSR off
+    std::vector<int> iterations{2000};
+    PipelineKind pipeline = PipelineKind::Deferred;
+    std::string scene = "temple";
+    uint32_t warmup = 5;
+    uint32_t frames = 30;
+    std::string json;
+    std::string markdown;
+    std::string device;
+    bool countSteps = true; // a separate instrumented frame per configuration
+};
+
+// Parses argv; returns an exit code when the program should stop (help, bad option).
+std::optional<int> parseBenchOptions(int argc, char** argv, BenchOptions& options);
+
+const char* pipelineName(PipelineKind kind);
+
+} // namespace glint::bench

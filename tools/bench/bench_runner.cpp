@@ -1,0 +1,149 @@
+#include "bench_runner.h"
+
+#include "common/formats.h"
+#include "composite/composite_pass.h"
+#include "forward/forward_pass.h"
+#include "gbuffer/gbuffer_pass.h"
+#include "gpu/buffer.h"
+#include "gpu/image.h"
+#include "graph/executor.h"
+#include "hiz/hiz_pass.h"
+#include "lighting/lighting_pass.h"
+#include "normal_mask/normal_mask_pass.h"
+#include "scene/frame_uniforms.h"
+
+#include <algorithm>
+#include <cstring>
+
+namespace glint::bench {
+
+Spread spreadOf(std::vector<double> v) {
+    if (v.empty())
+        return {};
+    std::sort(v.begin(), v.end());
+    auto at = [&](double q) {
+        return v[std::min(v.size() - 1, std::size_t(q * double(v.size() - 1) + 0.5))];
+    };
+    return {at(0.5), v.front(), v.back(), at(0.9)};
+}
+
+struct BenchRunner::Impl {
+    gpu::Context& ctx;
+    scene::SceneGpu sceneGpu;
+    PipelineKind pipeline;
+    passes::GBufferPass gbuffer{ctx};
+    passes::LightingPass lighting{ctx};
+    passes::ForwardPass forward{ctx};
+    passes::NormalMaskPass normalMask{ctx};
+    passes::HiZPass hiz{ctx};
+    passes::SsrPass ssr{ctx};
+    passes::CompositePass composite{ctx};
+    gpu::Buffer uniforms{ctx, sizeof(scene::FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+                         gpu::MemoryUsage::Upload};
+    gpu::Buffer statistics{ctx, sizeof(passes::SsrStatistics), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                           gpu::MemoryUsage::Readback};
+
+    Impl(gpu::Context& c, const scene::Scene& s, PipelineKind p) : ctx(c), sceneGpu(c, s), pipeline(p) {}
+
+    void frame(graph::GraphExecutor& executor, gpu::Image& output,
+               std::optional<passes::SsrSettings> settings) {
+        const graph::Extent extent{output.desc().width, output.desc().height};
+        graph::RenderGraph graph(extent);
+        graph::ImportedState hostWritten;
+        hostWritten.initialStage = VK_PIPELINE_STAGE_2_HOST_BIT;
+        hostWritten.initialAccess = VK_ACCESS_2_HOST_WRITE_BIT;
+        graph::ImportedState toTransfer;
+        toTransfer.hasContent = false;
+        toTransfer.finalLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+        graph::ImportedState hostRead;
+        hostRead.finalStage = VK_PIPELINE_STAGE_2_HOST_BIT;
+        hostRead.finalAccess = VK_ACCESS_2_HOST_READ_BIT;
+        const auto frameUniforms = graph.importBuffer("frame-uniforms", uniforms, hostWritten);
+        const auto out = graph.importTexture("output", output, toTransfer);
+        const passes::SceneInputs sceneInputs{sceneGpu, frameUniforms};
+        graph::TextureHandle color, depth, normals;
+        if (pipeline == PipelineKind::Deferred) {
+            const auto g = gbuffer.addTo(graph, sceneInputs);
+            color = lighting.addTo(graph, {g.albedo, g.material, g.normalMask, g.depth, frameUniforms});
+            depth = g.depth;
+            normals = g.normalMask;
+        } else {
+            const auto f = forward.addTo(graph, sceneInputs);
+            color = f.color;
+            depth = f.depth;
+            if (settings)
+                normals = normalMask.addTo(graph, sceneInputs, f.depth);
+        }
+        graph::TextureHandle shown = color;
+        if (settings) {
+            const auto pyramid =
+                settings->tracer == passes::SsrTracer::HiZ ? hiz.addTo(graph, depth) : graph::TextureHandle{};
+            const auto readback = settings->instrument
+                                      ? graph.importBuffer("ssr-statistics-out", statistics, hostRead)
+                                      : graph::BufferHandle{};
+            shown =
+                ssr.addTo(graph, {color, depth, normals, frameUniforms, readback, pyramid}, *settings).color;
+        }
+        composite.addTo(graph, shown, out);
+        executor.execute(graph);
+    }
+};
+
+BenchRunner::BenchRunner(gpu::Context& context, const scene::Scene& scene, PipelineKind pipeline)
+    : impl_(std::make_unique<Impl>(context, scene, pipeline)) {}
+BenchRunner::~BenchRunner() = default;
+
+ConfigResult BenchRunner::run(uint32_t width, uint32_t height, std::optional<passes::SsrTracer> tracer,
+                              int maxIterations, uint32_t warmup, uint32_t frames, bool countSteps) {
+    ConfigResult result;
+    result.width = width;
+    result.height = height;
+    result.tracer = tracer;
+    result.maxIterations = maxIterations;
+    const scene::FrameUniforms u = scene::makeFrameUniforms(impl_->sceneGpu.scene(), width, height);
+    impl_->uniforms.upload(&u, sizeof(u));
+    gpu::Image output(impl_->ctx, {"output", passes::kOutputFormat, width, height, 1, 1,
+                                   VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT});
+    std::optional<passes::SsrSettings> settings;
+    if (tracer) {
+        settings = passes::SsrSettings{};
+        settings->tracer = *tracer;
+        settings->maxIterations = maxIterations;
+    }
+    graph::GraphExecutor executor(impl_->ctx);
+    std::map<std::string, std::vector<double>> perPass;
+    std::vector<double> hizTimes, ssrTimes, both, frameTimes;
+    for (uint32_t f = 0; f < warmup + frames; ++f) {
+        impl_->frame(executor, output, settings);
+        if (f < warmup)
+            continue;
+        double hiz = 0.0, ssr = 0.0;
+        for (const graph::PassTiming& t : executor.timings()) {
+            perPass[t.name].push_back(t.milliseconds);
+            if (t.name.rfind("hiz-mip", 0) == 0)
+                hiz += t.milliseconds;
+            if (t.name == "ssr")
+                ssr = t.milliseconds;
+        }
+        hizTimes.push_back(hiz);
+        ssrTimes.push_back(ssr);
+        both.push_back(hiz + ssr);
+        frameTimes.push_back(executor.frameMilliseconds());
+    }
+    for (auto& [name, values] : perPass)
+        result.passes[name] = spreadOf(values);
+    result.hizBuild = spreadOf(hizTimes);
+    result.ssr = spreadOf(ssrTimes);
+    result.ssrWithHiZ = spreadOf(both);
+    result.frame = spreadOf(frameTimes);
+    if (settings && countSteps) {
+        // Counting in a separate frame, so the atomics never distort the timings above.
+        settings->instrument = true;
+        impl_->frame(executor, output, settings);
+        std::memcpy(&result.steps, impl_->statistics.mapped(), sizeof(result.steps));
+        result.stepsCounted = true;
+    }
+    return result;
+}
+
+} // namespace glint::bench

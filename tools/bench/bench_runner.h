@@ -1,0 +1,43 @@
+#pragma once
+// Renders one configuration for warm-up + N frames and collects GPU times per pass.
+#include "bench_config.h"
+#include "gpu/context.h"
+#include "scene/scene_gpu.h"
+#include "ssr/ssr_pass.h"
+
+#include <map>
+#include <memory>
+
+namespace glint::bench {
+
+struct Spread {
+    double median = 0, min = 0, max = 0, p90 = 0;
+};
+Spread spreadOf(std::vector<double> values);
+
+struct ConfigResult {
+    uint32_t width = 0, height = 0;
+    std::optional<passes::SsrTracer> tracer;
+    int maxIterations = 0;
+    std::map<std::string, Spread> passes; // by pass name
+    Spread hizBuild;                      // all hiz-mip passes
+    Spread ssr;                           // the ssr pass
+    Spread ssrWithHiZ;                    // Hi-Z build + SSR
+    Spread frame;                         // whole frame
+    passes::SsrStatistics steps;          // from the instrumented frame
+    bool stepsCounted = false;
+};
+
+class BenchRunner {
+public:
+    BenchRunner(gpu::Context& context, const scene::Scene& scene, PipelineKind pipeline);
+    ~BenchRunner();
+    ConfigResult run(uint32_t width, uint32_t height, std::optional<passes::SsrTracer> tracer,
+                     int maxIterations, uint32_t warmup, uint32_t frames, bool countSteps);
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+} // namespace glint::bench

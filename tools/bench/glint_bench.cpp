@@ -1,0 +1,50 @@
+// glint-bench: renders the built-in scene (or a glTF) for warm-up plus N frames per
+// configuration and reports GPU time per pass (median and spread), Hi-Z build, SSR and
+// whole frame, plus trace steps from a separate instrumented frame. JSON + Markdown.
+#include "bench_config.h"
+#include "bench_report.h"
+#include "bench_runner.h"
+#include "graph/graph_export.h"
+#include "scene/builtin_scenes.h"
+#include "scene/gltf_loader.h"
+
+#include <cstdio>
+
+using namespace glint;
+
+int main(int argc, char** argv) {
+    bench::BenchOptions options;
+    if (auto exitCode = bench::parseBenchOptions(argc, argv, options))
+        return *exitCode;
+    try {
+        gpu::ContextOptions contextOptions;
+        contextOptions.deviceFilter = options.device;
+        gpu::Context context(contextOptions);
+        const scene::Scene scene =
+            options.scene == "temple" ? scene::makeTempleScene() : scene::loadGltf(options.scene);
+        bench::BenchRunner runner(context, scene, options.pipeline);
+        std::vector<bench::ConfigResult> results;
+        for (auto [w, h] : options.sizes)
+            for (const auto& tracer : options.tracers)
+                for (int iterations : options.iterations) {
+                    if (!tracer && iterations != options.iterations.front())
+                        continue; // SSR off does not depend on the cap
+                    std::fprintf(stderr, "glint-bench: %ux%u %s %d\n", w, h,
+                                 tracer ? passes::tracerName(*tracer) : "off", iterations);
+                    results.push_back(runner.run(w, h, tracer, iterations, options.warmup, options.frames,
+                                                 options.countSteps));
+                }
+        const bench::BenchContext info{context.deviceName(), context.driverDescription(), scene.name,
+                                       &options};
+        const std::string table = bench::resultsMarkdown(info, results);
+        std::fputs(table.c_str(), stdout);
+        if (!options.json.empty())
+            graph::writeTextFile(options.json, bench::resultsJson(info, results));
+        if (!options.markdown.empty())
+            graph::writeTextFile(options.markdown, table);
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "glint-bench: error: %s\n", e.what());
+        return 1;
+    }
+    return 0;
+}
