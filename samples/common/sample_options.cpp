@@ -21,7 +21,14 @@ std::optional<int> parseOptions(int argc, char** argv, const std::string& progra
     app.add_option("--device", options.device, "use the Vulkan device whose name contains this");
     app.add_flag("--no-aliasing", options.noAliasing,
                  "give every transient resource its own memory (debugging)");
+    app.add_option("--reflective-metallic", options.reflectiveMetallic,
+                   "glTF: materials at least this metallic are reflective (mask 1)")
+        ->capture_default_str();
+    app.add_option("--reflective-roughness", options.reflectiveRoughness,
+                   "glTF: materials at most this rough are reflective (mask 1)")
+        ->capture_default_str();
     std::string ssr = "linear-v2", view = "final";
+
     passes::SsrSettings ssrSettings;
     app.add_option("--ssr", ssr, "off | linear-v0 | linear-v1 | linear-v2 | hiz")->capture_default_str();
     app.add_option("--view", view, "final | reflection | hitmask | steps")->capture_default_str();

@@ -20,6 +20,10 @@ struct SampleOptions {
     bool noAliasing = false;
     std::optional<passes::SsrSettings> ssr = passes::SsrSettings{}; // nullopt: --ssr off
     bool compare = false;                                           // write SSR on | off side by side
+    // glTF reflection-mask rule (see scene::GltfOptions).
+    float reflectiveMetallic = 0.5f;
+    float reflectiveRoughness = 0.35f;
+
 };
 
 // Parses argv; on --help or a bad option prints to stdout/stderr and returns the exit
