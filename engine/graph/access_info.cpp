@@ -157,3 +157,30 @@ AccessInfo accessInfo(Access a, PassKind pass, ResourceKind resource) {
 }
 
 } // namespace glint::graph
+
+namespace glint::graph {
+
+ImportedState ImportedState::leftForTransferRead() {
+    ImportedState s;
+    s.hasContent = false;
+    s.finalLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+    s.finalStage = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
+    s.finalAccess = VK_ACCESS_2_TRANSFER_READ_BIT;
+    return s;
+}
+
+ImportedState ImportedState::hostWritten() {
+    ImportedState s;
+    s.initialStage = VK_PIPELINE_STAGE_2_HOST_BIT;
+    s.initialAccess = VK_ACCESS_2_HOST_WRITE_BIT;
+    return s;
+}
+
+ImportedState ImportedState::readByHost() {
+    ImportedState s;
+    s.finalStage = VK_PIPELINE_STAGE_2_HOST_BIT;
+    s.finalAccess = VK_ACCESS_2_HOST_READ_BIT;
+    return s;
+}
+
+} // namespace glint::graph

@@ -81,6 +81,14 @@ struct ImportedState {
     VkPipelineStageFlags2 finalStage = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
     VkAccessFlags2 finalAccess = VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT;
     bool hasContent = true; // false: its first reader is an error, first write may discard
+
+    // Common cases.
+    // An image the graph fills and leaves ready to be copied out (readback, PNG).
+    static ImportedState leftForTransferRead();
+    // A buffer the host wrote before the frame (uniforms).
+    static ImportedState hostWritten();
+    // A buffer the host reads after the frame (statistics, readback).
+    static ImportedState readByHost();
 };
 
 struct ClearValue {

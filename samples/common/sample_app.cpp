@@ -18,7 +18,9 @@ SampleApp::SampleApp(const SampleOptions& options) : options_(options) {
     contextOptions.deviceFilter = options.device;
     context_ = std::make_unique<gpu::Context>(contextOptions);
     const scene::Scene scene =
-        options.scene == "temple" ? scene::makeTempleScene() : scene::loadGltf(options.scene, {options.reflectiveMetallic, options.reflectiveRoughness});
+        options.scene == "temple"
+            ? scene::makeTempleScene()
+            : scene::loadGltf(options.scene, {options.reflectiveMetallic, options.reflectiveRoughness});
 
     scene_ = std::make_unique<scene::SceneGpu>(*context_, scene);
     uniforms_ = std::make_unique<gpu::Buffer>(*context_, sizeof(scene::FrameUniforms),
@@ -43,19 +45,13 @@ void SampleApp::run(const std::function<void(graph::RenderGraph&, const FrameInp
     for (uint32_t frame = 0; frame < options_.frames; ++frame) {
         uniforms_->upload(&uniforms, sizeof(uniforms)); // the previous frame has completed
         auto graph = std::make_unique<graph::RenderGraph>(graph::Extent{options_.width, options_.height});
-        graph::ImportedState uniformState;
-        uniformState.initialStage = VK_PIPELINE_STAGE_2_HOST_BIT;
-        uniformState.initialAccess = VK_ACCESS_2_HOST_WRITE_BIT;
-        graph::ImportedState outputState;
-        outputState.hasContent = false;
-        outputState.finalLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
-        outputState.finalStage = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
-        outputState.finalAccess = VK_ACCESS_2_TRANSFER_READ_BIT;
-        FrameInputs inputs{graph->importBuffer("frame-uniforms", *uniforms_, uniformState),
-                           graph->importTexture("output", *output_, outputState),
-                           {}};
+        FrameInputs inputs{
+            graph->importBuffer("frame-uniforms", *uniforms_, graph::ImportedState::hostWritten()),
+            graph->importTexture("output", *output_, graph::ImportedState::leftForTransferRead()),
+            {}};
         if (comparison_)
-            inputs.comparison = graph->importTexture("comparison", *comparison_, outputState);
+            inputs.comparison =
+                graph->importTexture("comparison", *comparison_, graph::ImportedState::leftForTransferRead());
         buildFrame(*graph, inputs);
         executor_->execute(*graph, executeOptions);
         last = std::move(graph);

@@ -23,7 +23,6 @@ struct SampleOptions {
     // glTF reflection-mask rule (see scene::GltfOptions).
     float reflectiveMetallic = 0.5f;
     float reflectiveRoughness = 0.35f;
-
 };
 
 // Parses argv; on --help or a bad option prints to stdout/stderr and returns the exit

@@ -18,16 +18,6 @@ namespace {
 
 constexpr uint32_t kW = 48, kH = 40;
 
-ImportedState toTransferSrc() {
-    ImportedState s;
-    s.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-    s.hasContent = false;
-    s.finalLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
-    s.finalStage = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
-    s.finalAccess = VK_ACCESS_2_TRANSFER_READ_BIT;
-    return s;
-}
-
 void dispatch2d(VkCommandBuffer cmd, Extent e) {
     vkCmdDispatch(cmd, (e.width + 7) / 8, (e.height + 7) / 8, 1);
 }
@@ -59,7 +49,7 @@ const CompiledGraph& runChain(gpu::Context& ctx, GraphExecutor& executor, Pipeli
     auto a = g.createTexture("pattern", desc);
     auto b = g.createTexture("inverted", desc);
     auto c = g.createTexture("restored", desc);
-    auto out = g.importTexture("output", output, toTransferSrc());
+    auto out = g.importTexture("output", output, ImportedState::leftForTransferRead());
     g.addPass(
         "pattern", PassKind::Compute, [&](PassBuilder& pb) { a = pb.writeStorage(a); },
         [&, a](PassContext& pc) {
@@ -259,7 +249,7 @@ TEST_F(GpuTest, HistoryTextureCarriesLastFramesValue) {
                 dispatch2d(pc.cmd(), pc.extent(history.current));
             });
         // Read the history back through the graph: a transfer pass copies it out.
-        auto out = g.importTexture("counter-out", output, toTransferSrc());
+        auto out = g.importTexture("counter-out", output, ImportedState::leftForTransferRead());
         g.addPass(
             "export", PassKind::Transfer,
             [&](PassBuilder& b) {

@@ -10,16 +10,6 @@ using glint::testing::noop;
 
 namespace {
 
-ImportedState outputState() {
-    ImportedState s;
-    s.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-    s.hasContent = false;
-    s.finalLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
-    s.finalStage = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
-    s.finalAccess = VK_ACCESS_2_TRANSFER_READ_BIT;
-    return s;
-}
-
 RenderGraph deferredFrame() {
     RenderGraph g({64, 32});
     auto albedo = g.createTexture("albedo", {VK_FORMAT_R8G8B8A8_UNORM});
@@ -28,7 +18,8 @@ RenderGraph deferredFrame() {
     auto hdr = g.createTexture("scene-color", {VK_FORMAT_R16G16B16A16_SFLOAT});
     auto hiz = g.createTexture("hiz", {VK_FORMAT_R32_SFLOAT, TextureSize::relative(), kAllMips});
     auto ssr = g.createTexture("ssr", {VK_FORMAT_R16G16B16A16_SFLOAT});
-    auto out = g.importTexture("output", VK_FORMAT_R8G8B8A8_UNORM, {64, 32}, 1, outputState());
+    auto out = g.importTexture("output", VK_FORMAT_R8G8B8A8_UNORM, {64, 32}, 1,
+                               ImportedState::leftForTransferRead());
     g.addPass(
         "gbuffer", PassKind::Graphics,
         [&](PassBuilder& b) {

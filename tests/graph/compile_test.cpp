@@ -23,16 +23,6 @@ std::vector<std::string> orderNames(const RenderGraph& g, const CompiledGraph& c
     return names;
 }
 
-ImportedState presentLike() {
-    ImportedState s;
-    s.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-    s.hasContent = false;
-    s.finalLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
-    s.finalStage = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
-    s.finalAccess = VK_ACCESS_2_TRANSFER_READ_BIT;
-    return s;
-}
-
 } // namespace
 
 TEST(GraphOrder, ProducersRunBeforeConsumersWhateverTheDeclarationOrder) {
@@ -42,7 +32,7 @@ TEST(GraphOrder, ProducersRunBeforeConsumersWhateverTheDeclarationOrder) {
     d.resources.push_back({.name = "a"});
     d.resources.push_back({.name = "out", .imported = true});
     d.resources[1].importedExtent = {64, 64};
-    d.resources[1].importedState = presentLike();
+    d.resources[1].importedState = ImportedState::leftForTransferRead();
     d.passes.push_back(
         {"consume", PassKind::Compute, {{0, 1, Access::SampledRead}, {1, 0, Access::StorageWrite}}});
     d.passes.push_back({"produce", PassKind::Compute, {{0, 0, Access::StorageWrite}}});
@@ -54,7 +44,8 @@ TEST(GraphOrder, ProducersRunBeforeConsumersWhateverTheDeclarationOrder) {
 
 TEST(GraphOrder, IndependentPassesKeepDeclarationOrderAndResultIsDeterministic) {
     RenderGraph g({32, 32});
-    auto out = g.importTexture("out", VK_FORMAT_R8G8B8A8_UNORM, {32, 32}, 1, presentLike());
+    auto out =
+        g.importTexture("out", VK_FORMAT_R8G8B8A8_UNORM, {32, 32}, 1, ImportedState::leftForTransferRead());
     std::vector<TextureHandle> parts;
     for (int i = 0; i < 4; ++i) {
         auto t = g.createTexture("t" + std::to_string(i), rgba8());
@@ -79,7 +70,8 @@ TEST(GraphOrder, IndependentPassesKeepDeclarationOrderAndResultIsDeterministic) 
 
 TEST(GraphOrder, WriteAfterReadWaitsForTheReaders) {
     RenderGraph g({16, 16});
-    auto out = g.importTexture("out", VK_FORMAT_R8G8B8A8_UNORM, {16, 16}, 1, presentLike());
+    auto out =
+        g.importTexture("out", VK_FORMAT_R8G8B8A8_UNORM, {16, 16}, 1, ImportedState::leftForTransferRead());
     auto t = g.createTexture("t", rgba8());
     TextureHandle v1, v2;
     g.addPass(
@@ -138,7 +130,8 @@ TEST(GraphCull, UnusedPassesAreCulledAndSideEffectsAndOutputsSurvive) {
 
 TEST(GraphCull, PassesWritingImportedResourcesAreNeverCulled) {
     RenderGraph g({8, 8});
-    auto out = g.importTexture("swap", VK_FORMAT_R8G8B8A8_UNORM, {8, 8}, 1, presentLike());
+    auto out =
+        g.importTexture("swap", VK_FORMAT_R8G8B8A8_UNORM, {8, 8}, 1, ImportedState::leftForTransferRead());
     g.addPass(
         "blit", PassKind::Compute, [&](PassBuilder& b) { out = b.writeStorage(out); }, noop);
     EXPECT_FALSE(compile(g).culled[0]);
@@ -151,7 +144,8 @@ TEST(GraphCull, InputsOfSideEffectOnlyPassStayAliveUntilItRuns) {
     RenderGraph g({64, 64});
     auto a = g.createTexture("A", rgba8());
     auto b = g.createTexture("B", rgba8());
-    auto out = g.importTexture("out", VK_FORMAT_R8G8B8A8_UNORM, {64, 64}, 1, presentLike());
+    auto out =
+        g.importTexture("out", VK_FORMAT_R8G8B8A8_UNORM, {64, 64}, 1, ImportedState::leftForTransferRead());
     TextureHandle a1, b1;
     g.addPass(
         "writeA", PassKind::Compute, [&](PassBuilder& p) { a1 = p.writeStorage(a); }, noop);

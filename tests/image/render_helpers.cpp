@@ -20,15 +20,6 @@
 namespace glint::testing {
 namespace {
 
-graph::ImportedState leaveForTransfer() {
-    graph::ImportedState s;
-    s.hasContent = false;
-    s.finalLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
-    s.finalStage = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
-    s.finalAccess = VK_ACCESS_2_TRANSFER_READ_BIT;
-    return s;
-}
-
 // Copies a graph texture (every mip) into an imported image so the test can read it.
 struct Capture {
     std::unique_ptr<gpu::Image> image;
@@ -41,7 +32,7 @@ struct Capture {
         image = std::make_unique<gpu::Image>(
             ctx, gpu::ImageDesc{name, format, e.width, e.height, mipCount, 1,
                                 VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT});
-        auto target = graph.importTexture(name, *image, leaveForTransfer());
+        auto target = graph.importTexture(name, *image, graph::ImportedState::leftForTransferRead());
         graph.addPass(
             "capture-" + name, graph::PassKind::Transfer,
             [&](graph::PassBuilder& b) {
@@ -87,14 +78,9 @@ RenderResult renderScene(gpu::Context& ctx, const scene::Scene& scene, const Ren
                            gpu::MemoryUsage::Readback);
 
     graph::RenderGraph graph({width, height});
-    graph::ImportedState hostWritten;
-    hostWritten.initialStage = VK_PIPELINE_STAGE_2_HOST_BIT;
-    hostWritten.initialAccess = VK_ACCESS_2_HOST_WRITE_BIT;
-    graph::ImportedState hostRead;
-    hostRead.finalStage = VK_PIPELINE_STAGE_2_HOST_BIT;
-    hostRead.finalAccess = VK_ACCESS_2_HOST_READ_BIT;
-    const auto frameUniforms = graph.importBuffer("frame-uniforms", uniforms, hostWritten);
-    const auto out = graph.importTexture("output", output, leaveForTransfer());
+    const auto frameUniforms =
+        graph.importBuffer("frame-uniforms", uniforms, graph::ImportedState::hostWritten());
+    const auto out = graph.importTexture("output", output, graph::ImportedState::leftForTransferRead());
 
     const passes::CompositePass composite(ctx);
     const passes::GBufferPass gbuffer(ctx);
@@ -124,9 +110,9 @@ RenderResult renderScene(gpu::Context& ctx, const scene::Scene& scene, const Ren
     if (options.ssr) {
         passes::SsrSettings settings = *options.ssr;
         settings.instrument = settings.instrument || options.capture;
-        const auto readback = settings.instrument
-                                  ? graph.importBuffer("ssr-statistics-out", statistics, hostRead)
-                                  : graph::BufferHandle{};
+        const auto readback = settings.instrument ? graph.importBuffer("ssr-statistics-out", statistics,
+                                                                       graph::ImportedState::readByHost())
+                                                  : graph::BufferHandle{};
         if (settings.tracer == passes::SsrTracer::HiZ)
             hiz = hizPass.addTo(graph, depth);
         ssrOut = ssr.addTo(graph, {color, depth, normalMask, frameUniforms, readback, hiz}, settings);

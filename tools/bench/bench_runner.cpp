@@ -49,17 +49,9 @@ struct BenchRunner::Impl {
                std::optional<passes::SsrSettings> settings) {
         const graph::Extent extent{output.desc().width, output.desc().height};
         graph::RenderGraph graph(extent);
-        graph::ImportedState hostWritten;
-        hostWritten.initialStage = VK_PIPELINE_STAGE_2_HOST_BIT;
-        hostWritten.initialAccess = VK_ACCESS_2_HOST_WRITE_BIT;
-        graph::ImportedState toTransfer;
-        toTransfer.hasContent = false;
-        toTransfer.finalLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
-        graph::ImportedState hostRead;
-        hostRead.finalStage = VK_PIPELINE_STAGE_2_HOST_BIT;
-        hostRead.finalAccess = VK_ACCESS_2_HOST_READ_BIT;
-        const auto frameUniforms = graph.importBuffer("frame-uniforms", uniforms, hostWritten);
-        const auto out = graph.importTexture("output", output, toTransfer);
+        const auto frameUniforms =
+            graph.importBuffer("frame-uniforms", uniforms, graph::ImportedState::hostWritten());
+        const auto out = graph.importTexture("output", output, graph::ImportedState::leftForTransferRead());
         const passes::SceneInputs sceneInputs{sceneGpu, frameUniforms};
         graph::TextureHandle color, depth, normals;
         if (pipeline == PipelineKind::Deferred) {
@@ -78,9 +70,10 @@ struct BenchRunner::Impl {
         if (settings) {
             const auto pyramid =
                 settings->tracer == passes::SsrTracer::HiZ ? hiz.addTo(graph, depth) : graph::TextureHandle{};
-            const auto readback = settings->instrument
-                                      ? graph.importBuffer("ssr-statistics-out", statistics, hostRead)
-                                      : graph::BufferHandle{};
+            const auto readback =
+                settings->instrument
+                    ? graph.importBuffer("ssr-statistics-out", statistics, graph::ImportedState::readByHost())
+                    : graph::BufferHandle{};
             shown =
                 ssr.addTo(graph, {color, depth, normals, frameUniforms, readback, pyramid}, *settings).color;
         }
