@@ -26,6 +26,8 @@ struct Slot {
     VkDeviceSize offset = 0;
     VkDeviceSize size = 0;
     ResourceId occupant = kInvalidId;
+    bool free = false;
+    bool merged = false; // absorbed into its left neighbour: no longer a slot
 };
 
 struct BlockState {
@@ -38,6 +40,70 @@ struct StageAccess {
     VkPipelineStageFlags2 stages = 0;
     VkAccessFlags2 writes = 0;
 };
+
+void releaseSlot(BlockState& block, uint32_t slot) {
+    block.slots[slot].free = true;
+    const std::pair<VkDeviceSize, uint32_t> entry{block.slots[slot].size, slot};
+    block.freeBySize.insert(std::lower_bound(block.freeBySize.begin(), block.freeBySize.end(), entry), entry);
+}
+
+void forgetFree(BlockState& block, uint32_t slot) {
+    const std::pair<VkDeviceSize, uint32_t> entry{block.slots[slot].size, slot};
+    auto it = std::lower_bound(block.freeBySize.begin(), block.freeBySize.end(), entry);
+    if (it != block.freeBySize.end() && *it == entry)
+        block.freeBySize.erase(it);
+    block.slots[slot].free = false;
+}
+
+// When no single free slot fits: the smallest run of neighbouring free slots that does
+// (the last run may grow past the block's end), merged into one slot. Every previous
+// occupant of the run is waited for. kInvalidId when there is none.
+uint32_t takeMergedRun(BlockState& block, const MemoryRequirements& req, std::vector<ResourceId>& waitFor) {
+    const auto count = static_cast<uint32_t>(block.slots.size());
+    uint32_t bestFirst = kInvalidId, bestLast = 0;
+    VkDeviceSize bestSize = ~VkDeviceSize(0);
+    for (uint32_t first = 0; first < count; ++first) {
+        const Slot& start = block.slots[first];
+        if (!start.free || start.merged || start.offset % req.alignment != 0)
+            continue;
+        for (uint32_t last = first; last < count; ++last) {
+            const Slot& s = block.slots[last];
+            if (s.merged)
+                continue;
+            if (!s.free)
+                break;
+            const bool atEnd = s.offset + s.size >= block.end;
+
+            const VkDeviceSize span = s.offset + s.size - start.offset;
+            if (span >= req.size || atEnd) {
+                const VkDeviceSize size = std::max(span, req.size);
+                if (size < bestSize) {
+                    bestSize = size;
+                    bestFirst = first;
+                    bestLast = last;
+                }
+                break;
+            }
+        }
+    }
+    if (bestFirst == kInvalidId)
+        return kInvalidId;
+    Slot& merged = block.slots[bestFirst];
+    for (uint32_t i = bestFirst; i <= bestLast; ++i) {
+        Slot& s = block.slots[i];
+        if (s.merged)
+            continue;
+        forgetFree(block, i);
+        if (s.occupant != kInvalidId)
+            waitFor.push_back(s.occupant);
+        if (i != bestFirst)
+            s.merged = true;
+    }
+    merged.size = bestSize;
+    merged.occupant = kInvalidId; // recorded in waitFor already
+    block.end = std::max(block.end, merged.offset + merged.size);
+    return bestFirst;
+}
 
 } // namespace
 
@@ -73,9 +139,7 @@ void planMemory(const GraphDesc& desc, const CompileOptions& options, const Requ
         while (!busy.empty() && busy.top().first < plan.firstUse) {
             const auto [block, slot] = busy.top().second;
             busy.pop();
-            auto& free = blocks[block].freeBySize;
-            const std::pair<VkDeviceSize, uint32_t> entry{blocks[block].slots[slot].size, slot};
-            free.insert(std::lower_bound(free.begin(), free.end(), entry), entry);
+            releaseSlot(blocks[block], slot);
         }
         uint32_t blockIndex = kInvalidId;
         if (options.aliasing)
@@ -96,21 +160,11 @@ void planMemory(const GraphDesc& desc, const CompileOptions& options, const Requ
             if (block.slots[it->second].offset % req.alignment == 0) {
                 slotIndex = it->second;
                 block.freeBySize.erase(it);
+                block.slots[slotIndex].free = false;
                 break;
             }
-        if (slotIndex == kInvalidId && !block.slots.empty()) {
-            // The last slot of the block may be free: grow it instead of leaving a hole.
-            const auto last = static_cast<uint32_t>(block.slots.size() - 1);
-            Slot& tail = block.slots[last];
-            for (auto it = block.freeBySize.begin(); it != block.freeBySize.end(); ++it)
-                if (it->second == last && tail.offset % req.alignment == 0) {
-                    block.freeBySize.erase(it);
-                    tail.size = req.size;
-                    block.end = tail.offset + tail.size;
-                    slotIndex = last;
-                    break;
-                }
-        }
+        if (slotIndex == kInvalidId)
+            slotIndex = takeMergedRun(block, req, plan.aliasedAfter);
         if (slotIndex == kInvalidId) {
             const VkDeviceSize offset = alignUp(block.end, req.alignment);
             block.slots.push_back({offset, req.size, kInvalidId});
@@ -120,6 +174,7 @@ void planMemory(const GraphDesc& desc, const CompileOptions& options, const Requ
         Slot& slot = block.slots[slotIndex];
         if (slot.occupant != kInvalidId)
             plan.aliasedAfter.push_back(slot.occupant);
+        std::sort(plan.aliasedAfter.begin(), plan.aliasedAfter.end());
         slot.occupant = r;
         plan.memoryBlock = blockIndex;
         plan.memoryOffset = slot.offset;

@@ -110,3 +110,41 @@ TEST(GraphExport, DotShowsCulledPassesAndJsonCarriesThePlan) {
     EXPECT_EQ(json["resources"][0]["memory"]["offset"], 0);
     EXPECT_EQ(json["memory"]["bytesWithoutAliasing"], 256u);
 }
+
+TEST(MemoryPlan, NeighbouringFreeSlotsMergeForALargerResource) {
+    // Like a G-buffer: two 4-byte-per-texel targets die after lighting; the 8-byte SSR
+    // output that follows takes both their slots.
+    RenderGraph g({64, 64});
+    auto a = g.createTexture("albedo", {VK_FORMAT_R8G8B8A8_UNORM});
+    auto b = g.createTexture("material", {VK_FORMAT_R8G8B8A8_UNORM});
+    auto lit = g.createTexture("lit", {VK_FORMAT_R16G16B16A16_SFLOAT});
+    auto big = g.createTexture("ssr", {VK_FORMAT_R16G16B16A16_SFLOAT});
+    g.addPass(
+        "gbuffer", PassKind::Compute,
+        [&](PassBuilder& p) {
+            a = p.writeStorage(a);
+            b = p.writeStorage(b);
+        },
+        noop);
+    g.addPass(
+        "lighting", PassKind::Compute,
+        [&](PassBuilder& p) {
+            p.sample(a);
+            p.sample(b);
+            lit = p.writeStorage(lit);
+        },
+        noop);
+    g.addPass(
+        "ssr", PassKind::Compute,
+        [&](PassBuilder& p) {
+            p.sample(lit);
+            big = p.writeStorage(big);
+        },
+        noop);
+    g.markOutput(big);
+    const auto c = compile(g);
+    const VkDeviceSize small = 64 * 64 * 4;
+    EXPECT_EQ(c.memory.bytesWithoutAliasing, 6 * small);
+    EXPECT_EQ(c.memory.bytesWithAliasing, 4 * small) << "ssr reuses albedo + material";
+    EXPECT_EQ(c.resources[big.id].aliasedAfter, (std::vector<ResourceId>{a.id, b.id}));
+}
