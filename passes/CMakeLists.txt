@@ -1,6 +1,7 @@
 # One folder per pass; a pass never includes another pass. common/ holds what several
 # passes share (formats, scene drawing) and is not a pass.
 add_library(glint_passes
+  common/scene_frame.cpp
   common/scene_geometry.cpp
   composite/composite_pass.cpp
   forward/forward_pass.cpp

@@ -1,17 +1,12 @@
 #include "render_helpers.h"
 
 #include "common/formats.h"
-#include "composite/composite_pass.h"
-#include "forward/forward_pass.h"
-#include "gbuffer/gbuffer_pass.h"
+#include "common/scene_frame.h"
 #include "gpu/buffer.h"
 #include "gpu/image.h"
 #include "graph/compiler.h"
 #include "graph/pass_context.h"
-#include "hiz/hiz_pass.h"
 #include "io/image_convert.h"
-#include "lighting/lighting_pass.h"
-#include "normal_mask/normal_mask_pass.h"
 #include "scene/scene_gpu.h"
 
 #include <cstring>
@@ -82,55 +77,30 @@ RenderResult renderScene(gpu::Context& ctx, const scene::Scene& scene, const Ren
         graph.importBuffer("frame-uniforms", uniforms, graph::ImportedState::hostWritten());
     const auto out = graph.importTexture("output", output, graph::ImportedState::leftForTransferRead());
 
-    const passes::CompositePass composite(ctx);
-    const passes::GBufferPass gbuffer(ctx);
-    const passes::LightingPass lighting(ctx);
-    const passes::ForwardPass forward(ctx);
-    const passes::NormalMaskPass normalMaskPass(ctx);
-    passes::SsrPass ssr(ctx);
-    const passes::HiZPass hizPass(ctx);
-    graph::TextureHandle hiz;
-    const passes::SceneInputs sceneInputs{sceneGpu, frameUniforms};
-
-    graph::TextureHandle color, depth, normalMask;
-    if (options.pipeline == Pipeline::Deferred) {
-        const auto g = gbuffer.addTo(graph, sceneInputs);
-        color = lighting.addTo(graph, {g.albedo, g.material, g.normalMask, g.depth, frameUniforms});
-        depth = g.depth;
-        normalMask = g.normalMask;
-    } else {
-        const auto f = forward.addTo(graph, sceneInputs);
-        color = f.color;
-        depth = f.depth;
-        if (options.ssr || options.capture)
-            normalMask = normalMaskPass.addTo(graph, sceneInputs, f.depth);
+    passes::SceneFrame sceneFrame(ctx);
+    passes::SceneFrameRequest request;
+    request.pipeline = options.pipeline;
+    request.needNormals = options.capture;
+    request.ssr = options.ssr;
+    if (request.ssr) {
+        request.ssr->instrument = request.ssr->instrument || options.capture;
+        if (request.ssr->instrument)
+            request.ssrStatisticsReadback =
+                graph.importBuffer("ssr-statistics-out", statistics, graph::ImportedState::readByHost());
     }
-    graph::TextureHandle shown = color;
-    passes::SsrOutputs ssrOut;
-    if (options.ssr) {
-        passes::SsrSettings settings = *options.ssr;
-        settings.instrument = settings.instrument || options.capture;
-        const auto readback = settings.instrument ? graph.importBuffer("ssr-statistics-out", statistics,
-                                                                       graph::ImportedState::readByHost())
-                                                  : graph::BufferHandle{};
-        if (settings.tracer == passes::SsrTracer::HiZ)
-            hiz = hizPass.addTo(graph, depth);
-        ssrOut = ssr.addTo(graph, {color, depth, normalMask, frameUniforms, readback, hiz}, settings);
-        shown = ssrOut.color;
-    }
-    composite.addTo(graph, shown, out);
+    const passes::SceneFrameTargets t = sceneFrame.addTo(graph, {sceneGpu, frameUniforms}, request, out);
     Capture captures[6];
     if (options.capture) {
-        captures[0].add(ctx, graph, depth, passes::kDepthFormat, "depth-copy");
-        captures[1].add(ctx, graph, normalMask, passes::kNormalMaskFormat, "normal-mask-copy");
-        captures[2].add(ctx, graph, color, passes::kSceneColorFormat, "scene-color-copy");
+        captures[0].add(ctx, graph, t.depth, passes::kDepthFormat, "depth-copy");
+        captures[1].add(ctx, graph, t.normalMask, passes::kNormalMaskFormat, "normal-mask-copy");
+        captures[2].add(ctx, graph, t.sceneColor, passes::kSceneColorFormat, "scene-color-copy");
         if (options.ssr) {
-            captures[3].add(ctx, graph, shown, passes::kSceneColorFormat, "ssr-color-copy");
-            captures[4].add(ctx, graph, ssrOut.hits, VK_FORMAT_R32G32B32A32_SFLOAT, "ssr-hits-copy");
+            captures[3].add(ctx, graph, t.shown, passes::kSceneColorFormat, "ssr-color-copy");
+            captures[4].add(ctx, graph, t.ssr.hits, VK_FORMAT_R32G32B32A32_SFLOAT, "ssr-hits-copy");
         }
-        if (hiz.valid())
-            captures[5].add(ctx, graph, hiz, passes::kHiZFormat, "hiz-copy",
-                            graph::textureMips(graph.desc(), graph.desc().resources[hiz.id]));
+        if (t.hiz.valid())
+            captures[5].add(ctx, graph, t.hiz, passes::kHiZFormat, "hiz-copy",
+                            graph::textureMips(graph.desc(), graph.desc().resources[t.hiz.id]));
     }
     graph::GraphExecutor executor(ctx);
     executor.execute(graph);

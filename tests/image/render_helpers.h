@@ -7,13 +7,14 @@
 #include "io/png.h"
 #include "scene/frame_uniforms.h"
 #include "scene/scene.h"
+#include "common/scene_frame.h"
 #include "ssr/ssr_pass.h"
 
 #include <optional>
 
 namespace glint::testing {
 
-enum class Pipeline { Deferred, Forward };
+using Pipeline = passes::PipelineKind;
 
 struct RenderOptions {
     Pipeline pipeline = Pipeline::Deferred;

@@ -1,5 +1,6 @@
 #pragma once
 // What glint-bench measures: every combination of size x tracer x iteration cap.
+#include "common/scene_frame.h"
 #include "ssr/ssr_settings.h"
 
 #include <cstdint>
@@ -9,7 +10,7 @@
 
 namespace glint::bench {
 
-enum class PipelineKind { Deferred, Forward };
+using passes::PipelineKind;
 
 struct BenchOptions {
     std::vector<std::pair<uint32_t, uint32_t>> sizes{{1920, 1080}};

@@ -1,15 +1,10 @@
 #include "bench_runner.h"
 
 #include "common/formats.h"
-#include "composite/composite_pass.h"
-#include "forward/forward_pass.h"
-#include "gbuffer/gbuffer_pass.h"
+#include "common/scene_frame.h"
 #include "gpu/buffer.h"
 #include "gpu/image.h"
 #include "graph/executor.h"
-#include "hiz/hiz_pass.h"
-#include "lighting/lighting_pass.h"
-#include "normal_mask/normal_mask_pass.h"
 #include "scene/frame_uniforms.h"
 
 #include <algorithm>
@@ -31,13 +26,7 @@ struct BenchRunner::Impl {
     gpu::Context& ctx;
     scene::SceneGpu sceneGpu;
     PipelineKind pipeline;
-    passes::GBufferPass gbuffer{ctx};
-    passes::LightingPass lighting{ctx};
-    passes::ForwardPass forward{ctx};
-    passes::NormalMaskPass normalMask{ctx};
-    passes::HiZPass hiz{ctx};
-    passes::SsrPass ssr{ctx};
-    passes::CompositePass composite{ctx};
+    passes::SceneFrame sceneFrame{ctx};
     gpu::Buffer uniforms{ctx, sizeof(scene::FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                          gpu::MemoryUsage::Upload};
     gpu::Buffer statistics{ctx, sizeof(passes::SsrStatistics), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
@@ -47,37 +36,17 @@ struct BenchRunner::Impl {
 
     void frame(graph::GraphExecutor& executor, gpu::Image& output,
                std::optional<passes::SsrSettings> settings) {
-        const graph::Extent extent{output.desc().width, output.desc().height};
-        graph::RenderGraph graph(extent);
+        graph::RenderGraph graph({output.desc().width, output.desc().height});
+        passes::SceneFrameRequest request;
+        request.pipeline = pipeline;
+        request.ssr = settings;
+        if (settings && settings->instrument)
+            request.ssrStatisticsReadback =
+                graph.importBuffer("ssr-statistics-out", statistics, graph::ImportedState::readByHost());
         const auto frameUniforms =
             graph.importBuffer("frame-uniforms", uniforms, graph::ImportedState::hostWritten());
         const auto out = graph.importTexture("output", output, graph::ImportedState::leftForTransferRead());
-        const passes::SceneInputs sceneInputs{sceneGpu, frameUniforms};
-        graph::TextureHandle color, depth, normals;
-        if (pipeline == PipelineKind::Deferred) {
-            const auto g = gbuffer.addTo(graph, sceneInputs);
-            color = lighting.addTo(graph, {g.albedo, g.material, g.normalMask, g.depth, frameUniforms});
-            depth = g.depth;
-            normals = g.normalMask;
-        } else {
-            const auto f = forward.addTo(graph, sceneInputs);
-            color = f.color;
-            depth = f.depth;
-            if (settings)
-                normals = normalMask.addTo(graph, sceneInputs, f.depth);
-        }
-        graph::TextureHandle shown = color;
-        if (settings) {
-            const auto pyramid =
-                settings->tracer == passes::SsrTracer::HiZ ? hiz.addTo(graph, depth) : graph::TextureHandle{};
-            const auto readback =
-                settings->instrument
-                    ? graph.importBuffer("ssr-statistics-out", statistics, graph::ImportedState::readByHost())
-                    : graph::BufferHandle{};
-            shown =
-                ssr.addTo(graph, {color, depth, normals, frameUniforms, readback, pyramid}, *settings).color;
-        }
-        composite.addTo(graph, shown, out);
+        sceneFrame.addTo(graph, {sceneGpu, frameUniforms}, request, out);
         executor.execute(graph);
     }
 };

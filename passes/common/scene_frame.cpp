@@ -1,0 +1,39 @@
+#include "common/scene_frame.h"
+
+namespace glint::passes {
+
+SceneFrame::SceneFrame(gpu::Context& context)
+    : gbuffer_(context), lighting_(context), forward_(context), normalMask_(context), hiz_(context),
+      ssr_(context), composite_(context) {}
+
+SceneFrameTargets SceneFrame::addTo(graph::RenderGraph& graph, const SceneInputs& inputs,
+                                    const SceneFrameRequest& request, graph::TextureHandle output) {
+    SceneFrameTargets t;
+    if (request.pipeline == PipelineKind::Deferred) {
+        const auto g = gbuffer_.addTo(graph, inputs);
+        t.sceneColor =
+            lighting_.addTo(graph, {g.albedo, g.material, g.normalMask, g.depth, inputs.frameUniforms});
+        t.depth = g.depth;
+        t.normalMask = g.normalMask;
+    } else {
+        const auto f = forward_.addTo(graph, inputs);
+        t.sceneColor = f.color;
+        t.depth = f.depth;
+        if (request.ssr || request.needNormals)
+            t.normalMask = normalMask_.addTo(graph, inputs, f.depth);
+    }
+    t.shown = t.sceneColor;
+    if (request.ssr) {
+        if (request.ssr->tracer == SsrTracer::HiZ)
+            t.hiz = hiz_.addTo(graph, t.depth);
+        t.ssr = ssr_.addTo(
+            graph,
+            {t.sceneColor, t.depth, t.normalMask, inputs.frameUniforms, request.ssrStatisticsReadback, t.hiz},
+            *request.ssr);
+        t.shown = t.ssr.color;
+    }
+    composite_.addTo(graph, t.shown, output);
+    return t;
+}
+
+} // namespace glint::passes
