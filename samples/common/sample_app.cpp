@@ -8,8 +8,10 @@
 #include "scene/builtin_scenes.h"
 #include "scene/frame_uniforms.h"
 #include "scene/gltf_loader.h"
+#include "ssr/ssr_pass.h"
 
 #include <cstdio>
+#include <cstring>
 
 namespace glint::samples {
 
@@ -33,6 +35,12 @@ SampleApp::SampleApp(const SampleOptions& options) : options_(options) {
             *context_,
             gpu::ImageDesc{"comparison", passes::kOutputFormat, options.width, options.height, 1, 1,
                            VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT});
+    const bool instrumented = options.ssr && (options.ssr->view == passes::SsrView::HitMask ||
+                                              options.ssr->view == passes::SsrView::Steps);
+    if (instrumented)
+        statistics_ =
+            std::make_unique<gpu::Buffer>(*context_, sizeof(passes::SsrStatistics),
+                                          VK_BUFFER_USAGE_TRANSFER_DST_BIT, gpu::MemoryUsage::Readback);
     executor_ = std::make_unique<graph::GraphExecutor>(*context_);
 }
 
@@ -48,7 +56,11 @@ void SampleApp::run(const std::function<void(graph::RenderGraph&, const FrameInp
         FrameInputs inputs{
             graph->importBuffer("frame-uniforms", *uniforms_, graph::ImportedState::hostWritten()),
             graph->importTexture("output", *output_, graph::ImportedState::leftForTransferRead()),
+            {},
             {}};
+        if (statistics_)
+            inputs.ssrStatistics =
+                graph->importBuffer("ssr-statistics-out", *statistics_, graph::ImportedState::readByHost());
         if (comparison_)
             inputs.comparison =
                 graph->importTexture("comparison", *comparison_, graph::ImportedState::leftForTransferRead());
@@ -74,7 +86,22 @@ void SampleApp::run(const std::function<void(graph::RenderGraph&, const FrameInp
     std::printf("device: %s (%s)\n", context_->deviceName().c_str(), context_->driverDescription().c_str());
     std::printf("scene: %s, %ux%u, %u frame(s)\n", scene_->scene().name.c_str(), options_.width,
                 options_.height, options_.frames);
+    if (options_.ssr)
+        std::printf("ssr: %s, view %s, maxIterations %d, maxThickness %g\n",
+                    passes::tracerName(options_.ssr->tracer), passes::viewName(options_.ssr->view),
+                    options_.ssr->maxIterations, options_.ssr->maxThickness);
+    else
+        std::printf("ssr: off\n");
+    if (statistics_) {
+        passes::SsrStatistics s;
+        std::memcpy(&s, statistics_->mapped(), sizeof(s));
+        std::printf(
+            "ssr statistics: %u traced pixels, %u hits, %llu depth samples; steps heat map: black = 0, "
+            "white = %u samples per pixel (the frame's maximum)\n",
+            s.tracedPixels, s.hitPixels, static_cast<unsigned long long>(s.totalSamples()), s.maxSamples);
+    }
     std::printf("passes (GPU time of the last frame%s):\n",
+
                 context_->isCpuDevice() ? "; CPU device: timestamps are CPU time" : "");
     double total = 0.0;
     for (const graph::PassTiming& t : executor_->timings()) {

@@ -20,6 +20,8 @@ struct FrameInputs {
     graph::BufferHandle frameUniforms;
     graph::TextureHandle output;     // R8G8B8A8_SRGB, what the PNG is made of
     graph::TextureHandle comparison; // with --compare: the right half (SSR off); else invalid
+    // With --view hitmask|steps: receives the SSR statistics (SsrInputs::statisticsReadback).
+    graph::BufferHandle ssrStatistics;
 };
 
 class SampleApp {
@@ -40,6 +42,8 @@ private:
     std::unique_ptr<gpu::Buffer> uniforms_;
     std::unique_ptr<gpu::Image> output_;
     std::unique_ptr<gpu::Image> comparison_;
+    std::unique_ptr<gpu::Buffer> statistics_;
+
     std::unique_ptr<graph::GraphExecutor> executor_;
 };
 

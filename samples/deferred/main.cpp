@@ -29,9 +29,11 @@ int main(int argc, char** argv) {
             if (options.ssr) { // SSR is one call (two with the Hi-Z tracer's pyramid)
                 const auto pyramid = options.ssr->tracer == passes::SsrTracer::HiZ ? hiz.addTo(graph, g.depth)
                                                                                    : graph::TextureHandle{};
-                shown = ssr.addTo(graph, {lit, g.depth, g.normalMask, frame.frameUniforms, {}, pyramid},
-                                  *options.ssr)
-                            .color;
+                shown =
+                    ssr.addTo(graph,
+                              {lit, g.depth, g.normalMask, frame.frameUniforms, frame.ssrStatistics, pyramid},
+                              *options.ssr)
+                        .color;
             }
             composite.addTo(graph, shown, frame.output);
             if (frame.comparison.valid())

@@ -1,13 +1,13 @@
 #pragma once
 // Renders a scene through the same pass compositions as the samples, for image tests,
 // and can capture intermediate targets (copied out through the graph by transfer passes).
+#include "common/scene_frame.h"
 #include "gpu/context.h"
 #include "gpu/readback.h"
 #include "graph/executor.h"
 #include "io/png.h"
 #include "scene/frame_uniforms.h"
 #include "scene/scene.h"
-#include "common/scene_frame.h"
 #include "ssr/ssr_pass.h"
 
 #include <optional>
