@@ -95,8 +95,7 @@ SsrOutputs SsrPass::addTo(RenderGraph& graph, const SsrInputs& in, const SsrSett
     const bool hiz = settings.tracer == SsrTracer::HiZ;
     if (hiz && !in.hiz.valid())
         throw Error("SSR pass: the 'hiz' tracer needs SsrInputs::hiz (add the Hi-Z pass: HiZPass::addTo)");
-    const bool instrumented =
-        settings.instrument || settings.view == SsrView::HitMask || settings.view == SsrView::Steps;
+    const bool instrumented = settings.instrumented();
     const bool writeReflection = settings.view == SsrView::Reflection;
     const gpu::ComputePipeline& trace = tracePipeline(settings, instrumented, writeReflection);
 

@@ -31,6 +31,9 @@ struct SsrSettings {
     // Also write the hit buffer (hit position, status, samples) and step statistics;
     // implied by the HitMask and Steps views. Same tracer code, one extra specialization.
     bool instrument = false;
+    // Whether the pass runs its instrumented variant (asked for, or needed by the view).
+    bool instrumented() const { return instrument || view == SsrView::HitMask || view == SsrView::Steps; }
+
     // Hi-Z tracer only.
     int hizStartLevel = 2;
     int hizStopLevel = 0;

@@ -35,8 +35,7 @@ SampleApp::SampleApp(const SampleOptions& options) : options_(options) {
             *context_,
             gpu::ImageDesc{"comparison", passes::kOutputFormat, options.width, options.height, 1, 1,
                            VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT});
-    const bool instrumented = options.ssr && (options.ssr->view == passes::SsrView::HitMask ||
-                                              options.ssr->view == passes::SsrView::Steps);
+    const bool instrumented = options.ssr && options.ssr->instrumented();
     if (instrumented)
         statistics_ =
             std::make_unique<gpu::Buffer>(*context_, sizeof(passes::SsrStatistics),

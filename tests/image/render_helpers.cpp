@@ -71,6 +71,7 @@ RenderResult renderScene(gpu::Context& ctx, const scene::Scene& scene, const Ren
                             VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT});
     gpu::Buffer statistics(ctx, sizeof(passes::SsrStatistics), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                            gpu::MemoryUsage::Readback);
+    std::memset(statistics.mapped(), 0, sizeof(passes::SsrStatistics)); // unwritten stays zero, never garbage
 
     graph::RenderGraph graph({width, height});
     const auto frameUniforms =
@@ -84,7 +85,7 @@ RenderResult renderScene(gpu::Context& ctx, const scene::Scene& scene, const Ren
     request.ssr = options.ssr;
     if (request.ssr) {
         request.ssr->instrument = request.ssr->instrument || options.capture;
-        if (request.ssr->instrument)
+        if (request.ssr->instrumented())
             request.ssrStatisticsReadback =
                 graph.importBuffer("ssr-statistics-out", statistics, graph::ImportedState::readByHost());
     }

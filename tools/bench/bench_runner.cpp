@@ -40,7 +40,7 @@ struct BenchRunner::Impl {
         passes::SceneFrameRequest request;
         request.pipeline = pipeline;
         request.ssr = settings;
-        if (settings && settings->instrument)
+        if (settings && settings->instrumented())
             request.ssrStatisticsReadback =
                 graph.importBuffer("ssr-statistics-out", statistics, graph::ImportedState::readByHost());
         const auto frameUniforms =
