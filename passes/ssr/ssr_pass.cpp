@@ -23,8 +23,9 @@ struct SsrParams {
 
 constexpr VkDeviceSize kStatisticsBytes = sizeof(SsrStatistics);
 
-void dispatchFor(VkCommandBuffer cmd, Extent e) {
-    vkCmdDispatch(cmd, (e.width + 7) / 8, (e.height + 7) / 8, 1);
+void dispatchFor(VkCommandBuffer cmd, Extent e, uint32_t groupWidth = 8, uint32_t groupHeight = 8) {
+    vkCmdDispatch(cmd, (e.width + groupWidth - 1) / groupWidth, (e.height + groupHeight - 1) / groupHeight,
+                  1);
 }
 
 } // namespace
@@ -48,11 +49,13 @@ const gpu::ComputePipeline& SsrPass::tracePipeline(const SsrSettings& settings, 
                                                    bool reflection) {
     const uint32_t tracer = static_cast<uint32_t>(settings.tracer);
     const bool hiz = settings.tracer == SsrTracer::HiZ;
-    const uint32_t key =
-        tracer | (instrumented ? 0x10u : 0u) | (reflection ? 0x20u : 0u) |
-        (hiz ? (uint32_t(settings.hizStartLevel) << 8 | uint32_t(settings.hizStopLevel) << 16 |
-                (settings.traceTowardCamera ? 1u << 24 : 0u))
-             : 0u);
+    // Everything that makes a different pipeline is part of the cache key.
+    const uint64_t key =
+        uint64_t(tracer) | (instrumented ? 0x10u : 0u) | (reflection ? 0x20u : 0u) |
+        (hiz ? (uint64_t(settings.hizStartLevel) << 8 | uint64_t(settings.hizStopLevel) << 16 |
+                (settings.traceTowardCamera ? 1ull << 24 : 0ull))
+             : 0ull) |
+        uint64_t(settings.workgroupWidth) << 32 | uint64_t(settings.workgroupHeight) << 48;
     auto& slot = pipelines_[key];
     if (!slot) {
         std::vector<gpu::DescriptorBinding> bindings{
@@ -72,7 +75,9 @@ const gpu::ComputePipeline& SsrPass::tracePipeline(const SsrSettings& settings, 
             std::vector<gpu::SpecializationConstant>{{0, tracer},
                                                      {1, uint32_t(settings.hizStartLevel)},
                                                      {2, uint32_t(settings.hizStopLevel)},
-                                                     {3, settings.traceTowardCamera ? 1u : 0u}});
+                                                     {3, settings.traceTowardCamera ? 1u : 0u},
+                                                     {4, settings.workgroupWidth},
+                                                     {5, settings.workgroupHeight}});
     }
     return *slot;
 }
@@ -134,7 +139,8 @@ SsrOutputs SsrPass::addTo(RenderGraph& graph, const SsrInputs& in, const SsrSett
                 statistics = b.write(statistics, Access::StorageReadWrite);
             }
         },
-        [&trace, in, out, statistics, params, instrumented, writeReflection, hiz](PassContext& ctx) {
+        [&trace, in, out, statistics, params, instrumented, writeReflection, hiz,
+         groupW = settings.workgroupWidth, groupH = settings.workgroupHeight](PassContext& ctx) {
             const VkSampler nearest = ctx.gpu().sampler(gpu::SamplerKind::NearestClamp);
             const VkImageLayout ro = VK_IMAGE_LAYOUT_READ_ONLY_OPTIMAL;
             gpu::DescriptorWriter w;
@@ -154,7 +160,7 @@ SsrOutputs SsrPass::addTo(RenderGraph& graph, const SsrInputs& in, const SsrSett
             w.push(ctx.gpu(), ctx.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, trace.layout());
             vkCmdPushConstants(ctx.cmd(), trace.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params),
                                &params);
-            dispatchFor(ctx.cmd(), ctx.extent(out.color));
+            dispatchFor(ctx.cmd(), ctx.extent(out.color), groupW, groupH);
         });
 
     if (instrumented && in.statisticsReadback.valid()) {

@@ -55,7 +55,7 @@ private:
     const gpu::ComputePipeline& debugViewPipeline(SsrView view);
 
     gpu::Context& context_;
-    std::map<uint32_t, std::unique_ptr<gpu::ComputePipeline>> pipelines_;
+    std::map<uint64_t, std::unique_ptr<gpu::ComputePipeline>> pipelines_;
 };
 
 void validateSettings(const SsrSettings& settings);

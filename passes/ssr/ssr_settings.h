@@ -38,6 +38,9 @@ struct SsrSettings {
     int hizStartLevel = 2;
     int hizStopLevel = 0;
     bool traceTowardCamera = false; // the author's backward-ray handling; off: such rays are not traced
+    // Threads per workgroup of the tracing pass (a tuning knob: measured in docs/PERFORMANCE.md).
+    uint32_t workgroupWidth = 8;
+    uint32_t workgroupHeight = 8;
 };
 
 const char* tracerName(SsrTracer tracer);

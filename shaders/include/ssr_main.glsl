@@ -2,7 +2,9 @@
 #include "ssr_hiz.glsl"
 #include "ssr_linear.glsl"
 
-layout(local_size_x = 8, local_size_y = 8) in;
+// Workgroup shape: specialization constants 4 and 5 (SsrSettings::workgroupWidth/Height).
+layout(local_size_x_id = 4, local_size_y_id = 5) in;
+
 
 layout(constant_id = 0) const int kTracer = 2;   // 0, 1, 2: linear v0, v1, v2; 3: Hi-Z
 layout(constant_id = 1) const int kHiZStartLevel = 2;

@@ -32,6 +32,10 @@ std::optional<int> parseBenchOptions(int argc, char** argv, BenchOptions& option
         ->capture_default_str();
     app.add_option("--iterations", iterations, "comma-separated SSR iteration caps")->capture_default_str();
     app.add_option("--pipeline", pipeline, "deferred | forward")->capture_default_str();
+    std::string workgroups = "8x8", hizStarts = "2";
+    app.add_option("--workgroups", workgroups, "comma-separated SSR workgroup shapes WxH")
+        ->capture_default_str();
+    app.add_option("--hiz-start", hizStarts, "comma-separated Hi-Z start levels")->capture_default_str();
     app.add_option("--scene", options.scene, "'temple' or a .gltf/.glb file")->capture_default_str();
     app.add_option("--warmup", options.warmup, "frames rendered before measuring")->capture_default_str();
     app.add_option("--frames", options.frames, "measured frames per configuration")
@@ -57,6 +61,28 @@ std::optional<int> parseBenchOptions(int argc, char** argv, BenchOptions& option
             return 2;
         }
         options.sizes.push_back({uint32_t(std::stoul(m[1])), uint32_t(std::stoul(m[2]))});
+    }
+    options.workgroups.clear();
+    for (const std::string& s : split(workgroups)) {
+        std::smatch m;
+        if (!std::regex_match(s, m, pattern) || std::stoul(m[1]) * std::stoul(m[2]) == 0 ||
+            std::stoul(m[1]) * std::stoul(m[2]) > 1024) {
+            std::fprintf(stderr, "glint-bench: bad workgroup '%s' (WxH, 1..1024 threads)\n", s.c_str());
+            return 2;
+        }
+        options.workgroups.push_back({uint32_t(std::stoul(m[1])), uint32_t(std::stoul(m[2]))});
+    }
+    options.hizStartLevels.clear();
+    for (const std::string& l : split(hizStarts)) {
+        try {
+            const int level = std::stoi(l);
+            if (level < 0 || level > 15)
+                throw std::invalid_argument(l);
+            options.hizStartLevels.push_back(level);
+        } catch (const std::exception&) {
+            std::fprintf(stderr, "glint-bench: bad Hi-Z start level '%s'\n", l.c_str());
+            return 2;
+        }
     }
     options.tracers.clear();
     for (const std::string& t : split(tracers)) {
@@ -86,7 +112,8 @@ std::optional<int> parseBenchOptions(int argc, char** argv, BenchOptions& option
         return 2;
     }
     options.pipeline = pipeline == "deferred" ? PipelineKind::Deferred : PipelineKind::Forward;
-    if (options.sizes.empty() || options.tracers.empty() || options.iterations.empty()) {
+    if (options.sizes.empty() || options.tracers.empty() || options.iterations.empty() ||
+        options.workgroups.empty() || options.hizStartLevels.empty()) {
         std::fprintf(stderr, "glint-bench: --sizes, --tracers and --iterations need at least one value\n");
         return 2;
     }

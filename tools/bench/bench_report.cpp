@@ -31,14 +31,19 @@ std::string resultsJson(const BenchContext& c, const std::vector<ConfigResult>& 
                         {"measured_frames", c.options->frames},
                         {"results", nlohmann::json::array()}};
     for (const ConfigResult& r : results) {
-        nlohmann::json j{{"width", r.width},
-                         {"height", r.height},
-                         {"tracer", tracerLabel(r)},
-                         {"max_iterations", r.maxIterations},
-                         {"hiz_build", spreadJson(r.hizBuild)},
-                         {"ssr", spreadJson(r.ssr)},
-                         {"hiz_plus_ssr", spreadJson(r.ssrWithHiZ)},
-                         {"frame", spreadJson(r.frame)}};
+        nlohmann::json j{
+            {"width", r.width},
+            {"height", r.height},
+            {"tracer", tracerLabel(r)},
+            {"max_iterations", r.maxIterations},
+            {"workgroup", std::to_string(r.workgroupWidth) + "x" + std::to_string(r.workgroupHeight)},
+            {"hiz_start_level", r.hizStartLevel},
+            {"workgroup", std::to_string(r.workgroupWidth) + "x" + std::to_string(r.workgroupHeight)},
+            {"hiz_start_level", r.hizStartLevel},
+            {"hiz_build", spreadJson(r.hizBuild)},
+            {"ssr", spreadJson(r.ssr)},
+            {"hiz_plus_ssr", spreadJson(r.ssrWithHiZ)},
+            {"frame", spreadJson(r.frame)}};
         for (const auto& [name, s] : r.passes)
             j["passes"][name] = spreadJson(s);
         if (r.stepsCounted)
@@ -57,9 +62,11 @@ std::string resultsMarkdown(const BenchContext& c, const std::vector<ConfigResul
            "; pipeline: " + pipelineName(c.options->pipeline) + "; " + std::to_string(c.options->frames) +
            " measured frames after " + std::to_string(c.options->warmup) +
            " warm-up; GPU timestamps, ms, median [min–max]; MAX_THICKNESS 0.001.\n\n";
-    out += "| size | tracer | max iterations | Hi-Z build | SSR | Hi-Z + SSR | frame | trace steps / frame | "
-           "hit pixels |\n";
-    out += "|---|---|---|---|---|---|---|---|---|\n";
+    out +=
+        "| size | tracer | max iterations | workgroup | Hi-Z start | Hi-Z build | SSR | Hi-Z + SSR | frame | "
+        "trace steps / frame | "
+        "hit pixels |\n";
+    out += "|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const ConfigResult& r : results) {
         char steps[64] = "-", hits[32] = "-";
         if (r.stepsCounted) {
@@ -68,7 +75,11 @@ std::string resultsMarkdown(const BenchContext& c, const std::vector<ConfigResul
         }
         out += "| " + std::to_string(r.width) + "x" + std::to_string(r.height) + " | " + tracerLabel(r) +
                " | " + (r.tracer ? std::to_string(r.maxIterations) : std::string("-")) + " | " +
-               (r.tracer == passes::SsrTracer::HiZ ? cell(r.hizBuild) : std::string("-")) + " | " +
+               (r.tracer ? std::to_string(r.workgroupWidth) + "x" + std::to_string(r.workgroupHeight)
+                         : std::string("-")) +
+               " | " +
+               (r.tracer == passes::SsrTracer::HiZ ? std::to_string(r.hizStartLevel) : std::string("-")) +
+               " | " + (r.tracer == passes::SsrTracer::HiZ ? cell(r.hizBuild) : std::string("-")) + " | " +
                (r.tracer ? cell(r.ssr) : std::string("-")) + " | " +
                (r.tracer ? cell(r.ssrWithHiZ) : std::string("-")) + " | " + cell(r.frame) + " | " + steps +
                " | " + hits + " |\n";

@@ -55,22 +55,29 @@ BenchRunner::BenchRunner(gpu::Context& context, const scene::Scene& scene, Pipel
     : impl_(std::make_unique<Impl>(context, scene, pipeline)) {}
 BenchRunner::~BenchRunner() = default;
 
-ConfigResult BenchRunner::run(uint32_t width, uint32_t height, std::optional<passes::SsrTracer> tracer,
-                              int maxIterations, uint32_t warmup, uint32_t frames, bool countSteps) {
+ConfigResult BenchRunner::run(const BenchRunner::Config& config, uint32_t warmup, uint32_t frames,
+                              bool countSteps) {
+    const uint32_t width = config.width, height = config.height;
     ConfigResult result;
     result.width = width;
     result.height = height;
-    result.tracer = tracer;
-    result.maxIterations = maxIterations;
+    result.tracer = config.tracer;
+    result.maxIterations = config.maxIterations;
+    result.workgroupWidth = config.workgroup.first;
+    result.workgroupHeight = config.workgroup.second;
+    result.hizStartLevel = config.hizStartLevel;
     const scene::FrameUniforms u = scene::makeFrameUniforms(impl_->sceneGpu.scene(), width, height);
     impl_->uniforms.upload(&u, sizeof(u));
     gpu::Image output(impl_->ctx, {"output", passes::kOutputFormat, width, height, 1, 1,
                                    VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT});
     std::optional<passes::SsrSettings> settings;
-    if (tracer) {
+    if (config.tracer) {
         settings = passes::SsrSettings{};
-        settings->tracer = *tracer;
-        settings->maxIterations = maxIterations;
+        settings->tracer = *config.tracer;
+        settings->maxIterations = config.maxIterations;
+        settings->workgroupWidth = config.workgroup.first;
+        settings->workgroupHeight = config.workgroup.second;
+        settings->hizStartLevel = config.hizStartLevel;
     }
     graph::GraphExecutor executor(impl_->ctx);
     std::map<std::string, std::vector<double>> perPass;

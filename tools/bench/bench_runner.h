@@ -19,6 +19,8 @@ struct ConfigResult {
     uint32_t width = 0, height = 0;
     std::optional<passes::SsrTracer> tracer;
     int maxIterations = 0;
+    uint32_t workgroupWidth = 8, workgroupHeight = 8;
+    int hizStartLevel = 2;
     std::map<std::string, Spread> passes; // by pass name
     Spread hizBuild;                      // all hiz-mip passes
     Spread ssr;                           // the ssr pass
@@ -32,8 +34,14 @@ class BenchRunner {
 public:
     BenchRunner(gpu::Context& context, const scene::Scene& scene, PipelineKind pipeline);
     ~BenchRunner();
-    ConfigResult run(uint32_t width, uint32_t height, std::optional<passes::SsrTracer> tracer,
-                     int maxIterations, uint32_t warmup, uint32_t frames, bool countSteps);
+    struct Config {
+        uint32_t width = 0, height = 0;
+        std::optional<passes::SsrTracer> tracer; // nullopt: SSR off
+        int maxIterations = 2000;
+        std::pair<uint32_t, uint32_t> workgroup{8, 8};
+        int hizStartLevel = 2;
+    };
+    ConfigResult run(const Config& config, uint32_t warmup, uint32_t frames, bool countSteps);
 
 private:
     struct Impl;

@@ -26,14 +26,23 @@ int main(int argc, char** argv) {
         std::vector<bench::ConfigResult> results;
         for (auto [w, h] : options.sizes)
             for (const auto& tracer : options.tracers)
-                for (int iterations : options.iterations) {
-                    if (!tracer && iterations != options.iterations.front())
-                        continue; // SSR off does not depend on the cap
-                    std::fprintf(stderr, "glint-bench: %ux%u %s %d\n", w, h,
-                                 tracer ? passes::tracerName(*tracer) : "off", iterations);
-                    results.push_back(runner.run(w, h, tracer, iterations, options.warmup, options.frames,
-                                                 options.countSteps));
-                }
+                for (int iterations : options.iterations)
+                    for (auto workgroup : options.workgroups)
+                        for (int hizStart : options.hizStartLevels) {
+                            // SSR off depends on none of these; linear tracers not on the Hi-Z level.
+                            const bool first = iterations == options.iterations.front() &&
+                                               workgroup == options.workgroups.front();
+                            if ((!tracer && !first) ||
+                                (!tracer && hizStart != options.hizStartLevels.front()) ||
+                                (tracer != passes::SsrTracer::HiZ &&
+                                 hizStart != options.hizStartLevels.front()))
+                                continue;
+                            std::fprintf(stderr, "glint-bench: %ux%u %s %d %ux%u %d\n", w, h,
+                                         tracer ? passes::tracerName(*tracer) : "off", iterations,
+                                         workgroup.first, workgroup.second, hizStart);
+                            results.push_back(runner.run({w, h, tracer, iterations, workgroup, hizStart},
+                                                         options.warmup, options.frames, options.countSteps));
+                        }
         const bench::BenchContext info{context.deviceName(), context.driverDescription(), scene.name,
                                        &options};
         const std::string table = bench::resultsMarkdown(info, results);
