@@ -38,9 +38,11 @@ struct SsrSettings {
     int hizStartLevel = 2;
     int hizStopLevel = 0;
     bool traceTowardCamera = false; // the author's backward-ray handling; off: such rays are not traced
-    // Threads per workgroup of the tracing pass (a tuning knob: measured in docs/PERFORMANCE.md).
+    // Threads per workgroup of the tracing pass. 8x16 was the fastest of six shapes for
+    // every tracer on an H100 at 3840x2160 (docs/PERFORMANCE.md).
     uint32_t workgroupWidth = 8;
-    uint32_t workgroupHeight = 8;
+    uint32_t workgroupHeight = 16;
+
 };
 
 const char* tracerName(SsrTracer tracer);

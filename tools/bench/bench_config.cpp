@@ -32,7 +32,7 @@ std::optional<int> parseBenchOptions(int argc, char** argv, BenchOptions& option
         ->capture_default_str();
     app.add_option("--iterations", iterations, "comma-separated SSR iteration caps")->capture_default_str();
     app.add_option("--pipeline", pipeline, "deferred | forward")->capture_default_str();
-    std::string workgroups = "8x8", hizStarts = "2";
+    std::string workgroups = "8x16", hizStarts = "2";
     app.add_option("--workgroups", workgroups, "comma-separated SSR workgroup shapes WxH")
         ->capture_default_str();
     app.add_option("--hiz-start", hizStarts, "comma-separated Hi-Z start levels")->capture_default_str();

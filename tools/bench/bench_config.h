@@ -16,7 +16,7 @@ struct BenchOptions {
     std::vector<std::pair<uint32_t, uint32_t>> sizes{{1920, 1080}};
     std::vector<std::optional<passes::SsrTracer>> tracers{passes::SsrTracer::LinearV2}; // nullopt: SSR off
     std::vector<int> iterations{2000};
-    std::vector<std::pair<uint32_t, uint32_t>> workgroups{{8, 8}}; // SSR tracing workgroup shapes
+    std::vector<std::pair<uint32_t, uint32_t>> workgroups{{8, 16}}; // SSR tracing workgroup shapes
     std::vector<int> hizStartLevels{2};                            // Hi-Z tracer only
     PipelineKind pipeline = PipelineKind::Deferred;
     std::string scene = "temple";

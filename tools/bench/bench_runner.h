@@ -19,7 +19,7 @@ struct ConfigResult {
     uint32_t width = 0, height = 0;
     std::optional<passes::SsrTracer> tracer;
     int maxIterations = 0;
-    uint32_t workgroupWidth = 8, workgroupHeight = 8;
+    uint32_t workgroupWidth = 8, workgroupHeight = 16;
     int hizStartLevel = 2;
     std::map<std::string, Spread> passes; // by pass name
     Spread hizBuild;                      // all hiz-mip passes
@@ -38,7 +38,7 @@ public:
         uint32_t width = 0, height = 0;
         std::optional<passes::SsrTracer> tracer; // nullopt: SSR off
         int maxIterations = 2000;
-        std::pair<uint32_t, uint32_t> workgroup{8, 8};
+        std::pair<uint32_t, uint32_t> workgroup{8, 16};
         int hizStartLevel = 2;
     };
     ConfigResult run(const Config& config, uint32_t warmup, uint32_t frames, bool countSteps);
