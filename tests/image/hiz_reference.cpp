@@ -57,32 +57,15 @@ std::vector<ReferenceHit> traceHiZReference(const std::vector<FloatImage>& pyram
         for (uint32_t px = 0; px < w; ++px) {
             const bool debug = int(px) == debugX && int(py) == debugY;
             ReferenceHit& result = out[std::size_t(py) * w + px];
-            float nm[4];
-            io::texelAsFloat4(normalMask, px, py, nm);
-            if (nm[3] == 0.0f)
+            const auto ray = referenceRay(depth, normalMask, frame, px, py);
+            if (!ray)
                 continue;
-            const glm::vec3 normalVS =
-                glm::vec3(frame.view * glm::vec4(glm::normalize(glm::vec3(nm[0], nm[1], nm[2])), 0.0f));
-            const float sampleDepth = *depth.texel<float>(px, py);
-            const glm::vec4 positionCS((glm::vec2(float(px), float(py)) + 0.5f) / size * 2.0f - 1.0f,
-                                       sampleDepth, 1.0f);
-            glm::vec4 positionVS = frame.inverseProjection * positionCS;
-            positionVS /= positionVS.w;
-            const glm::vec3 reflectionVS = glm::reflect(glm::normalize(glm::vec3(positionVS)), normalVS);
-            glm::vec4 endVS = positionVS + glm::vec4(reflectionVS, 0.0f) * 1000.0f;
-            endVS /= (endVS.z > 0.0f ? -endVS.z : 1.0f);
-            glm::vec4 endCS = frame.projection * glm::vec4(glm::vec3(endVS), 1.0f);
-            endCS /= endCS.w;
-            const glm::vec3 dirCS = glm::normalize(glm::vec3(endCS - positionCS));
-            const glm::vec3 p0(glm::vec2(positionCS) * 0.5f + 0.5f, positionCS.z);
-            const glm::vec3 dir(glm::vec2(dirCS) * 0.5f, dirCS.z);
+            const glm::vec3 p0 = ray->position, dir = ray->direction;
+            const float dist = ray->maxDistance;
             result.status = passes::SsrStatus::NotTraced;
             const bool backward = dir.z < 0.0f;
             if (!(dir.z > 0.0f) && !(settings.traceTowardCamera && backward))
                 continue;
-            float dist = dir.x >= 0.0f ? (1.0f - p0.x) / dir.x : -p0.x / dir.x;
-            dist = std::min(dist, dir.y < 0.0f ? -p0.y / dir.y : (1.0f - p0.y) / dir.y);
-            dist = std::min(dist, dir.z > 0.0f ? (1.0f - p0.z) / dir.z : -p0.z / dir.z);
 
             glm::vec2 crossStep(dir.x >= 0.0f ? 1.0f : -1.0f, dir.y >= 0.0f ? 1.0f : -1.0f);
             const glm::vec2 crossOffset = crossStep / size / 128.0f;

@@ -135,3 +135,21 @@ TEST_F(GpuTest, HiZAgreesWithLinearTracer) {
         }
     }
 }
+
+// The GPU Hi-Z tracer follows the CPU reference of the same algorithm (which also guards
+// the workaround for lavapipe's textureSize(): with it the two diverged on 9 % of pixels).
+TEST_F(GpuTest, HiZTracerAgreesWithCpuReference) {
+    for (auto [w, h] : {std::pair{320u, 180u}, std::pair{319u, 179u}}) {
+        SCOPED_TRACE(std::to_string(w) + "x" + std::to_string(h));
+        const auto options = hizOptions(w, h);
+        const auto r = glint::testing::renderScene(context(), scene::makeTempleScene(), options);
+        const auto pyramid = glint::testing::buildPyramid(glint::testing::fromHost(r.depth));
+        const auto reference =
+            glint::testing::traceHiZReference(pyramid, r.depth, r.normalMask, r.uniforms, *options.ssr);
+        const auto c = glint::testing::compareHits(reference, r.hits, 1.0f);
+        std::printf("[ hi-z reference ] %ux%u: %zu of %zu reflective pixels agree (%.3f %%)\n", w, h,
+                    c.agreeing, c.reflective, c.agreement() * 100.0);
+        EXPECT_GE(c.agreement(), 0.99)
+            << c.statusMismatch << " hit/miss and " << c.positionMismatch << " position mismatches";
+    }
+}

@@ -20,6 +20,38 @@ struct Grid {
 
 } // namespace
 
+std::optional<ReferenceRay> referenceRay(const gpu::HostImage& depth, const gpu::HostImage& normalMask,
+                                         const scene::FrameUniforms& frame, uint32_t px, uint32_t py) {
+    float nm[4];
+    io::texelAsFloat4(normalMask, px, py, nm);
+    if (nm[3] == 0.0f)
+        return std::nullopt;
+    const glm::vec2 size{float(depth.width), float(depth.height)};
+    const glm::vec3 normalVS =
+        glm::vec3(frame.view * glm::vec4(glm::normalize(glm::vec3(nm[0], nm[1], nm[2])), 0.0f));
+    const float sampleDepth = *depth.texel<float>(px, py);
+    const glm::vec4 positionCS((glm::vec2(float(px), float(py)) + 0.5f) / size * 2.0f - 1.0f, sampleDepth,
+                               1.0f);
+    glm::vec4 positionVS = frame.inverseProjection * positionCS;
+    positionVS /= positionVS.w;
+    const glm::vec3 cameraToSample = glm::normalize(glm::vec3(positionVS));
+    const glm::vec4 reflectionVS(glm::reflect(cameraToSample, normalVS), 0.0f);
+    glm::vec4 endVS = positionVS + reflectionVS * 1000.0f;
+    endVS /= (endVS.z > 0.0f ? -endVS.z : 1.0f);
+    glm::vec4 endCS = frame.projection * glm::vec4(glm::vec3(endVS), 1.0f);
+    endCS /= endCS.w;
+    const glm::vec3 directionCS = glm::normalize(glm::vec3(endCS - positionCS));
+    ReferenceRay ray;
+    ray.position = glm::vec3(glm::vec2(positionCS) * 0.5f + 0.5f, positionCS.z);
+    ray.direction = glm::vec3(glm::vec2(directionCS) * 0.5f, directionCS.z);
+    const glm::vec3 p = ray.position, d = ray.direction;
+    float dist = d.x >= 0.0f ? (1.0f - p.x) / d.x : -p.x / d.x;
+    dist = std::min(dist, d.y < 0.0f ? -p.y / d.y : (1.0f - p.y) / d.y);
+    dist = std::min(dist, d.z > 0.0f ? (1.0f - p.z) / d.z : d.z < 0.0f ? -p.z / d.z : 1e30f);
+    ray.maxDistance = dist;
+    return ray;
+}
+
 std::vector<ReferenceHit> traceReference(const gpu::HostImage& depth, const gpu::HostImage& normalMask,
                                          const scene::FrameUniforms& frame,
                                          const passes::SsrSettings& settings) {
@@ -29,33 +61,14 @@ std::vector<ReferenceHit> traceReference(const gpu::HostImage& depth, const gpu:
     for (uint32_t py = 0; py < h; ++py)
         for (uint32_t px = 0; px < w; ++px) {
             ReferenceHit& result = out[std::size_t(py) * w + px];
-            float nm[4];
-            io::texelAsFloat4(normalMask, px, py, nm);
-            if (nm[3] == 0.0f)
+            const auto ray = referenceRay(depth, normalMask, frame, px, py);
+            if (!ray)
                 continue;
-            const glm::vec3 normalVS =
-                glm::vec3(frame.view * glm::vec4(glm::normalize(glm::vec3(nm[0], nm[1], nm[2])), 0.0f));
-            // computePositionAndReflection
-            const float sampleDepth = *depth.texel<float>(px, py);
-            const glm::vec4 positionCS((glm::vec2(float(px), float(py)) + 0.5f) / grid.size * 2.0f - 1.0f,
-                                       sampleDepth, 1.0f);
-            glm::vec4 positionVS = frame.inverseProjection * positionCS;
-            positionVS /= positionVS.w;
-            const glm::vec3 cameraToSample = glm::normalize(glm::vec3(positionVS));
-            const glm::vec4 reflectionVS(glm::reflect(cameraToSample, normalVS), 0.0f);
-            glm::vec4 endVS = positionVS + reflectionVS * 1000.0f;
-            endVS /= (endVS.z > 0.0f ? -endVS.z : 1.0f);
-            glm::vec4 endCS = frame.projection * glm::vec4(glm::vec3(endVS), 1.0f);
-            endCS /= endCS.w;
-            const glm::vec3 directionCS = glm::normalize(glm::vec3(endCS - positionCS));
-            const glm::vec3 p(glm::vec2(positionCS) * 0.5f + 0.5f, positionCS.z);
-            const glm::vec3 d(glm::vec2(directionCS) * 0.5f, directionCS.z);
             result.status = passes::SsrStatus::NotTraced;
-            if (!(d.z > 0.0f))
+            if (!(ray->direction.z > 0.0f))
                 continue;
-            float dist = d.x >= 0.0f ? (1.0f - p.x) / d.x : -p.x / d.x;
-            dist = std::min(dist, d.y < 0.0f ? -p.y / d.y : (1.0f - p.y) / d.y);
-            dist = std::min(dist, (1.0f - p.z) / d.z);
+            const glm::vec3 p = ray->position, d = ray->direction;
+            const float dist = ray->maxDistance;
             // setUpLinearTrace
             const glm::vec3 end = p + d * dist;
             glm::vec3 dp = end - p;
@@ -68,13 +81,12 @@ std::vector<ReferenceHit> traceReference(const gpu::HostImage& depth, const gpu:
             const int limit = std::min(maxDist, settings.maxIterations);
             result.status = passes::SsrStatus::Miss;
             for (int i = 0; i < limit; ++i) {
-                const glm::vec3 ray = start + step * float(i);
-                const float depthHere = grid.depthAt(glm::vec2(ray));
-                const float thickness = ray.z - depthHere;
+                const glm::vec3 sample = start + step * float(i);
+                const float depthHere = grid.depthAt(glm::vec2(sample));
+                const float thickness = sample.z - depthHere;
                 if (depthHere < 1.0f && thickness >= 0.0f && thickness < settings.maxThickness) {
-
                     result.status = passes::SsrStatus::Hit;
-                    result.uv = glm::vec2(ray);
+                    result.uv = glm::vec2(sample);
                     break;
                 }
             }

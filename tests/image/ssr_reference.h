@@ -6,6 +6,7 @@
 #include "ssr/ssr_pass.h"
 
 #include <glm/glm.hpp>
+#include <optional>
 #include <vector>
 
 namespace glint::testing {
@@ -14,6 +15,16 @@ struct ReferenceHit {
     passes::SsrStatus status = passes::SsrStatus::NotReflective;
     glm::vec2 uv{0.0f}; // texture-space hit position (status Hit)
 };
+
+// computePositionAndReflection (shaders/include/ssr_common.glsl) on the CPU; nullopt for
+// non-reflective pixels.
+struct ReferenceRay {
+    glm::vec3 position;  // texture space
+    glm::vec3 direction; // texture space
+    float maxDistance;
+};
+std::optional<ReferenceRay> referenceRay(const gpu::HostImage& depth, const gpu::HostImage& normalMask,
+                                         const scene::FrameUniforms& frame, uint32_t x, uint32_t y);
 
 std::vector<ReferenceHit> traceReference(const gpu::HostImage& depth, const gpu::HostImage& normalMask,
                                          const scene::FrameUniforms& frame,
