@@ -2,16 +2,8 @@
 # Runs the GPU benchmarks on a machine that has no build tools: the programs and the
 # libraries they need come in bundle/ (made by ../shared/tools/device-bundle from a
 # release build), results go to $OUT (or ./bench-out). Used for docs/PERFORMANCE.md.
-set -euo pipefail
-final=${OUT:-bench-out}
-out=$(mktemp -d)
-mkdir -p "$final"
-export LD_LIBRARY_PATH=$PWD/bundle/lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}
-if [ -z "${VK_DRIVER_FILES:-}" ] && [ -f /usr/local/nvidia/share/vulkan/icd.d/nvidia_icd.json ]; then
-  export VK_DRIVER_FILES=/usr/local/nvidia/share/vulkan/icd.d/nvidia_icd.json
-fi
+source "$(dirname "$0")/device-env.sh"
 bench=bundle/glint-bench
-frames=${FRAMES:-40}
 nvidia-smi --query-gpu=name,driver_version,clocks.sm,clocks.max.sm --format=csv > "$out/gpu.txt" 2>&1 || true
 # 1. The seed's first table: the three linear loop versions at the seed's cap.
 $bench --sizes 1920x1080,3840x2160 --tracers linear-v0,linear-v1,linear-v2 --iterations 2000 --frames "$frames" \

@@ -2,15 +2,7 @@
 # The tuning sweep behind docs/PERFORMANCE.md's "missed targets" section: SSR workgroup
 # shapes and Hi-Z start levels at 3840x2160 with a cap that reaches the screen edge,
 # plus the steps heat maps. Same bundle and conventions as device-bench.sh.
-set -euo pipefail
-final=${OUT:-bench-out}
-out=$(mktemp -d)
-mkdir -p "$final"
-export LD_LIBRARY_PATH=$PWD/bundle/lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}
-if [ -z "${VK_DRIVER_FILES:-}" ] && [ -f /usr/local/nvidia/share/vulkan/icd.d/nvidia_icd.json ]; then
-  export VK_DRIVER_FILES=/usr/local/nvidia/share/vulkan/icd.d/nvidia_icd.json
-fi
-frames=${FRAMES:-40}
+source "$(dirname "$0")/device-env.sh"
 bundle/glint-bench --sizes 3840x2160 --tracers linear-v0,linear-v2,hiz --iterations 4000 \
   --workgroups 8x8,16x8,8x16,16x16,32x8,8x4 --hiz-start 2,3,4 --frames "$frames" \
   --json "$out/tune_4k.json" --markdown "$out/tune_4k.md"

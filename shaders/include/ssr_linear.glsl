@@ -55,82 +55,84 @@ int traceLinearV0(LinearTrace t, float maxThickness, inout uint samples) {
     return -1;
 }
 
-// The batched versions run whole batches of four, which lie inside the limit and need
-// no per-sample limit test, then at most one partial batch whose samples past the limit
-// are masked. Same samples, same order, same result as v0.
+// The batched versions run whole batches of four, which lie inside the limit, then at
+// most one partial batch whose samples past the limit are masked. Same samples, same
+// order, same result as v0. The helpers take `valid`, the samples of the batch inside
+// the limit: whole batches pass the literal 4, so the limit tests fold away.
+
+struct Batch {
+    vec3 r0, r1, r2, r3; // sample positions i .. i+3
+    float d0, d1, d2, d3;
+};
+
+// Four positions, then four fetches issued back to back (the seed fetches 3, 2, 1, 0).
+Batch fetchBatch(LinearTrace t, int i) {
+    Batch b;
+    b.r0 = rayAt(t, i);
+    b.r1 = rayAt(t, i + 1);
+    b.r2 = rayAt(t, i + 2);
+    b.r3 = rayAt(t, i + 3);
+    b.d3 = depthAt(b.r3.xy);
+    b.d2 = depthAt(b.r2.xy);
+    b.d1 = depthAt(b.r1.xy);
+    b.d0 = depthAt(b.r0.xy);
+    return b;
+}
+
+// v1's test: four branches, the nearest first.
+int firstHitBranching(Batch b, int i, int valid, float maxThickness) {
+    if (isHit(b.r0, b.d0, maxThickness))
+        return i;
+    if (1 < valid && isHit(b.r1, b.d1, maxThickness))
+        return i + 1;
+    if (2 < valid && isHit(b.r2, b.d2, maxThickness))
+        return i + 2;
+    if (3 < valid && isHit(b.r3, b.d3, maxThickness))
+        return i + 3;
+    return -1;
+}
+
+// v2's test: conditional assignment in the order 3, 2, 1, 0 so the nearest wins.
+int firstHitSelecting(Batch b, int i, int valid, float maxThickness) {
+    int hitIndex = -1;
+    hitIndex = (3 < valid && isHit(b.r3, b.d3, maxThickness)) ? i + 3 : hitIndex;
+    hitIndex = (2 < valid && isHit(b.r2, b.d2, maxThickness)) ? i + 2 : hitIndex;
+    hitIndex = (1 < valid && isHit(b.r1, b.d1, maxThickness)) ? i + 1 : hitIndex;
+    hitIndex = isHit(b.r0, b.d0, maxThickness) ? i : hitIndex;
+    return hitIndex;
+}
 
 // v1: four samples per iteration (batched texture fetches), then four branches.
 int traceLinearV1(LinearTrace t, float maxThickness, inout uint samples) {
     int i = 0;
     for (; i + 4 <= t.limit; i += 4) {
         samples += 4u;
-        vec3 r0 = rayAt(t, i), r1 = rayAt(t, i + 1), r2 = rayAt(t, i + 2), r3 = rayAt(t, i + 3);
-        float d3 = depthAt(r3.xy);
-        float d2 = depthAt(r2.xy);
-        float d1 = depthAt(r1.xy);
-        float d0 = depthAt(r0.xy);
-        if (isHit(r0, d0, maxThickness))
-            return i;
-        if (isHit(r1, d1, maxThickness))
-            return i + 1;
-        if (isHit(r2, d2, maxThickness))
-            return i + 2;
-        if (isHit(r3, d3, maxThickness))
-            return i + 3;
+        int hit = firstHitBranching(fetchBatch(t, i), i, 4, maxThickness);
+        if (hit != -1)
+            return hit;
     }
     if (i < t.limit) { // the last, partial batch
         samples += 4u;
-        vec3 r0 = rayAt(t, i), r1 = rayAt(t, i + 1), r2 = rayAt(t, i + 2), r3 = rayAt(t, i + 3);
-        float d3 = depthAt(r3.xy);
-        float d2 = depthAt(r2.xy);
-        float d1 = depthAt(r1.xy);
-        float d0 = depthAt(r0.xy);
-        if (isHit(r0, d0, maxThickness))
-            return i;
-        if (i + 1 < t.limit && isHit(r1, d1, maxThickness))
-            return i + 1;
-        if (i + 2 < t.limit && isHit(r2, d2, maxThickness))
-            return i + 2;
-        if (i + 3 < t.limit && isHit(r3, d3, maxThickness))
-            return i + 3;
+        return firstHitBranching(fetchBatch(t, i), i, t.limit - i, maxThickness);
     }
     return -1;
 }
 
-// v2: four samples per iteration, hits chosen by conditional assignment in the order
-// 3, 2, 1, 0 so the nearest wins; one branch per batch.
+// v2: four samples per iteration, hits chosen by conditional assignment; one branch per
+// batch.
 int traceLinearV2(LinearTrace t, float maxThickness, inout uint samples) {
-    int hitIndex = -1;
     int i = 0;
     for (; i + 4 <= t.limit; i += 4) {
         samples += 4u;
-        vec3 r0 = rayAt(t, i), r1 = rayAt(t, i + 1), r2 = rayAt(t, i + 2), r3 = rayAt(t, i + 3);
-        float d3 = depthAt(r3.xy);
-        float d2 = depthAt(r2.xy);
-        float d1 = depthAt(r1.xy);
-        float d0 = depthAt(r0.xy);
-        float t3 = r3.z - d3, t2 = r2.z - d2, t1 = r1.z - d1, t0 = r0.z - d0;
-        hitIndex = (d3 < 1.0 && t3 >= 0.0 && t3 < maxThickness) ? i + 3 : hitIndex;
-        hitIndex = (d2 < 1.0 && t2 >= 0.0 && t2 < maxThickness) ? i + 2 : hitIndex;
-        hitIndex = (d1 < 1.0 && t1 >= 0.0 && t1 < maxThickness) ? i + 1 : hitIndex;
-        hitIndex = (d0 < 1.0 && t0 >= 0.0 && t0 < maxThickness) ? i : hitIndex;
-        if (hitIndex != -1)
-            return hitIndex;
+        int hit = firstHitSelecting(fetchBatch(t, i), i, 4, maxThickness);
+        if (hit != -1)
+            return hit;
     }
     if (i < t.limit) { // the last, partial batch
         samples += 4u;
-        vec3 r0 = rayAt(t, i), r1 = rayAt(t, i + 1), r2 = rayAt(t, i + 2), r3 = rayAt(t, i + 3);
-        float d3 = depthAt(r3.xy);
-        float d2 = depthAt(r2.xy);
-        float d1 = depthAt(r1.xy);
-        float d0 = depthAt(r0.xy);
-        float t3 = r3.z - d3, t2 = r2.z - d2, t1 = r1.z - d1, t0 = r0.z - d0;
-        hitIndex = (i + 3 < t.limit && d3 < 1.0 && t3 >= 0.0 && t3 < maxThickness) ? i + 3 : hitIndex;
-        hitIndex = (i + 2 < t.limit && d2 < 1.0 && t2 >= 0.0 && t2 < maxThickness) ? i + 2 : hitIndex;
-        hitIndex = (i + 1 < t.limit && d1 < 1.0 && t1 >= 0.0 && t1 < maxThickness) ? i + 1 : hitIndex;
-        hitIndex = (d0 < 1.0 && t0 >= 0.0 && t0 < maxThickness) ? i : hitIndex;
+        return firstHitSelecting(fetchBatch(t, i), i, t.limit - i, maxThickness);
     }
-    return hitIndex;
+    return -1;
 }
 
 #endif
