@@ -22,6 +22,8 @@ add_library(glint_engine
   graph/compile_lifetimes.cpp
   graph/compile_memory.cpp
   graph/compile_validate.cpp
+  graph/compile_content.cpp
+  graph/compile_declarations.cpp
   graph/compiler.cpp
   graph/executor.cpp
   graph/graph_export.cpp

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <map>
+#include <tuple>
 
 namespace glint::graph::detail {
 namespace {
@@ -61,6 +62,10 @@ std::optional<ImageBarrier> transition(SubresourceState& s, const Use& use) {
         s.readStages = VK_PIPELINE_STAGE_2_NONE;
         s.readAccess = VK_ACCESS_2_NONE;
     } else {
+        // A layout transition is a write, ordered before this barrier's destination stages
+        // only: a later read in the same layout at another stage must wait for it, so
+        // those stages join the pending write (which chains to the transition).
+        s.writeStage |= use.stage;
         s.readStages = use.stage;
         s.readAccess = use.access;
     }
@@ -117,16 +122,24 @@ std::optional<BufferBarrier> bufferTransition(BufferState& s, const Use& use) {
     return b;
 }
 
-// Whether a later kept pass needs the version this access produced.
-bool contentUsedLater(const GraphIndex& index, const std::vector<bool>& culled, const AccessDecl& a) {
-    const auto& versions = index.versions[a.resource];
-    if (a.version + 1 >= versions.size())
-        return false;
-    const VersionUse& next = versions[a.version + 1];
-    for (PassId p : next.readers)
-        if (!culled[p])
-            return true;
-    return false;
+// (resource, mip, producer) for every mip content that a kept pass reads: a write is
+// stored only if some later reader, of any version, sees it (not only the next version).
+using ContentUse = std::tuple<ResourceId, uint32_t, PassId>;
+
+std::vector<ContentUse> contentRead(const GraphDesc& desc, const GraphIndex& index,
+                                    const CompiledGraph& graph) {
+    std::vector<ContentUse> used;
+    for (const PassPlan& plan : graph.passes)
+        for (const AccessDecl& a : desc.passes[plan.pass].accesses) {
+            if (!needsContent(a))
+                continue;
+            const VersionUse& use = index.versions[a.resource][a.version];
+            for (uint32_t m = a.range.baseMip; m < mipEnd(a, index.mips[a.resource]); ++m)
+                if (use.content[m] != kInvalidId && use.content[m] != plan.pass)
+                    used.emplace_back(a.resource, m, use.content[m]);
+        }
+    std::sort(used.begin(), used.end());
+    return used;
 }
 
 template <class Key> Use& findOrAdd(std::vector<std::pair<Key, Use>>& uses, const Key& key) {
@@ -166,6 +179,7 @@ void planBarriers(const GraphDesc& desc, const GraphIndex& index, CompiledGraph&
     // reused across passes, because a pass touches few resources.
     std::vector<std::pair<std::pair<ResourceId, uint32_t>, Use>> imageUses;
     std::vector<std::pair<ResourceId, Use>> bufferUses;
+    const std::vector<ContentUse> read = contentRead(desc, index, graph);
     for (PassPlan& passPlan : graph.passes) {
         const PassDecl& pass = desc.passes[passPlan.pass];
         imageUses.clear();
@@ -217,8 +231,9 @@ void planBarriers(const GraphDesc& desc, const GraphIndex& index, CompiledGraph&
             att.mip = a.range.baseMip;
             att.depth = a.access != Access::ColorAttachment;
             att.layout = accessInfo(a.access, pass.kind, res.kind).layout;
-            const bool hasContent = a.version > 0 || (res.imported && res.importedState.hasContent) ||
-                                    res.historyOf != kInvalidId;
+            // Per mip: at version > 0 the mip may still hold nothing (only other mips written).
+            const bool hasContent = index.versions[a.resource][a.version].content[att.mip] != kInvalidId ||
+                                    hasInitialContent(res);
             if (a.clear) {
                 att.load = VK_ATTACHMENT_LOAD_OP_CLEAR;
                 att.clear = *a.clear;
@@ -232,7 +247,8 @@ void planBarriers(const GraphDesc& desc, const GraphIndex& index, CompiledGraph&
                     res.imported || res.hasHistory ||
                     std::any_of(desc.outputs.begin(), desc.outputs.end(),
                                 [&](const OutputDecl& o) { return o.resource == a.resource; });
-                att.store = leaves || contentUsedLater(index, graph.culled, a)
+                att.store = leaves || std::binary_search(read.begin(), read.end(),
+                                                         ContentUse{a.resource, att.mip, passPlan.pass})
                                 ? VK_ATTACHMENT_STORE_OP_STORE
                                 : VK_ATTACHMENT_STORE_OP_DONT_CARE;
             }
@@ -253,7 +269,9 @@ void planBarriers(const GraphDesc& desc, const GraphIndex& index, CompiledGraph&
         } else if (res.imported && res.kind == ResourceKind::Buffer) {
             final.stage = res.importedState.finalStage;
             final.access = res.importedState.finalAccess;
-        } else if (res.hasHistory && graph.resources[r].used) {
+        } else if ((res.hasHistory || res.historyOf != kInvalidId) && graph.resources[r].used) {
+            // Both images of a pair end in the history layout: either may be next frame's
+            // `previous` (the executor swaps them only after a frame that wrote `current`).
             final.layout = res.historyLayout;
             final.stage = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
             final.access = VK_ACCESS_2_MEMORY_READ_BIT;

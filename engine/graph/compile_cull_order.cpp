@@ -12,24 +12,56 @@ std::vector<std::vector<PassId>> dependencyEdges(const GraphDesc& desc, const Gr
                                                  const std::vector<bool>& culled) {
     std::vector<std::vector<PassId>> edges(desc.passes.size());
     auto add = [&](PassId from, PassId to) {
-        if (from == kInvalidId || from == to || culled[from] || culled[to])
-            return;
-        if (std::find(edges[from].begin(), edges[from].end(), to) == edges[from].end())
-            edges[from].push_back(to);
+        if (from != kInvalidId && to != kInvalidId && from != to && !culled[from] && !culled[to])
+            edges[from].push_back(to); // duplicates removed at the end: no scan per edge
     };
-    for (const auto& versions : index.versions)
-        for (const VersionUse& v : versions) {
-            for (PassId reader : v.readers)
-                add(v.producer, reader);
-            for (PassId writer : v.overwriters) {
-                add(v.producer, writer); // write after write
-                for (PassId reader : v.readers)
-                    add(reader, writer); // write after read
+    std::vector<PassId> nextWriter; // per version: the first surviving writer of it or later
+    for (const auto& versions : index.versions) {
+        // A reader of any version must run before the next writer that survives culling:
+        // with a culled writer in between, the edge goes past it (write after read).
+        nextWriter.assign(versions.size() + 1, kInvalidId);
+        for (std::size_t v = versions.size(); v-- > 0;) {
+            nextWriter[v] = nextWriter[v + 1];
+            for (PassId w : versions[v].overwriters)
+                if (!culled[w])
+                    nextWriter[v] = w;
+        }
+        for (std::size_t v = 0; v < versions.size(); ++v) {
+            const VersionUse& use = versions[v];
+            for (PassId reader : use.readers) {
+                add(use.producer, reader);
+                add(reader, nextWriter[v]);
+            }
+            for (PassId writer : use.overwriters) {
+                add(use.producer, writer);      // write after write
+                add(writer, nextWriter[v + 1]); // ... through culled writers too
             }
         }
-    for (auto& out : edges)
+    }
+    // Read after write, per mip: a reader waits for the producer of each mip it reads, which
+    // may be older than its version's producer (single-mip writes in between).
+    for (PassId p = 0; p < desc.passes.size(); ++p)
+        for (const AccessDecl& a : desc.passes[p].accesses) {
+            if (!needsContent(a))
+                continue;
+            const VersionUse& use = index.versions[a.resource][a.version];
+            PassId last = kInvalidId;
+            for (uint32_t m = a.range.baseMip; m < mipEnd(a, index.mips[a.resource]); ++m)
+                if (use.content[m] != last)
+                    add(last = use.content[m], p);
+        }
+    for (auto& out : edges) {
         std::sort(out.begin(), out.end());
+        out.erase(std::unique(out.begin(), out.end()), out.end());
+    }
     return edges;
+}
+
+std::size_t edgeCount(const std::vector<std::vector<PassId>>& edges) {
+    std::size_t n = 0;
+    for (const auto& out : edges)
+        n += out.size();
+    return n;
 }
 
 std::vector<bool> cull(const GraphDesc& desc, const GraphIndex& index) {
@@ -53,19 +85,25 @@ std::vector<bool> cull(const GraphDesc& desc, const GraphIndex& index) {
         if (root)
             keep(p);
     }
+    // An output needs the content of every mip of its last version, whoever wrote it.
     for (const OutputDecl& o : desc.outputs) {
         const auto& versions = index.versions[o.resource];
         if (!versions.empty())
-            keep(versions.back().producer);
+            for (PassId producer : versions.back().content)
+                keep(producer);
     }
     // Everything a kept pass needs stays. Lifetimes later extend over every kept pass that
     // touches a resource, so the inputs of a side-effect-only pass stay alive until it runs.
     while (!work.empty()) {
         const PassId p = work.back();
         work.pop_back();
-        for (const AccessDecl& a : desc.passes[p].accesses)
-            if (needsContent(a) && a.version < index.versions[a.resource].size())
-                keep(index.versions[a.resource][a.version].producer);
+        for (const AccessDecl& a : desc.passes[p].accesses) {
+            if (!needsContent(a))
+                continue;
+            const VersionUse& use = index.versions[a.resource][a.version];
+            for (uint32_t m = a.range.baseMip; m < mipEnd(a, index.mips[a.resource]); ++m)
+                keep(use.content[m]); // per mip: a clear of another mip does not hide its producer
+        }
     }
     std::vector<bool> culled(desc.passes.size());
     for (PassId p = 0; p < desc.passes.size(); ++p)
@@ -74,7 +112,10 @@ std::vector<bool> cull(const GraphDesc& desc, const GraphIndex& index) {
 }
 
 std::vector<PassId> order(const GraphDesc& desc, const GraphIndex& index, const std::vector<bool>& culled) {
-    const auto& edges = index.edges; // of all passes; culled ones are skipped below
+    // Edges again, now that culling is known: a reader's write-after-read edge goes to the
+    // next *surviving* writer. validate()'s edges (nothing culled) reach the same passes
+    // through chains, so a graph without cycles there has none here.
+    const auto edges = dependencyEdges(desc, index, culled);
     std::vector<uint32_t> indegree(desc.passes.size(), 0);
     for (PassId p = 0; p < desc.passes.size(); ++p)
         if (!culled[p])

@@ -29,14 +29,18 @@ bool needsContent(const AccessDecl& a) {
     return true; // read-write
 }
 
+bool readsContent(const AccessDecl& a) {
+    return !isWrite(a.access) || a.access == Access::StorageReadWrite;
+}
+
+uint32_t mipEnd(const AccessDecl& a, uint32_t mips) {
+    return a.range.mipCount == kAllMips ? mips : a.range.baseMip + a.range.mipCount;
+}
+
 namespace {
 
 [[noreturn]] void fail(const std::string& message) {
     throw GraphError("render graph: " + message);
-}
-
-bool hasInitialContent(const ResourceDecl& r) {
-    return (r.imported && r.importedState.hasContent) || r.historyOf != kInvalidId;
 }
 
 void checkAccessAgainstFormat(const GraphDesc& desc, const GraphIndex& index, PassId p, const AccessDecl& a) {
@@ -139,26 +143,34 @@ void checkPassConsistency(const GraphDesc& desc, const GraphIndex& index, PassId
 
 std::string describeCycle(const GraphDesc& desc, const std::vector<std::vector<PassId>>& edges,
                           const std::vector<bool>& remaining) {
-    // Every remaining node lies on or leads into a cycle: walk until a node repeats.
-    PassId start = 0;
-    while (!remaining[start])
-        ++start;
-    std::vector<PassId> path;
+    // After Kahn's algorithm every remaining pass still has a remaining predecessor (else
+    // its in-degree would have reached 0), but it may have no remaining successor (a pass
+    // downstream of a cycle). So walk predecessors: the walk must close a real cycle.
+    std::vector<PassId> predecessor(desc.passes.size(), kInvalidId);
+    for (PassId from = 0; from < edges.size(); ++from)
+        if (remaining[from])
+            for (PassId to : edges[from])
+                if (remaining[to] && predecessor[to] == kInvalidId)
+                    predecessor[to] = from;
+    PassId node = 0;
+    while (!remaining[node])
+        ++node;
     std::vector<int> seenAt(desc.passes.size(), -1);
-    PassId node = start;
+    std::vector<PassId> path;
     while (seenAt[node] < 0) {
         seenAt[node] = static_cast<int>(path.size());
         path.push_back(node);
-        for (PassId next : edges[node])
-            if (remaining[next]) {
-                node = next;
-                break;
-            }
+        node = predecessor[node];
     }
+    // path[seenAt[node]..] walks the cycle backwards; print it in execution direction.
+    std::vector<PassId> cycle(path.begin() + seenAt[node], path.end());
+    std::reverse(cycle.begin(), cycle.end());
+    // Start at the first declared pass of the cycle, so the message is stable.
+    std::rotate(cycle.begin(), std::min_element(cycle.begin(), cycle.end()), cycle.end());
     std::string text;
-    for (std::size_t i = static_cast<std::size_t>(seenAt[node]); i < path.size(); ++i)
-        text += "'" + desc.passes[path[i]].name + "' -> ";
-    return text + "'" + desc.passes[node].name + "'";
+    for (PassId p : cycle)
+        text += "'" + desc.passes[p].name + "' -> ";
+    return text + "'" + desc.passes[cycle.front()].name + "'";
 }
 
 } // namespace
@@ -190,6 +202,7 @@ GraphIndex validate(const GraphDesc& desc) {
                 fail(resourceLabel(desc, r) + ": texture extent is 0");
         }
     }
+    checkDeclarations(desc);
     for (const OutputDecl& o : desc.outputs)
         if (o.resource >= desc.resources.size())
             fail("output names an unknown resource id " + std::to_string(o.resource));
@@ -214,32 +227,27 @@ GraphIndex validate(const GraphDesc& desc) {
                          " is written by both " + passLabel(desc, next.producer) + " and " +
                          passLabel(desc, p) + "; write the handle the first write returned");
                 next.producer = p;
-                auto& over = use(a.resource, a.version).overwriters;
-                if (std::find(over.begin(), over.end(), p) == over.end())
-                    over.push_back(p);
+                VersionUse& overwritten = use(a.resource, a.version);
+                // Passes come in order, so a pass already listed is the last one: O(1), not a
+                // scan (one producer may have 100,000 readers).
+                if (overwritten.overwriters.empty() || overwritten.overwriters.back() != p)
+                    overwritten.overwriters.push_back(p);
+                const uint32_t mips = index.mips[a.resource];
+                overwritten.overwritten.resize(mips, 0);
+                for (uint32_t m = a.range.baseMip; m < mipEnd(a, mips); ++m)
+                    overwritten.overwritten[m] = 1;
             }
             if (needsContent(a)) {
                 auto& readers = use(a.resource, a.version).readers;
-                if (std::find(readers.begin(), readers.end(), p) == readers.end())
+                if (readers.empty() || readers.back() != p)
                     readers.push_back(p);
             }
         }
         checkPassConsistency(desc, index, p, scratch);
     }
-    // Reads of content that nobody produced.
-    for (PassId p = 0; p < desc.passes.size(); ++p)
-        for (const AccessDecl& a : desc.passes[p].accesses) {
-            if (!needsContent(a))
-                continue;
-            const ResourceDecl& res = desc.resources[a.resource];
-            if (a.version == 0 && !hasInitialContent(res))
-                fail(passLabel(desc, p) + " reads " + resourceLabel(desc, a.resource) +
-                     ", but no pass writes it (and it is not imported with content)");
-            if (a.version > 0 && index.versions[a.resource][a.version].producer == kInvalidId)
-                fail(passLabel(desc, p) + " uses version " + std::to_string(a.version) + " of " +
-                     resourceLabel(desc, a.resource) + ", which no pass writes");
-        }
-    // Cycles (possible only in hand-built descriptions: versioned handles prevent them).
+    trackContent(desc, index);
+    // Cycles. Versioned handles do not prevent them: a pass that reads an old version of
+    // one resource while its producer reads what that pass writes closes a loop.
     const std::vector<bool> none(desc.passes.size(), false);
     index.edges = dependencyEdges(desc, index, none);
     const auto& edges = index.edges;

@@ -17,6 +17,9 @@ struct ResourceDecl {
     // For an imported texture: its real extent and mips (the graph does not own it).
     Extent importedExtent;
     uint32_t importedMips = 1;
+    // For an imported image: the usage it was created with (0: not known, e.g. a shape-only
+    // import); every access must fit it.
+    VkImageUsageFlags importedImageUsage = 0;
     // History pair: `previous` holds the value `current` had at the end of the last frame.
     // Both live across frames in their own memory (never aliased).
     ResourceId historyOf = kInvalidId; // set on the previous-frame resource

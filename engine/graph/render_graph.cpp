@@ -100,6 +100,7 @@ TextureHandle RenderGraph::importTexture(std::string name, gpu::Image& image, co
     const TextureHandle handle =
         importTexture(std::move(name), i.format, {i.width, i.height}, i.mipLevels, state);
     desc_.resources[handle.id].texture.layers = i.arrayLayers;
+    desc_.resources[handle.id].importedImageUsage = i.usage;
     importedImages_[handle.id] = &image;
     return handle;
 }

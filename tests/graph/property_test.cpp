@@ -46,7 +46,9 @@ RenderGraph randomGraph(uint32_t seed) {
                 for (uint32_t r : reads)
                     b.sample(latest[r]);
                 const uint32_t mips = glint::graph::textureMips(g.desc(), g.desc().resources[target]);
-                if (graphics) {
+                // An attachment writes one mip; sampling the whole pyramid afterwards would
+                // read mips nothing wrote, which the compiler rejects.
+                if (graphics && mips == 1) {
                     latest[target] = b.colorAttachment(latest[target],
                                                        pick(2) ? std::optional(ClearValue{}) : std::nullopt);
                 } else if (mips > 1 && written[target] && pick(2)) {
@@ -81,7 +83,10 @@ void checkPlan(const RenderGraph& g, const CompiledGraph& c, uint32_t seed) {
     std::map<std::pair<ResourceId, uint32_t>, uint32_t> producedAt;
     for (uint32_t i = 0; i < c.passes.size(); ++i) {
         for (const AccessDecl& a : d.passes[c.passes[i].pass].accesses) {
-            if (glint::graph::detail::needsContent(a) && a.version > 0) {
+            // Version-level only for true reads: a single-mip write of an older version may be
+            // culled when nobody reads that mip (content is tracked per mip).
+            if (glint::graph::detail::readsContent(a) && a.version > 0 && a.range.mipCount == kAllMips &&
+                c.resources[a.resource].mipLevels == 1) {
                 auto it = producedAt.find({a.resource, a.version});
                 ASSERT_NE(it, producedAt.end()) << d.passes[c.passes[i].pass].name << " reads " << a.resource
                                                 << " v" << a.version << " before it is written";
