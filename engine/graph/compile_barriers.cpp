@@ -266,13 +266,15 @@ void planBarriers(const GraphDesc& desc, const GraphIndex& index, CompiledGraph&
             final.layout = res.importedState.finalLayout;
             final.stage = res.importedState.finalStage;
             final.access = res.importedState.finalAccess;
-        } else if (res.imported && res.kind == ResourceKind::Buffer) {
+        } else if (res.imported) {
+            // Left in its last layout, but the declared next user still waits for the
+            // graph's writes (final.layout UNDEFINED: per mip, keep the layout it has).
             final.stage = res.importedState.finalStage;
             final.access = res.importedState.finalAccess;
         } else if ((res.hasHistory || res.historyOf != kInvalidId) && graph.resources[r].used) {
             // Both images of a pair end in the history layout: either may be next frame's
             // `previous` (the executor swaps them only after a frame that wrote `current`).
-            final.layout = res.historyLayout;
+            final.layout = (res.hasHistory ? res : desc.resources[res.historyOf]).historyLayout;
             final.stage = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
             final.access = VK_ACCESS_2_MEMORY_READ_BIT;
         } else {
@@ -288,7 +290,8 @@ void planBarriers(const GraphDesc& desc, const GraphIndex& index, CompiledGraph&
         for (uint32_t m = 0; m < images[r].size(); ++m) {
             SubresourceState& s = images[r][m];
             const bool pendingWrite = s.writeStage != VK_PIPELINE_STAGE_2_NONE;
-            if (s.layout == final.layout && (!pendingWrite || !graph.resources[r].used))
+            const VkImageLayout target = final.layout == VK_IMAGE_LAYOUT_UNDEFINED ? s.layout : final.layout;
+            if (s.layout == target && (!pendingWrite || !graph.resources[r].used))
                 continue;
             ImageBarrier b;
             b.resource = r;
@@ -298,7 +301,7 @@ void planBarriers(const GraphDesc& desc, const GraphIndex& index, CompiledGraph&
             b.dstStage = final.stage;
             b.dstAccess = final.access;
             b.oldLayout = s.layout;
-            b.newLayout = final.layout;
+            b.newLayout = target;
             appendMerged(graph.finalBarriers.images, b);
         }
     }

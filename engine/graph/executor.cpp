@@ -4,6 +4,7 @@
 #include "gpu/buffer.h"
 #include "gpu/context.h"
 #include "gpu/format.h"
+#include "graph/access_info.h"
 
 #include <algorithm>
 
@@ -72,6 +73,43 @@ std::string describe(const ResourceDecl& d, const ResourcePlan& p) {
            "|" + std::to_string(p.bufferUsage) + "|" + std::to_string(d.buffer.size);
 }
 
+// A history's identity across frames: its name (unique per graph) and its shape. Usage
+// flags are not part of it: they follow this frame's accesses, and a frame that adds a
+// copy of `current` must not zero the history.
+std::string historyShape(const ResourceDecl& d, const ResourcePlan& p) {
+    return std::to_string(int(d.texture.format)) + "|" + std::to_string(p.extent.width) + "x" +
+           std::to_string(p.extent.height) + "|" + std::to_string(p.mipLevels) + "|" +
+           std::to_string(p.layers);
+}
+
+// Every usage the device supports for the format (optimal tiling), plus what the plan needs:
+// later frames may access the history differently without recreating its images.
+VkImageUsageFlags historyUsage(const gpu::Context& context, VkFormat format, VkImageUsageFlags planned) {
+    VkFormatProperties props{};
+    vkGetPhysicalDeviceFormatProperties(context.physicalDevice(), format, &props);
+    const VkFormatFeatureFlags f = props.optimalTilingFeatures;
+    VkImageUsageFlags usage = planned | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+    if (f & VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT)
+        usage |= VK_IMAGE_USAGE_SAMPLED_BIT;
+    if (f & VK_FORMAT_FEATURE_STORAGE_IMAGE_BIT)
+        usage |= VK_IMAGE_USAGE_STORAGE_BIT;
+    if (f & VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT)
+        usage |= VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT;
+    if (f & VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT)
+        usage |= VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT;
+    if (f & VK_FORMAT_FEATURE_TRANSFER_SRC_BIT)
+        usage |= VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+    return usage;
+}
+
+bool planWrites(const GraphDesc& desc, const CompiledGraph& plan, ResourceId resource) {
+    for (const PassPlan& p : plan.passes)
+        for (const AccessDecl& a : desc.passes[p.pass].accesses)
+            if (a.resource == resource && isWrite(a.access))
+                return true;
+    return false;
+}
+
 } // namespace
 
 GraphExecutor::GraphExecutor(gpu::Context& context) : context_(context) {}
@@ -123,17 +161,24 @@ void GraphExecutor::bindHistories(const RenderGraph& graph, VkCommandBuffer cmd)
         if (current == kInvalidId)
             continue;
         const ResourceDecl& decl = desc.resources[current];
-        const gpu::ImageDesc imageDesc = imageDescFor(decl, plan_.resources[current]);
-        HistoryPair& pair = histories_[decl.name];
-        const std::string signature = describe(decl, plan_.resources[current]);
-        if (pair.signature != signature) {
+        gpu::ImageDesc imageDesc = imageDescFor(decl, plan_.resources[current]);
+        HistoryPair& pair = histories_[decl.name]; // names are unique per graph (the compiler checks)
+        const std::string signature = historyShape(decl, plan_.resources[current]);
+        const VkImageUsageFlags needed = plan_.resources[current].imageUsage;
+        if (pair.signature != signature || (pair.usage & needed) != needed) {
+            // A new shape starts a new history (zeroed); usage is the union over frames.
+            pair.usage = historyUsage(context_, decl.texture.format, needed | pair.usage);
+            imageDesc.usage = pair.usage;
             pair.images[0] = std::make_unique<gpu::Image>(context_, imageDesc);
             pair.images[1] = std::make_unique<gpu::Image>(context_, imageDesc);
             pair.signature = signature;
             pair.initialized = false;
-        } else {
+            pair.currentWritten = false;
+        } else if (pair.currentWritten) {
             std::swap(pair.images[0], pair.images[1]); // last frame's current becomes this frame's previous
         }
+        // A frame that does not write `current` leaves the history as it was: no swap next frame.
+        pair.currentWritten = planWrites(desc, plan_, current);
         physical_[current].image = pair.images[0].get();
         physical_[previous].image = pair.images[1].get();
         if (pair.initialized)

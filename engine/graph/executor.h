@@ -55,7 +55,9 @@ public:
 
 private:
     struct HistoryPair {
-        std::string signature;
+        std::string signature; // shape only: see historyShape() in executor.cpp
+        VkImageUsageFlags usage = 0;
+        bool currentWritten = false; // by the last frame: swap before the next one
         std::unique_ptr<gpu::Image> images[2];
         bool initialized = false;
     };

@@ -272,3 +272,66 @@ TEST_F(GpuTest, HistoryTextureCarriesLastFramesValue) {
         EXPECT_EQ(*value.texel<uint32_t>(15, 7), frame);
     }
 }
+
+// Issue #17 B5: a history keeps last frame's value when a frame changes how it accesses
+// `current` (adds a copy: new usage flags) or does not touch the history at all. Before
+// the fix both images were recreated and zeroed, so the counter restarted at 1.
+TEST_F(GpuTest, HistorySurvivesChangedAccessesAndUntouchedFrames) {
+    auto& ctx = context();
+    gpu::ComputePipeline step(ctx, "test_history.comp",
+                              {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}, {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}},
+                              0);
+    GraphExecutor executor(ctx);
+    gpu::Image output(ctx, {"counter-out", VK_FORMAT_R32_UINT, 16, 8, 1, 1,
+                            VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT});
+    struct Frame {
+        bool count;
+        bool exportValue;
+        uint32_t expected;
+    };
+    // Frame 1 counts without a copy; frame 2 adds the copy; frame 3 leaves the history alone.
+    const Frame frames[] = {{true, false, 0}, {true, true, 2}, {false, false, 0}, {true, true, 3}};
+    for (const Frame& f : frames) {
+        RenderGraph g({16, 8});
+        auto history = g.createHistoryTexture("counter", {VK_FORMAT_R32_UINT}, VK_IMAGE_LAYOUT_GENERAL);
+        auto out = g.importTexture("counter-out", output, ImportedState::leftForTransferRead());
+        if (f.count)
+            g.addPass(
+                "count", PassKind::Compute,
+                [&](PassBuilder& b) {
+                    b.readStorage(history.previous);
+                    history.current = b.writeStorage(history.current);
+                },
+                [&, history](PassContext& pc) {
+                    vkCmdBindPipeline(pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, step.handle());
+                    gpu::DescriptorWriter()
+                        .storageImage(0, pc.view(history.previous))
+                        .storageImage(1, pc.view(history.current))
+                        .push(ctx, pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, step.layout());
+                    dispatch2d(pc.cmd(), pc.extent(history.current));
+                });
+        if (f.exportValue)
+            g.addPass(
+                "export", PassKind::Transfer,
+                [&](PassBuilder& b) {
+                    b.copySource(history.current);
+                    out = b.copyDestination(out);
+                },
+                [&, history, out](PassContext& pc) {
+                    VkImageCopy region{};
+                    region.srcSubresource = region.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+                    region.extent = {16, 8, 1};
+                    vkCmdCopyImage(pc.cmd(), pc.image(history.current).handle(),
+                                   VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, pc.image(out).handle(),
+                                   VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+                });
+        executor.execute(g);
+        if (!f.exportValue)
+            continue;
+        const auto value =
+            gpu::readImage(ctx, output, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                           VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+        EXPECT_EQ(*value.texel<uint32_t>(0, 0), f.expected);
+        EXPECT_EQ(*value.texel<uint32_t>(15, 7), f.expected);
+    }
+}

@@ -2,6 +2,7 @@
 // plan of a deferred frame with a per-mip pyramid, and of a history resource.
 #include "graph/graph_export.h"
 #include "graph_fixtures.h"
+#include "plan_checker.h"
 
 using namespace glint::graph;
 using glint::testing::compile;
@@ -77,6 +78,10 @@ RenderGraph deferredFrame() {
 TEST(BarrierPlan, DeferredFrameMatchesGolden) {
     const RenderGraph g = deferredFrame();
     expectMatchesGolden("graph/deferred_frame.txt", planText(g.desc(), compile(g)));
+    for (bool aliasing : {true, false}) {
+        const auto problems = glint::testing::checkPlan(g.desc(), compile(g, aliasing));
+        EXPECT_TRUE(problems.empty()) << problems.front();
+    }
 }
 
 TEST(BarrierPlan, HistoryResourceMatchesGolden) {
@@ -97,6 +102,8 @@ TEST(BarrierPlan, HistoryResourceMatchesGolden) {
     EXPECT_FALSE(c.resources[history.current.id].aliasable);
     EXPECT_FALSE(c.resources[history.previous.id].aliasable);
     expectMatchesGolden("graph/history.txt", planText(g.desc(), c));
+    const auto problems = glint::testing::checkPlan(g.desc(), c);
+    EXPECT_TRUE(problems.empty()) << problems.front();
 }
 
 TEST(BarrierPlan, AttachmentOpsFollowFirstAndLastUse) {

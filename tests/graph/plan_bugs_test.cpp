@@ -2,6 +2,7 @@
 // for issue #15's quadratic fan-out. Each case is the issue's reproducer, as plain data.
 #include "graph/compile_phases.h"
 #include "graph_fixtures.h"
+#include "plan_checker.h"
 
 using namespace glint::graph;
 using glint::testing::compile;
@@ -46,6 +47,7 @@ TEST(PlanBugs, ClearOfOneMipKeepsTheOtherMipsProducer) {
         noop);
     const CompiledGraph c = compile(g);
     ASSERT_FALSE(c.culled[mip0]) << "read0 reads mip 0, which only 'mip0' wrote";
+    EXPECT_TRUE(glint::testing::checkPlan(g.desc(), c).empty());
     EXPECT_EQ(attachmentOf(c, mip0).store, VK_ATTACHMENT_STORE_OP_STORE);
 }
 
@@ -108,6 +110,7 @@ TEST(PlanBugs, WriteAfterReadThroughACulledWriter) {
     const CompiledGraph c = compile(g);
     ASSERT_TRUE(c.culled[w1]);
     EXPECT_LT(c.orderOf(read), c.orderOf(w2)) << "read would see W2's clear instead of P0's";
+    EXPECT_TRUE(glint::testing::checkPlan(g.desc(), c).empty());
 }
 
 // B3: the transition to the read layout is a write; a read at another stage waits for it.
@@ -138,6 +141,7 @@ TEST(PlanBugs, ReadAfterTransitionAtAnotherStageGetsABarrier) {
         waits |= b.resource == img.id && (b.srcStage & VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT) &&
                  (b.dstStage & VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT);
     EXPECT_TRUE(waits) << "the compute read races with the fragment-stage layout transition";
+    EXPECT_TRUE(glint::testing::checkPlan(g.desc(), c).empty());
 }
 
 // B3 with a history whose history layout differs from the read layout.
