@@ -1,0 +1,95 @@
+// GPU reproducers of issue #17's plan bugs, on lavapipe with synchronization validation
+// (the GpuTest guard fails on any message): each shows the pixels the declarations ask for.
+// Clears are attachment load ops and reads are copies, so no shader is involved.
+#include "gpu/image.h"
+#include "gpu/readback.h"
+#include "gpu_test.h"
+#include "graph/executor.h"
+
+using glint::testing::GpuTest;
+using namespace glint;
+using namespace glint::graph;
+
+namespace {
+
+constexpr uint32_t kSize = 8;
+
+gpu::Image makeOutput(gpu::Context& ctx) {
+    return gpu::Image(ctx, {"out", VK_FORMAT_R8G8B8A8_UNORM, kSize, kSize, 1, 1,
+                            VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT});
+}
+
+// A transfer pass copying mip 0 of `source` into the imported output.
+void addCopyOut(RenderGraph& g, TextureHandle source, TextureHandle& out, const char* name) {
+    g.addPass(
+        name, PassKind::Transfer,
+        [&](PassBuilder& b) {
+            b.copySource(source);
+            out = b.copyDestination(out);
+        },
+        [source, out](PassContext& pc) {
+            VkImageCopy region{};
+            region.srcSubresource = region.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+            region.extent = {kSize, kSize, 1};
+            vkCmdCopyImage(pc.cmd(), pc.image(source).handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                           pc.image(out).handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+        });
+}
+
+uint32_t corner(gpu::Context& ctx, gpu::Image& out) {
+    const auto pixels = gpu::readImage(ctx, out, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                                       VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+    return *pixels.texel<uint32_t>(kSize - 1, kSize - 1);
+}
+
+constexpr uint32_t kRed = 0xff0000ffu; // RGBA8 (1, 0, 0, 1) read as a little-endian word
+
+} // namespace
+
+// B1: clearing mip 1 culled the pass that cleared mip 0, so the copy read garbage.
+TEST_F(GpuTest, ClearOfOneMipKeepsTheOtherMipOnTheGpu) {
+    auto& ctx = context();
+    gpu::Image output = makeOutput(ctx);
+    RenderGraph g({kSize, kSize});
+    auto t = g.createTexture("pyramid", {VK_FORMAT_R8G8B8A8_UNORM, TextureSize::absolute(kSize, kSize), 2});
+    auto out = g.importTexture("out", output, ImportedState::leftForTransferRead());
+    g.addPass(
+        "mip0", PassKind::Graphics,
+        [&](PassBuilder& b) { t = b.colorAttachment(t, ClearValue::rgba(1, 0, 0, 1), 0); },
+        [](PassContext&) {});
+    g.addPass(
+        "mip1", PassKind::Graphics,
+        [&](PassBuilder& b) { t = b.colorAttachment(t, ClearValue::rgba(0, 1, 0, 1), 1); },
+        [](PassContext&) {});
+    addCopyOut(g, t, out, "read0");
+    GraphExecutor executor(ctx);
+    executor.execute(g);
+    EXPECT_EQ(corner(ctx, output), kRed);
+}
+
+// B2: `read` of v1 ran after W2's clear of v2 (W1 in between was culled).
+TEST_F(GpuTest, ReaderOfAnOldVersionRunsBeforeTheNextSurvivingWriter) {
+    auto& ctx = context();
+    gpu::Image output = makeOutput(ctx);
+    RenderGraph g({kSize, kSize});
+    auto t = g.createTexture("t", {VK_FORMAT_R8G8B8A8_UNORM, TextureSize::absolute(kSize, kSize)});
+    auto out = g.importTexture("out", output, ImportedState::leftForTransferRead());
+    TextureHandle v1, v2;
+    g.addPass(
+        "P0", PassKind::Graphics,
+        [&](PassBuilder& b) { v1 = b.colorAttachment(t, ClearValue::rgba(1, 0, 0, 1)); },
+        [](PassContext&) {});
+    g.addPass(
+        "W1", PassKind::Graphics, [&](PassBuilder& b) { v2 = b.colorAttachment(v1); }, [](PassContext&) {});
+    g.addPass(
+        "W2", PassKind::Graphics,
+        [&](PassBuilder& b) {
+            (void)b.colorAttachment(v2, ClearValue::rgba(0, 1, 0, 1));
+            b.sideEffect();
+        },
+        [](PassContext&) {});
+    addCopyOut(g, v1, out, "read");
+    GraphExecutor executor(ctx);
+    executor.execute(g);
+    EXPECT_EQ(corner(ctx, output), kRed) << "read must see P0's clear, not W2's";
+}
