@@ -2,6 +2,7 @@
 // (the GpuTest guard fails on any message): each shows the pixels the declarations ask for.
 // Clears are attachment load ops and reads are copies, so no shader is involved.
 #include "gpu/image.h"
+#include "gpu/pipeline.h"
 #include "gpu/readback.h"
 #include "gpu_test.h"
 #include "graph/executor.h"
@@ -92,4 +93,80 @@ TEST_F(GpuTest, ReaderOfAnOldVersionRunsBeforeTheNextSurvivingWriter) {
     GraphExecutor executor(ctx);
     executor.execute(g);
     EXPECT_EQ(corner(ctx, output), kRed) << "read must see P0's clear, not W2's";
+}
+
+// B3: an import arriving with content in SHADER_READ_ONLY_OPTIMAL (default initial stage)
+// is sampled by a fragment pass, then by a compute pass. The transition to the read layout
+// is a write made for the fragment stage only; without a barrier before the compute read
+// synchronization validation reports SYNC-HAZARD-READ-AFTER-WRITE.
+TEST_F(GpuTest, ReadAfterATransitionForAnotherStageWaitsForIt) {
+    auto& ctx = context();
+    gpu::ComputePipeline invert(
+        ctx, "test_invert.comp",
+        {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}}, 0);
+    gpu::GraphicsPipeline copy(ctx, [] {
+        gpu::GraphicsPipelineDesc d;
+        d.vertexShader = "fullscreen.vert";
+        d.fragmentShader = "test_copy.frag";
+        d.bindings = {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}};
+        d.colorFormats = {VK_FORMAT_R8G8B8A8_UNORM};
+        return d;
+    }());
+    gpu::Image source(ctx, {"source", VK_FORMAT_R8G8B8A8_UNORM, kSize, kSize, 1, 1,
+                            VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT});
+    gpu::Image copied(ctx, {"copied", VK_FORMAT_R8G8B8A8_UNORM, kSize, kSize, 1, 1,
+                            VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT});
+    gpu::Image inverted(ctx, {"inverted", VK_FORMAT_R8G8B8A8_UNORM, kSize, kSize, 1, 1,
+                              VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT});
+    GraphExecutor executor(ctx);
+    { // Frame 1 leaves `source` red, in SHADER_READ_ONLY_OPTIMAL.
+        ImportedState state;
+        state.hasContent = false;
+        state.finalLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+        RenderGraph g({kSize, kSize});
+        auto s = g.importTexture("source", source, state);
+        g.addPass(
+            "fill", PassKind::Graphics,
+            [&](PassBuilder& b) { s = b.colorAttachment(s, ClearValue::rgba(1, 0, 0, 1)); },
+            [](PassContext&) {});
+        executor.execute(g);
+    }
+    ImportedState readOnly; // content in SHADER_READ_ONLY_OPTIMAL, default (NONE) initial stage
+    readOnly.initialLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+    RenderGraph g({kSize, kSize});
+    auto s = g.importTexture("source", source, readOnly);
+    auto c = g.importTexture("copied", copied, ImportedState::leftForTransferRead());
+    auto inv = g.importTexture("inverted", inverted, ImportedState::leftForTransferRead());
+    g.addPass(
+        "fragment", PassKind::Graphics,
+        [&](PassBuilder& b) {
+            b.sample(s);
+            c = b.colorAttachment(c);
+        },
+        [&, s](PassContext& pc) {
+            vkCmdBindPipeline(pc.cmd(), VK_PIPELINE_BIND_POINT_GRAPHICS, copy.handle());
+            gpu::DescriptorWriter()
+                .sampledImage(0, pc.view(s), ctx.sampler(gpu::SamplerKind::NearestClamp),
+                              VK_IMAGE_LAYOUT_READ_ONLY_OPTIMAL)
+                .push(ctx, pc.cmd(), VK_PIPELINE_BIND_POINT_GRAPHICS, copy.layout());
+            vkCmdDraw(pc.cmd(), 3, 1, 0, 0);
+        });
+    g.addPass(
+        "compute", PassKind::Compute,
+        [&](PassBuilder& b) {
+            b.sample(s);
+            inv = b.writeStorage(inv);
+        },
+        [&, s, inv](PassContext& pc) {
+            vkCmdBindPipeline(pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, invert.handle());
+            gpu::DescriptorWriter()
+                .sampledImage(0, pc.view(s), ctx.sampler(gpu::SamplerKind::NearestClamp),
+                              VK_IMAGE_LAYOUT_READ_ONLY_OPTIMAL)
+                .storageImage(1, pc.view(inv))
+                .push(ctx, pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, invert.layout());
+            vkCmdDispatch(pc.cmd(), 1, 1, 1);
+        });
+    executor.execute(g);
+    EXPECT_EQ(corner(ctx, copied), kRed);
+    EXPECT_EQ(corner(ctx, inverted), 0x00ffff00u) << "1 - red = (0, 1, 1, 0): alpha is inverted too";
 }
