@@ -36,7 +36,11 @@ add_library(glint_engine
   scene/builtin_scenes.cpp
   scene/frame_uniforms.cpp
   scene/gltf_accessors.cpp
+  scene/gltf_container.cpp
+  scene/gltf_files.cpp
+  scene/gltf_images.cpp
   scene/gltf_loader.cpp
+  scene/gltf_schema.cpp
   scene/mesh_builders.cpp
   scene/scene.cpp
   scene/scene_gpu.cpp

@@ -67,10 +67,21 @@ View view(const tinygltf::Model& model, int index, int expectedType, const std::
     const tinygltf::Buffer& buffer = model.buffers[bv.buffer];
     const std::size_t components = static_cast<std::size_t>(tinygltf::GetNumComponentsInType(a.type));
     const std::size_t element = compSize * components;
+    if (bv.byteStride != 0 && (bv.byteStride < element || bv.byteStride > 252 || bv.byteStride % 4 != 0))
+        throw Error(at + ": buffer view " + std::to_string(a.bufferView) + " has byteStride " +
+                    std::to_string(bv.byteStride) + "; it must be a multiple of 4 from " +
+                    std::to_string(element) + " to 252");
     const std::size_t stride = bv.byteStride ? bv.byteStride : element;
-    const std::size_t start = bv.byteOffset + a.byteOffset;
-    const std::size_t needed = a.count == 0 ? 0 : stride * (a.count - 1) + element;
-    if (bv.byteOffset + bv.byteLength > buffer.data.size() || a.byteOffset + needed > bv.byteLength)
+    if (a.count == 0)
+        throw Error(at + ": count is 0 (glTF requires at least 1)");
+    // Every sum and product checked: crafted offsets near SIZE_MAX must not wrap past the bound check.
+    std::size_t viewEnd = 0, start = 0, needed = 0, accessorEnd = 0;
+    const bool overflow = __builtin_add_overflow(bv.byteOffset, bv.byteLength, &viewEnd) ||
+                          __builtin_mul_overflow(stride, a.count - 1, &needed) ||
+                          __builtin_add_overflow(needed, element, &needed) ||
+                          __builtin_add_overflow(a.byteOffset, needed, &accessorEnd) ||
+                          __builtin_add_overflow(bv.byteOffset, a.byteOffset, &start);
+    if (overflow || viewEnd > buffer.data.size() || accessorEnd > bv.byteLength)
         throw Error(at + ": reads past the end of buffer " + std::to_string(bv.buffer) + " (" +
                     std::to_string(buffer.data.size()) + " bytes; is the file truncated or a .bin missing?)");
     return {buffer.data.data() + start, a.count, stride, a.componentType, a.normalized};

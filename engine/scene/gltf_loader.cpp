@@ -3,6 +3,12 @@
 #include "core/error.h"
 #include "core/log.h"
 #include "scene/gltf_accessors.h"
+#include "scene/gltf_container.h"
+#include "scene/gltf_error.h"
+#include "scene/gltf_files.h"
+#include "scene/gltf_images.h"
+#include "scene/gltf_limits.h"
+#include "scene/gltf_schema.h"
 
 #include <cmath>
 #include <filesystem>
@@ -14,8 +20,13 @@
 namespace glint::scene {
 namespace {
 
-[[noreturn]] void fail(const std::string& path, const std::string& what) {
-    throw Error("glTF '" + path + "': " + what);
+using gltf::fail;
+
+bool finite(const glm::mat4& m) {
+    for (int i = 0; i < 16; ++i)
+        if (!std::isfinite(glm::value_ptr(m)[i]))
+            return false;
+    return true;
 }
 
 glm::mat4 localTransform(const tinygltf::Node& node) {
@@ -82,6 +93,14 @@ struct Loader {
     Scene scene;
     std::vector<std::vector<uint32_t>> meshPrimitives; // glTF mesh -> our meshes
     std::optional<Camera> camera;
+    std::uint64_t geometryBytes = 0; // against kMaxGeometryBytes
+
+    struct Frame {
+        int node;
+        glm::mat4 world;
+        std::size_t nextChild;
+        int depth;
+    };
 
     void loadMaterials() {
         for (std::size_t i = 0; i < model.images.size(); ++i)
@@ -136,6 +155,7 @@ struct Loader {
                     if (!std::isfinite(positions[v].x) || !std::isfinite(positions[v].y) ||
                         !std::isfinite(positions[v].z))
                         throw Error(where + ": position of vertex " + std::to_string(v) + " is not finite");
+                geometryBytes += positions.size() * sizeof(Vertex);
                 std::vector<uint32_t> indices;
                 if (prim.indices >= 0) {
                     indices = gltf::readIndices(model, prim.indices, where + " indices");
@@ -148,6 +168,11 @@ struct Loader {
                     for (uint32_t k = 0; k < positions.size(); ++k)
                         indices.push_back(k);
                 }
+                geometryBytes += indices.size() * sizeof(uint32_t);
+                if (geometryBytes > gltf::kMaxGeometryBytes)
+                    throw Error(where + ": the file's meshes together exceed glint's limit of " +
+                                std::to_string(gltf::kMaxGeometryBytes >> 20) +
+                                " MiB of vertices and indices");
                 if (indices.size() % 3 != 0)
                     throw Error(where + ": " + std::to_string(indices.size()) +
                                 " indices is not a whole number of triangles");
@@ -180,18 +205,45 @@ struct Loader {
         }
     }
 
-    void visit(int node, const glm::mat4& parent, std::vector<uint8_t>& state) {
+    std::string nodeName(int node) const {
+        return "node '" + model.nodes[node].name + "' (" + std::to_string(node) + ")";
+    }
+
+    void useCamera(const tinygltf::Node& n, const glm::mat4& world) {
+        if (n.camera >= int(model.cameras.size()))
+            fail(path,
+                 "node '" + n.name + "' uses camera " + std::to_string(n.camera) + ", which does not exist");
+        const tinygltf::Camera& c = model.cameras[n.camera];
+        if (c.type != "perspective")
+            return;
+        if (!(c.perspective.yfov > 0.0 && c.perspective.yfov < 3.14159) || !(c.perspective.znear > 0.0))
+            fail(path, "camera " + std::to_string(n.camera) + " needs 0 < yfov < pi and znear > 0");
+        Camera cam;
+        cam.position = glm::vec3(world[3]);
+        cam.target = cam.position - glm::normalize(glm::vec3(world[2])); // glTF cameras look down -Z
+        cam.up = glm::normalize(glm::vec3(world[1]));
+        cam.verticalFov = float(c.perspective.yfov);
+        cam.nearPlane = float(c.perspective.znear);
+        cam.farPlane = c.perspective.zfar > 0 ? float(c.perspective.zfar) : 0.0f;
+        camera = cam;
+    }
+
+    void enter(int node, glm::mat4 parent, int depth, std::vector<Frame>& stack,
+               std::vector<uint8_t>& state) {
         if (node < 0 || node >= int(model.nodes.size()))
             fail(path, "node " + std::to_string(node) + " does not exist");
         if (state[node] == 1)
-            fail(path, "the node graph has a cycle through node '" + model.nodes[node].name + "' (" +
-                           std::to_string(node) + ")");
+            fail(path, "the node graph has a cycle through " + nodeName(node));
         if (state[node] == 2)
-            fail(path,
-                 "node '" + model.nodes[node].name + "' (" + std::to_string(node) + ") has two parents");
+            fail(path, nodeName(node) + " has two parents");
+        if (depth > gltf::kMaxNodeDepth)
+            fail(path, "the node hierarchy is deeper than " + std::to_string(gltf::kMaxNodeDepth) +
+                           " levels (at " + nodeName(node) + ")");
         state[node] = 1;
         const tinygltf::Node& n = model.nodes[node];
         const glm::mat4 world = parent * localTransform(n);
+        if (!finite(world))
+            fail(path, nodeName(node) + " has a transform that is not finite");
         if (n.mesh >= 0) {
             if (n.mesh >= int(model.meshes.size()))
                 fail(path,
@@ -199,25 +251,26 @@ struct Loader {
             for (uint32_t m : meshPrimitives[n.mesh])
                 scene.instances.push_back({m, world});
         }
-        if (n.camera >= 0 && !camera) {
-            if (n.camera >= int(model.cameras.size()))
-                fail(path, "node '" + n.name + "' uses camera " + std::to_string(n.camera) +
-                               ", which does not exist");
-            const tinygltf::Camera& c = model.cameras[n.camera];
-            if (c.type == "perspective") {
-                Camera cam;
-                cam.position = glm::vec3(world[3]);
-                cam.target = cam.position - glm::normalize(glm::vec3(world[2])); // glTF cameras look down -Z
-                cam.up = glm::normalize(glm::vec3(world[1]));
-                cam.verticalFov = float(c.perspective.yfov);
-                cam.nearPlane = float(c.perspective.znear);
-                cam.farPlane = c.perspective.zfar > 0 ? float(c.perspective.zfar) : 0.0f;
-                camera = cam;
+        if (n.camera >= 0 && !camera)
+            useCamera(n, world);
+        stack.push_back({node, world, 0, depth});
+    }
+
+    // Depth-first over an explicit stack: a deep hierarchy in the file cannot overflow ours.
+    void visitTree(int root, std::vector<uint8_t>& state) {
+        std::vector<Frame> stack;
+        enter(root, glm::mat4(1.0f), 1, stack, state);
+        while (!stack.empty()) {
+            Frame& top = stack.back();
+            const std::vector<int>& children = model.nodes[top.node].children;
+            if (top.nextChild < children.size()) {
+                const int child = children[top.nextChild++];
+                enter(child, top.world, top.depth + 1, stack, state); // by value: push_back may reallocate
+            } else {
+                state[top.node] = 2;
+                stack.pop_back();
             }
         }
-        for (int child : n.children)
-            visit(child, world, state);
-        state[node] = 2;
     }
 
     void loadNodes() {
@@ -241,7 +294,7 @@ struct Loader {
                 fail(path, "the node graph has a cycle (every node is some node's child)");
         }
         for (int r : roots)
-            visit(r, glm::mat4(1.0f), state);
+            visitTree(r, state);
     }
 };
 
@@ -252,15 +305,35 @@ float reflectionMaskFor(float metallic, float roughness, const GltfOptions& opti
 }
 
 Scene loadGltf(const std::string& path, const GltfOptions& options) {
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(path, ec))
-        fail(path, "no such file");
+    std::vector<uint8_t> bytes;
+    std::string problem;
+    if (!gltf::readRegularFile(path, bytes, problem))
+        fail(path, problem);
+    const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+    return loadGltfFromMemory(bytes, path, folder.empty() ? "." : folder.string(), options);
+}
+
+Scene loadGltfFromMemory(const std::vector<uint8_t>& bytes, const std::string& path,
+                         const std::string& folder, const GltfOptions& options) {
+    if (bytes.size() > gltf::kMaxFileBytes)
+        fail(path, "is larger than the " + std::to_string(gltf::kMaxFileBytes >> 20) + " MiB limit");
+    const gltf::Container container = gltf::inspectContainer(bytes, path);
+    const std::string base = gltf::canonicalFolder(folder);
+    if (base.empty())
+        fail(path, "its folder cannot be resolved");
+    gltf::validateDocument(container.json, path, base);
+
     tinygltf::TinyGLTF gltf;
+    gltf.SetFsCallbacks(gltf::confinedCallbacks(base));
     tinygltf::Model model;
+    gltf::ImageLoadContext images{&model};
+    gltf.SetImageLoader(gltf::decodeImage, &images);
     std::string err, warn;
-    const bool binary = std::filesystem::path(path).extension() == ".glb";
-    const bool ok = binary ? gltf.LoadBinaryFromFile(&model, &err, &warn, path)
-                           : gltf.LoadASCIIFromFile(&model, &err, &warn, path);
+    const bool ok =
+        container.binary
+            ? gltf.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(), unsigned(bytes.size()), base)
+            : gltf.LoadASCIIFromString(&model, &err, &warn, reinterpret_cast<const char*>(bytes.data()),
+                                       unsigned(bytes.size()), base);
     if (!warn.empty())
         logger()->warn("glTF '{}': {}", path, warn);
     if (!ok)

@@ -32,6 +32,19 @@ std::unique_ptr<gpu::Buffer> deviceBuffer(gpu::Context& ctx, const void* data, V
     return buffer;
 }
 
+// Checked before any Vulkan call: an oversized image would otherwise reach vkCreateImage.
+void checkTexture(const gpu::Context& ctx, const std::string& scene, const TextureData& t,
+                  std::size_t index) {
+    const uint32_t limit = ctx.properties().limits.maxImageDimension2D;
+    const std::string name = "scene '" + scene + "': texture " + std::to_string(index) + " '" + t.name + "'";
+    if (t.width == 0 || t.height == 0 || t.width > limit || t.height > limit)
+        throw Error(name + " is " + std::to_string(t.width) + "x" + std::to_string(t.height) +
+                    ", outside this device's maxImageDimension2D (" + std::to_string(limit) + ")");
+    if (t.rgba8.size() != std::size_t(t.width) * t.height * 4)
+        throw Error(name + " has " + std::to_string(t.rgba8.size()) + " bytes of texels, expected " +
+                    std::to_string(std::size_t(t.width) * t.height * 4));
+}
+
 std::unique_ptr<gpu::Image> uploadTexture(gpu::Context& ctx, const TextureData& t) {
     auto image = std::make_unique<gpu::Image>(
         ctx, gpu::ImageDesc{t.name.empty() ? "texture" : t.name, VK_FORMAT_R8G8B8A8_SRGB, t.width, t.height,
@@ -79,6 +92,8 @@ SceneGpu::SceneGpu(gpu::Context& context, const Scene& scene) : scene_(scene) {
     }
     if (vertices.empty() || indices.empty())
         throw Error("scene '" + scene.name + "' has nothing to draw");
+    for (std::size_t i = 0; i < scene.textures.size(); ++i)
+        checkTexture(context, scene.name, scene.textures[i], i);
     vertices_ = deviceBuffer(context, vertices.data(), vertices.size() * sizeof(Vertex),
                              VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
     indices_ = deviceBuffer(context, indices.data(), indices.size() * sizeof(uint32_t),
