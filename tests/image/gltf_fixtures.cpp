@@ -4,7 +4,9 @@
 
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <glm/glm.hpp>
+#include <unistd.h>
 
 #ifndef GLINT_TEST_OUTPUT_DIR
 #error "GLINT_TEST_OUTPUT_DIR must name a writable folder"
@@ -150,6 +152,89 @@ std::string testFolder(const std::string& name) {
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
     return dir;
+}
+
+nlohmann::json cubeDocument() {
+    // One folder per process: CTest runs test cases in parallel processes.
+    const std::string path = testFolder("gltf_cube_document_" + std::to_string(::getpid())) + "/cube.gltf";
+    writeModel(texturedCubeModel(), path);
+    std::ifstream in(path);
+    return nlohmann::json::parse(in);
+}
+
+void writeDocument(const nlohmann::json& doc, const std::string& path) {
+    std::ofstream(path) << doc.dump();
+}
+
+std::vector<uint8_t> glbContainer(const std::string& json, const std::vector<uint8_t>& bin) {
+    std::vector<uint8_t> out;
+    const auto put32 = [&](uint32_t v) {
+        for (int i = 0; i < 4; ++i)
+            out.push_back(uint8_t(v >> (8 * i)));
+    };
+    std::string text = json;
+    while (text.size() % 4)
+        text += ' ';
+    std::vector<uint8_t> data = bin;
+    while (data.size() % 4)
+        data.push_back(0);
+    const std::size_t total = 12 + 8 + text.size() + (data.empty() ? 0 : 8 + data.size());
+    put32(0x46546C67);
+    put32(2);
+    put32(uint32_t(total));
+    put32(uint32_t(text.size()));
+    put32(0x4E4F534A);
+    out.insert(out.end(), text.begin(), text.end());
+    if (!data.empty()) {
+        put32(uint32_t(data.size()));
+        put32(0x004E4942);
+        out.insert(out.end(), data.begin(), data.end());
+    }
+    return out;
+}
+
+std::vector<uint8_t> pngHeader(uint32_t width, uint32_t height) {
+    std::vector<uint8_t> png = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n', 0, 0, 0, 13, 'I', 'H', 'D', 'R'};
+    for (uint32_t v : {width, height})
+        for (int i = 3; i >= 0; --i)
+            png.push_back(uint8_t(v >> (8 * i)));
+    png.insert(png.end(), {8, 6, 0, 0, 0}); // 8-bit RGBA
+    // CRC of the IHDR chunk (type and data), as PNG readers check it.
+    uint32_t crc = 0xFFFFFFFFu;
+    for (std::size_t i = 12; i < png.size(); ++i) {
+        crc ^= png[i];
+        for (int k = 0; k < 8; ++k)
+            crc = (crc >> 1) ^ (0xEDB88320u & (0u - (crc & 1u)));
+    }
+    crc ^= 0xFFFFFFFFu;
+    for (int i = 3; i >= 0; --i)
+        png.push_back(uint8_t(crc >> (8 * i)));
+    png.insert(png.end(), {0, 0, 0, 0, 'I', 'E', 'N', 'D', 0xAE, 0x42, 0x60, 0x82});
+    return png;
+}
+
+std::string base64(const std::vector<uint8_t>& bytes) {
+    static const char* digits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::string out;
+    for (std::size_t i = 0; i < bytes.size(); i += 3) {
+        const uint32_t n = uint32_t(bytes[i]) << 16 |
+                           (i + 1 < bytes.size() ? uint32_t(bytes[i + 1]) << 8 : 0) |
+                           (i + 2 < bytes.size() ? bytes[i + 2] : 0);
+        out += digits[(n >> 18) & 63];
+        out += digits[(n >> 12) & 63];
+        out += i + 1 < bytes.size() ? digits[(n >> 6) & 63] : '=';
+        out += i + 2 < bytes.size() ? digits[n & 63] : '=';
+    }
+    return out;
+}
+
+std::string nestedArrays(int depth) {
+    return std::string(std::size_t(depth), '[') + std::string(std::size_t(depth), ']');
+}
+
+void writeBytes(const std::vector<uint8_t>& bytes, const std::string& path) {
+    std::ofstream(path, std::ios::binary)
+        .write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
 }
 
 } // namespace glint::testing
