@@ -48,3 +48,4 @@ if(GLINT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+add_subdirectory(tests/fuzz) # GLINT_BUILD_FUZZERS (clang): libFuzzer targets and their smoke tests
