@@ -42,7 +42,11 @@ std::string_view binaryJson(const std::vector<uint8_t>& bytes, const std::string
             fail(path,
                  "the BIN chunk (" + std::to_string(binLength) + " bytes) runs past the end of the file");
     }
-    return {reinterpret_cast<const char*>(bytes.data()) + 20, static_cast<std::size_t>(jsonLength)};
+    std::string_view json(reinterpret_cast<const char*>(bytes.data()) + 20,
+                          static_cast<std::size_t>(jsonLength));
+    while (!json.empty() && json.back() == '\0') // some writers pad the chunk with NULs instead of spaces
+        json.remove_suffix(1);
+    return json;
 }
 
 } // namespace

@@ -218,6 +218,9 @@ struct Loader {
             return;
         if (!(c.perspective.yfov > 0.0 && c.perspective.yfov < 3.14159) || !(c.perspective.znear > 0.0))
             fail(path, "camera " + std::to_string(n.camera) + " needs 0 < yfov < pi and znear > 0");
+        if (glm::length(glm::vec3(world[2])) == 0.0f || glm::length(glm::vec3(world[1])) == 0.0f)
+            fail(path, "the node of camera " + std::to_string(n.camera) +
+                           " has a degenerate (zero-scale) transform");
         Camera cam;
         cam.position = glm::vec3(world[3]);
         cam.target = cam.position - glm::normalize(glm::vec3(world[2])); // glTF cameras look down -Z

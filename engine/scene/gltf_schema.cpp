@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <initializer_list>
+#include <limits>
 #include <nlohmann/json.hpp>
 
 namespace glint::scene::gltf {
@@ -63,8 +64,11 @@ struct Validator {
                 bad(at, " must be a non-negative integer, not " + std::string(typeOf(j)));
             break;
         case Kind::Number:
-            if (!j.is_number() || !std::isfinite(j.get<double>()))
+            if (!j.is_number())
                 bad(at, " must be a number, not " + std::string(typeOf(j)));
+            // glint converts these to float: a larger value would not be representable (undefined behaviour).
+            if (!(std::fabs(j.get<double>()) <= double(std::numeric_limits<float>::max())))
+                bad(at, " is outside the range of a 32-bit float");
             break;
         case Kind::String:
             if (!j.is_string())

@@ -232,6 +232,11 @@ TEST(GltfHostile, WrongJsonTypesNameTheProperty) {
                  "accessors[1].bufferView must be a non-negative integer index");
     EXPECT_ERROR(craft("type5", [](json& d) { d["meshes"] = json::object(); }),
                  "meshes must be an array, not an object");
+    EXPECT_ERROR(craft("type7",
+                       [](json& d) {
+                           d["nodes"][0]["translation"] = {1e300, 0, 0};
+                       }),
+                 "nodes[0].translation[0] is outside the range of a 32-bit float");
     EXPECT_ERROR(craft("type6", [](json& d) { d["materials"][0]["doubleSided"] = 1; }),
                  "materials[0].doubleSided must be a boolean, not a number");
 }
@@ -267,6 +272,22 @@ TEST(GltfHostile, FileTypeComesFromTheMagicNotTheExtension) {
     glint::testing::writeDocument(cubeDocument(), dir + "/json.glb"); // JSON text behind a .glb name
     for (const char* name : {"CUBE.GLB", "cube", "json.glb"})
         EXPECT_EQ(scene::loadGltf(dir + "/" + name).meshes.size(), 1u) << name;
+}
+
+TEST(GltfHostile, DegenerateCameraTransformIsRejected) {
+    EXPECT_ERROR(craft("zerocam",
+                       [](json& d) {
+                           d["nodes"][1]["scale"] = {0, 0, 0};
+                       }),
+                 "the node of camera 0 has a degenerate (zero-scale) transform");
+}
+
+TEST(GltfHostile, NulPaddedBinaryJsonChunkLoads) {
+    const std::string text = cubeDocument().dump();
+    std::vector<uint8_t> glb = glint::testing::glbContainer(text + std::string(3, '\0'), {});
+    const std::string path = glint::testing::testFolder("gltf_hostile_nulpad") + "/pad.glb";
+    glint::testing::writeBytes(glb, path);
+    EXPECT_EQ(scene::loadGltf(path).meshes.size(), 1u);
 }
 
 TEST(GltfHostile, TruncatedBinaryContainerIsNamed) {
