@@ -31,12 +31,13 @@ for t in "${targets[@]}"; do
   [[ -d "$fuzzdir/corpus/$t" ]] && seeds+=("$fuzzdir/corpus/$t")
   [[ -d "$src/corpus/$t" ]] && seeds+=("$src/corpus/$t")
   echo "== $t: ${seconds}s, log $out/log.txt"
+  touch "$out/.started" # findings are the artifacts of this run, not of earlier ones
   if ! nice -n 19 "$fuzzdir/$t" "${args[@]}" "$out/corpus" "${seeds[@]}" > "$out/log.txt" 2>&1; then
     status=1
   fi
   execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$out/log.txt" | grep -o '[0-9]*$' || echo "?")
   cov=$(grep -o 'cov: [0-9]*' "$out/log.txt" | tail -1 || echo "cov: ?")
-  findings=$(find "$out/artifacts" -type f | wc -l)
+  findings=$(find "$out/artifacts" -type f -newer "$out/.started" | wc -l)
   echo "   executions: $execs, $cov, corpus: $(find "$out/corpus" -type f | wc -l) inputs, findings: $findings"
 done
 exit $status
