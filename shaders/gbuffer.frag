@@ -1,6 +1,7 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
-// G-buffer: albedo (sRGB target), material (metallic, roughness), world normal + mask.
+// G-buffer: albedo (sRGB target), material (metallic, roughness), world normal +
+// smoothness for SSR.
 #include "frame_uniforms.glsl"
 #include "scene_surface.glsl"
 
@@ -13,7 +14,8 @@ layout(location = 1) out vec4 outMaterial;
 layout(location = 2) out vec4 outNormalMask;
 
 void main() {
+    float roughness = sceneRoughness(inWorldPosition);
     outAlbedo = vec4(sceneBaseColor(inUv).rgb, 1.0);
-    outMaterial = vec4(draw.params.x, draw.params.y, 0.0, 1.0);
-    outNormalMask = vec4(sceneNormal(inNormal), draw.params.z);
+    outMaterial = vec4(draw.params.x, roughness, 0.0, 1.0);
+    outNormalMask = vec4(sceneNormal(inNormal), sceneSmoothnessForSsr(roughness));
 }

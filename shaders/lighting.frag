@@ -1,6 +1,8 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
-// Deferred lighting: shades every G-buffer pixel with the shared model.
+// Deferred lighting: shades every G-buffer pixel with the shared model; background
+// pixels show the environment. Also writes the environment specular weight and
+// roughness for SSR's composite (0 on background: nothing to replace).
 #include "frame_uniforms.glsl"
 #include "shading.glsl"
 
@@ -10,12 +12,14 @@ layout(set = 0, binding = 3) uniform sampler2D normalMaskTexture;
 layout(set = 0, binding = 4) uniform sampler2D depthTexture;
 
 layout(location = 0) out vec4 outColor;
+layout(location = 1) out vec4 outSpecular;
 
 void main() {
     ivec2 p = ivec2(gl_FragCoord.xy);
     float depth = texelFetch(depthTexture, p, 0).r;
     if (depth >= 1.0) {
-        outColor = frame.background;
+        outColor = vec4(environment(viewDirectionAt(vec2(p))), 1.0);
+        outSpecular = vec4(0.0);
         return;
     }
     vec2 ndc = (vec2(p) + 0.5) * frame.viewport.zw * 2.0 - 1.0;
@@ -27,6 +31,7 @@ void main() {
     s.metallic = material.r;
     s.roughness = material.g;
     s.normal = normalize(texelFetch(normalMaskTexture, p, 0).xyz);
-    outColor = vec4(shadeSurface(s, frame.cameraPosition.xyz, frame.lightDirection.xyz, frame.lightColor.rgb,
-                                 frame.ambient.rgb), 1.0);
+    Shaded shaded = shadeSurface(s, frame.cameraPosition.xyz, frame.lightDirection.xyz, frame.lightColor.rgb);
+    outColor = vec4(shaded.color, 1.0);
+    outSpecular = vec4(shaded.specularWeight, s.roughness);
 }

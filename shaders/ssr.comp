@@ -1,10 +1,9 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 // Screen-space reflections, one thread per pixel. Inputs: scene color, depth and world
-// normal + reflection mask, whichever pipeline made them. Output: scene color plus the
-// reflection color on reflective pixels, the input color bit for bit elsewhere.
-// The tracer is a specialization constant; what is written besides the color is
-// chosen by the variant file (ssr_instrumented.comp, ssr_reflection.comp, ...).
+// normal + smoothness, whichever pipeline made them. Output: the reflection image
+// (colour + confidence) that ssr_composite.comp blends into the scene colour.
+// The tracer is a specialization constant; ssr_instrumented.comp also writes the hit
+// buffer and statistics.
 #define SSR_INSTRUMENTED 0
-#define SSR_WRITE_REFLECTION 0
 #include "ssr_main.glsl"

@@ -2,5 +2,4 @@
 #extension GL_GOOGLE_include_directive : require
 // SSR variant: also writes the hit buffer and step statistics.
 #define SSR_INSTRUMENTED 1
-#define SSR_WRITE_REFLECTION 0
 #include "ssr_main.glsl"

@@ -11,11 +11,14 @@ Scene makeTempleScene() {
     Scene s;
     s.name = "temple";
     enum : uint32_t { kFloor, kStone, kRoof, kSphere };
+    // Every material may be traced; SsrSettings::maxRoughness decides which are.
     s.materials = {
-        {"floor", {0.07f, 0.075f, 0.085f, 1.0f}, -1, 0.0f, 0.3f, 1.0f},
-        {"stone", {0.78f, 0.72f, 0.62f, 1.0f}, -1, 0.0f, 0.85f, 0.0f},
-        {"roof", {0.55f, 0.22f, 0.16f, 1.0f}, -1, 0.0f, 0.7f, 0.0f},
-        {"sphere", {0.85f, 0.75f, 0.35f, 1.0f}, -1, 1.0f, 0.3f, 1.0f},
+        // Polished dark stone: a dielectric (F0 0.04), slabs of 1.5 units worn to
+        // roughness 0.12 +- 0.08.
+        {"floor", {0.10f, 0.10f, 0.11f, 1.0f}, -1, 0.0f, 0.12f, 1.0f, 0.08f, 1.5f},
+        {"stone", {0.78f, 0.72f, 0.62f, 1.0f}, -1, 0.0f, 0.85f, 1.0f}, // weathered limestone
+        {"roof", {0.55f, 0.22f, 0.16f, 1.0f}, -1, 0.0f, 0.7f, 1.0f},   // terracotta
+        {"sphere", {1.0f, 0.78f, 0.34f, 1.0f}, -1, 1.0f, 0.18f, 1.0f}, // polished gold (F0 = base colour)
     };
     auto add = [&](Mesh mesh, glm::mat4 transform) {
         s.meshes.push_back(std::move(mesh));

@@ -35,8 +35,13 @@ struct Material {
     int32_t baseColorTexture = -1; // index into Scene::textures, -1: none
     float metallic = 0.0f;
     float roughness = 0.8f;
-    // 1: SSR traces reflections for this surface; 0: it does not (the seed's mask).
+    // 1: SSR may trace reflections for this surface (up to SsrSettings::maxRoughness);
+    // 0: it never does.
     float reflectionMask = 0.0f;
+    // Roughness varies per square tile of the world's xz plane by up to +-this (worn
+    // stone slabs), tiles of roughnessTileSize world units; 0: uniform.
+    float roughnessVariation = 0.0f;
+    float roughnessTileSize = 1.0f;
 };
 
 struct Instance {

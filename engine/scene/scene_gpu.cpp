@@ -116,7 +116,8 @@ VkImageView SceneGpu::baseColorView(uint32_t material) const {
 DrawConstants SceneGpu::constants(const DrawItem& draw) const {
     const Material& m = scene_.materials.at(draw.material);
     return {draw.transform, m.baseColor,
-            glm::vec4(m.metallic, m.roughness, m.reflectionMask, m.baseColorTexture >= 0 ? 1.0f : 0.0f)};
+            glm::vec4(m.metallic, m.roughness, m.reflectionMask, m.baseColorTexture >= 0 ? 1.0f : 0.0f),
+            glm::vec4(m.roughnessVariation, m.roughnessTileSize, 0.0f, 0.0f)};
 }
 
 } // namespace glint::scene

@@ -20,9 +20,10 @@ namespace glint::scene {
 struct DrawConstants {
     glm::mat4 model;
     glm::vec4 baseColor;
-    glm::vec4 params; // metallic, roughness, reflection mask, has base color texture
+    glm::vec4 params;    // metallic, roughness, reflection mask, has base color texture
+    glm::vec4 variation; // roughness variation, its tile size, -, -
 };
-static_assert(sizeof(DrawConstants) == 96);
+static_assert(sizeof(DrawConstants) == 112);
 
 struct DrawItem {
     uint32_t firstIndex = 0;

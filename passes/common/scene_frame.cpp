@@ -11,13 +11,16 @@ SceneFrameTargets SceneFrame::addTo(graph::RenderGraph& graph, const SceneInputs
     SceneFrameTargets t;
     if (request.pipeline == PipelineKind::Deferred) {
         const auto g = gbuffer_.addTo(graph, inputs);
-        t.sceneColor =
+        const auto lit =
             lighting_.addTo(graph, {g.albedo, g.material, g.normalMask, g.depth, inputs.frameUniforms});
+        t.sceneColor = lit.color;
+        t.specular = lit.specular;
         t.depth = g.depth;
         t.normalMask = g.normalMask;
     } else {
         const auto f = forward_.addTo(graph, inputs);
         t.sceneColor = f.color;
+        t.specular = f.specular;
         t.depth = f.depth;
         if (request.ssr || request.needNormals)
             t.normalMask = normalMask_.addTo(graph, inputs, f.depth);
@@ -26,10 +29,10 @@ SceneFrameTargets SceneFrame::addTo(graph::RenderGraph& graph, const SceneInputs
     if (request.ssr) {
         if (request.ssr->tracer == SsrTracer::HiZ)
             t.hiz = hiz_.addTo(graph, t.depth);
-        t.ssr = ssr_.addTo(
-            graph,
-            {t.sceneColor, t.depth, t.normalMask, inputs.frameUniforms, request.ssrStatisticsReadback, t.hiz},
-            *request.ssr);
+        t.ssr = ssr_.addTo(graph,
+                           {t.sceneColor, t.depth, t.normalMask, inputs.frameUniforms,
+                            request.ssrStatisticsReadback, t.hiz, t.specular},
+                           *request.ssr);
         t.shown = t.ssr.color;
     }
     composite_.addTo(graph, t.shown, output);

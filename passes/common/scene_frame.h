@@ -28,6 +28,7 @@ struct SceneFrameRequest {
 
 struct SceneFrameTargets {
     graph::TextureHandle sceneColor; // lit HDR color before SSR
+    graph::TextureHandle specular;   // environment specular weight + roughness
     graph::TextureHandle depth;
     graph::TextureHandle normalMask; // invalid for forward without SSR or needNormals
     graph::TextureHandle hiz;        // valid with the hiz tracer

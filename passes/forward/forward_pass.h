@@ -1,6 +1,8 @@
 #pragma once
-// Forward pass: shades the scene in one pass (the same model as deferred lighting) into
-// HDR scene color and depth. SSR additionally needs the NormalMask pre-pass.
+// Forward pass: draws the environment as background, then shades the scene (the same
+// model as deferred lighting) into HDR scene color, the environment specular weight +
+// roughness (for SSR's composite) and depth. SSR additionally needs the NormalMask
+// pre-pass.
 #include "common/scene_geometry.h"
 
 namespace glint::passes {
@@ -9,6 +11,7 @@ class ForwardPass {
 public:
     struct Outputs {
         graph::TextureHandle color;
+        graph::TextureHandle specular; // kSpecularFormat
         graph::TextureHandle depth;
     };
 
@@ -16,6 +19,7 @@ public:
     Outputs addTo(graph::RenderGraph& graph, const SceneInputs& inputs) const;
 
 private:
+    gpu::GraphicsPipeline sky_;
     gpu::GraphicsPipeline pipeline_;
 };
 

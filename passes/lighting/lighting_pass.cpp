@@ -19,15 +19,17 @@ gpu::GraphicsPipelineDesc lightingPipeline() {
                   {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
                   {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
                   {4, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}};
-    d.colorFormats = {kSceneColorFormat};
+    d.colorFormats = {kSceneColorFormat, kSpecularFormat};
     return d;
 }
 } // namespace
 
 LightingPass::LightingPass(gpu::Context& context) : pipeline_(context, lightingPipeline()) {}
 
-TextureHandle LightingPass::addTo(RenderGraph& graph, const Inputs& in) const {
-    TextureHandle color = graph.createTexture("scene-color", {kSceneColorFormat});
+LightingPass::Outputs LightingPass::addTo(RenderGraph& graph, const Inputs& in) const {
+    Outputs out;
+    out.color = graph.createTexture("scene-color", {kSceneColorFormat});
+    out.specular = graph.createTexture("specular", {kSpecularFormat});
     graph.addPass(
         "lighting", PassKind::Graphics,
         [&](PassBuilder& b) {
@@ -36,7 +38,8 @@ TextureHandle LightingPass::addTo(RenderGraph& graph, const Inputs& in) const {
             b.sample(in.material);
             b.sample(in.normalMask);
             b.sample(in.depth);
-            color = b.colorAttachment(color); // every pixel is written: no clear needed
+            out.color = b.colorAttachment(out.color); // every pixel is written: no clear needed
+            out.specular = b.colorAttachment(out.specular);
         },
         [this, in](PassContext& ctx) {
             const VkSampler nearest = ctx.gpu().sampler(gpu::SamplerKind::NearestClamp);
@@ -51,7 +54,7 @@ TextureHandle LightingPass::addTo(RenderGraph& graph, const Inputs& in) const {
                 .push(ctx.gpu(), ctx.cmd(), VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.layout());
             vkCmdDraw(ctx.cmd(), 3, 1, 0, 0);
         });
-    return color;
+    return out;
 }
 
 } // namespace glint::passes

@@ -1,5 +1,6 @@
 #pragma once
-// Deferred lighting: reads the G-buffer and depth, writes linear HDR scene color.
+// Deferred lighting: reads the G-buffer and depth, writes linear HDR scene color and the
+// environment specular weight + roughness that SSR's composite needs.
 #include "gpu/pipeline.h"
 #include "graph/render_graph.h"
 
@@ -15,8 +16,13 @@ public:
         graph::BufferHandle frameUniforms;
     };
 
+    struct Outputs {
+        graph::TextureHandle color;
+        graph::TextureHandle specular; // kSpecularFormat
+    };
+
     explicit LightingPass(gpu::Context& context);
-    graph::TextureHandle addTo(graph::RenderGraph& graph, const Inputs& inputs) const;
+    Outputs addTo(graph::RenderGraph& graph, const Inputs& inputs) const;
 
 private:
     gpu::GraphicsPipeline pipeline_;

@@ -14,11 +14,16 @@ using namespace graph;
 
 namespace {
 
+// Mirrors the push constants of shaders/include/ssr_main.glsl.
 struct SsrParams {
-    glm::vec4 fallbackColor;
     int32_t maxIterations;
     float maxThickness;
+    float minAdvance;
+    float maxRoughness;
     float edgeFade;
+    float maxDistance;
+    float distanceFade;
+    float towardCameraFade;
 };
 
 constexpr VkDeviceSize kStatisticsBytes = sizeof(SsrStatistics);
@@ -40,50 +45,76 @@ void validateSettings(const SsrSettings& s) {
         throw Error("SSR pass: maxThickness must be a positive number");
     if (s.edgeFade < 0.0f || s.edgeFade > 0.5f)
         throw Error("SSR pass: edgeFade must be within [0, 0.5]");
+    if (!(s.minAdvance >= 0.0f) || s.minAdvance > 64.0f)
+        throw Error("SSR pass: minAdvance must be within [0, 64] pixels");
+    if (!(s.maxRoughness >= 0.0f && s.maxRoughness <= 1.0f))
+        throw Error("SSR pass: maxRoughness must be within [0, 1]");
+    if (!(s.distanceFade >= 0.0f && s.distanceFade <= 1.0f))
+        throw Error("SSR pass: distanceFade must be within [0, 1]");
+    if (s.distanceFade > 0.0f && !(s.maxDistance > 0.0f && std::isfinite(s.maxDistance)))
+        throw Error("SSR pass: maxDistance must be a positive number when distanceFade is on");
+    if (!(s.towardCameraFade >= 0.0f && s.towardCameraFade <= 1.0f))
+        throw Error("SSR pass: towardCameraFade must be within [0, 1]");
 }
 
 SsrPass::SsrPass(gpu::Context& context) : context_(context) {}
 SsrPass::~SsrPass() = default;
 
-const gpu::ComputePipeline& SsrPass::tracePipeline(const SsrSettings& settings, bool instrumented,
-                                                   bool reflection) {
+const gpu::ComputePipeline& SsrPass::tracePipeline(const SsrSettings& settings, bool instrumented) {
     const uint32_t tracer = static_cast<uint32_t>(settings.tracer);
     const bool hiz = settings.tracer == SsrTracer::HiZ;
     // Everything that makes a different pipeline is part of the cache key.
     const uint64_t key =
-        uint64_t(tracer) | (instrumented ? 0x10u : 0u) | (reflection ? 0x20u : 0u) |
-        (hiz ? (uint64_t(settings.hizStartLevel) << 8 | uint64_t(settings.hizStopLevel) << 16 |
-                (settings.traceTowardCamera ? 1ull << 24 : 0ull))
-             : 0ull) |
+        uint64_t(tracer) | (instrumented ? 0x10u : 0u) | (settings.traceTowardCamera ? 0x20u : 0u) |
+        (settings.thicknessMode == SsrThickness::ViewSpace ? 0x40u : 0u) |
+        (settings.rejectBackFaces ? 0x80u : 0u) | (settings.refineHits ? 1ull << 24 : 0ull) |
+        (hiz ? (uint64_t(settings.hizStartLevel) << 8 | uint64_t(settings.hizStopLevel) << 16) : 0ull) |
         uint64_t(settings.workgroupWidth) << 32 | uint64_t(settings.workgroupHeight) << 48;
     auto& slot = pipelines_[key];
     if (!slot) {
         std::vector<gpu::DescriptorBinding> bindings{
             {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER},         {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
             {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
-            {4, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},          {8, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}};
-        if (reflection)
-            bindings.push_back({5, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE});
+            {5, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},          {8, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}};
         if (instrumented) {
             bindings.push_back({6, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE});
             bindings.push_back({7, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER});
         }
-        const std::string shader = std::string("ssr") + (instrumented ? "_instrumented" : "") +
-                                   (reflection ? "_reflection" : "") + ".comp";
+        const std::string shader = instrumented ? "ssr_instrumented.comp" : "ssr.comp";
         slot = std::make_unique<gpu::ComputePipeline>(
             context_, shader, bindings, sizeof(SsrParams),
-            std::vector<gpu::SpecializationConstant>{{0, tracer},
-                                                     {1, uint32_t(settings.hizStartLevel)},
-                                                     {2, uint32_t(settings.hizStopLevel)},
-                                                     {3, settings.traceTowardCamera ? 1u : 0u},
-                                                     {4, settings.workgroupWidth},
-                                                     {5, settings.workgroupHeight}});
+            std::vector<gpu::SpecializationConstant>{
+                {0, tracer},
+                {1, uint32_t(settings.hizStartLevel)},
+                {2, uint32_t(settings.hizStopLevel)},
+                {3, settings.traceTowardCamera ? 1u : 0u},
+                {4, settings.workgroupWidth},
+                {5, settings.workgroupHeight},
+                {6, settings.thicknessMode == SsrThickness::ViewSpace ? 1u : 0u},
+                {7, settings.rejectBackFaces ? 1u : 0u},
+                {8, settings.refineHits ? 1u : 0u}});
     }
     return *slot;
 }
 
+const gpu::ComputePipeline& SsrPass::compositePipeline(SsrComposite mode) {
+    auto& slot = pipelines_[(1ull << 63) | static_cast<uint64_t>(mode)];
+    if (!slot)
+        slot = std::make_unique<gpu::ComputePipeline>(
+            context_, "ssr_composite.comp",
+            std::vector<gpu::DescriptorBinding>{{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER},
+                                                {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
+                                                {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
+                                                {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
+                                                {4, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
+                                                {5, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},
+                                                {6, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}},
+            0, std::vector<gpu::SpecializationConstant>{{0, mode == SsrComposite::ArticleAdd ? 1u : 0u}});
+    return *slot;
+}
+
 const gpu::ComputePipeline& SsrPass::debugViewPipeline(SsrView view) {
-    auto& slot = pipelines_[0x100u | static_cast<uint32_t>(view)];
+    auto& slot = pipelines_[(1ull << 62) | static_cast<uint64_t>(view)];
     if (!slot)
         slot = std::make_unique<gpu::ComputePipeline>(
             context_, "ssr_debug_view.comp",
@@ -100,14 +131,16 @@ SsrOutputs SsrPass::addTo(RenderGraph& graph, const SsrInputs& in, const SsrSett
     const bool hiz = settings.tracer == SsrTracer::HiZ;
     if (hiz && !in.hiz.valid())
         throw Error("SSR pass: the 'hiz' tracer needs SsrInputs::hiz (add the Hi-Z pass: HiZPass::addTo)");
+    const bool fresnel = settings.composite == SsrComposite::Fresnel;
+    if (fresnel && !in.specular.valid())
+        throw Error(
+            "SSR pass: the Fresnel composite needs SsrInputs::specular (the lighting or forward pass's "
+            "specular output)");
     const bool instrumented = settings.instrumented();
-    const bool writeReflection = settings.view == SsrView::Reflection;
-    const gpu::ComputePipeline& trace = tracePipeline(settings, instrumented, writeReflection);
+    const gpu::ComputePipeline& trace = tracePipeline(settings, instrumented);
 
     SsrOutputs out;
-    out.color = graph.createTexture("ssr-color", {kSceneColorFormat});
-    if (writeReflection)
-        out.reflection = graph.createTexture("ssr-reflection", {kSceneColorFormat});
+    out.reflection = graph.createTexture("ssr-reflection", {kSceneColorFormat});
     BufferHandle statistics;
     if (instrumented) {
         out.hits = graph.createTexture("ssr-hits", {VK_FORMAT_R32G32B32A32_SFLOAT});
@@ -119,8 +152,9 @@ SsrOutputs SsrPass::addTo(RenderGraph& graph, const SsrInputs& in, const SsrSett
                 vkCmdFillBuffer(ctx.cmd(), ctx.buffer(statistics), 0, kStatisticsBytes, 0);
             });
     }
-    const SsrParams params{settings.fallbackColor, settings.maxIterations, settings.maxThickness,
-                           settings.edgeFade};
+    const SsrParams params{settings.maxIterations, settings.maxThickness,    settings.minAdvance,
+                           settings.maxRoughness,  settings.edgeFade,        settings.maxDistance,
+                           settings.distanceFade,  settings.towardCameraFade};
     graph.addPass(
         "ssr", PassKind::Compute,
         [&](PassBuilder& b) {
@@ -130,17 +164,14 @@ SsrOutputs SsrPass::addTo(RenderGraph& graph, const SsrInputs& in, const SsrSett
             b.sample(in.normalMask);
             if (hiz)
                 b.sample(in.hiz);
-            out.color = b.writeStorage(out.color);
-
-            if (writeReflection)
-                out.reflection = b.writeStorage(out.reflection);
+            out.reflection = b.writeStorage(out.reflection);
             if (instrumented) {
                 out.hits = b.writeStorage(out.hits);
                 statistics = b.write(statistics, Access::StorageReadWrite);
             }
         },
-        [&trace, in, out, statistics, params, instrumented, writeReflection, hiz,
-         groupW = settings.workgroupWidth, groupH = settings.workgroupHeight](PassContext& ctx) {
+        [&trace, in, out, statistics, params, instrumented, hiz, groupW = settings.workgroupWidth,
+         groupH = settings.workgroupHeight](PassContext& ctx) {
             const VkSampler nearest = ctx.gpu().sampler(gpu::SamplerKind::NearestClamp);
             const VkImageLayout ro = VK_IMAGE_LAYOUT_READ_ONLY_OPTIMAL;
             gpu::DescriptorWriter w;
@@ -148,11 +179,9 @@ SsrOutputs SsrPass::addTo(RenderGraph& graph, const SsrInputs& in, const SsrSett
                 .sampledImage(1, ctx.view(in.sceneColor), nearest, ro)
                 .sampledImage(2, ctx.view(in.depth), nearest, ro)
                 .sampledImage(3, ctx.view(in.normalMask), nearest, ro)
-                .storageImage(4, ctx.view(out.color))
+                .storageImage(5, ctx.view(out.reflection))
                 // Linear tracers never read binding 8; the depth buffer stands in for the pyramid.
                 .sampledImage(8, ctx.view(hiz ? in.hiz : in.depth), nearest, ro);
-            if (writeReflection)
-                w.storageImage(5, ctx.view(out.reflection));
             if (instrumented)
                 w.storageImage(6, ctx.view(out.hits))
                     .storageBuffer(7, ctx.buffer(statistics), 0, kStatisticsBytes);
@@ -160,7 +189,38 @@ SsrOutputs SsrPass::addTo(RenderGraph& graph, const SsrInputs& in, const SsrSett
             w.push(ctx.gpu(), ctx.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, trace.layout());
             vkCmdPushConstants(ctx.cmd(), trace.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params),
                                &params);
-            dispatchFor(ctx.cmd(), ctx.extent(out.color), groupW, groupH);
+            dispatchFor(ctx.cmd(), ctx.extent(out.reflection), groupW, groupH);
+        });
+
+    const gpu::ComputePipeline& composite = compositePipeline(settings.composite);
+    out.color = graph.createTexture("ssr-color", {kSceneColorFormat});
+    graph.addPass(
+        "ssr-composite", PassKind::Compute,
+        [&](PassBuilder& b) {
+            b.read(in.frameUniforms, Access::UniformRead);
+            b.sample(in.sceneColor);
+            b.sample(in.depth);
+            b.sample(in.normalMask);
+            if (fresnel)
+                b.sample(in.specular);
+            b.readStorage(out.reflection);
+            out.color = b.writeStorage(out.color);
+        },
+        [&composite, in, out, fresnel](PassContext& ctx) {
+            const VkSampler nearest = ctx.gpu().sampler(gpu::SamplerKind::NearestClamp);
+            const VkImageLayout ro = VK_IMAGE_LAYOUT_READ_ONLY_OPTIMAL;
+            vkCmdBindPipeline(ctx.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, composite.handle());
+            gpu::DescriptorWriter()
+                .uniformBuffer(0, ctx.buffer(in.frameUniforms), 0, sizeof(scene::FrameUniforms))
+                .sampledImage(1, ctx.view(in.sceneColor), nearest, ro)
+                .sampledImage(2, ctx.view(in.depth), nearest, ro)
+                .sampledImage(3, ctx.view(in.normalMask), nearest, ro)
+                // The seed's composite never reads the specular weight; scene colour stands in.
+                .sampledImage(4, ctx.view(fresnel ? in.specular : in.sceneColor), nearest, ro)
+                .storageImage(5, ctx.view(out.reflection))
+                .storageImage(6, ctx.view(out.color))
+                .push(ctx.gpu(), ctx.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, composite.layout());
+            dispatchFor(ctx.cmd(), ctx.extent(out.color));
         });
 
     if (instrumented && in.statisticsReadback.valid()) {
@@ -178,7 +238,7 @@ SsrOutputs SsrPass::addTo(RenderGraph& graph, const SsrInputs& in, const SsrSett
     }
 
     if (settings.view == SsrView::Reflection) {
-        out.color = out.reflection;
+        out.color = out.reflection; // its alpha (confidence) is not shown
     } else if (settings.view == SsrView::HitMask || settings.view == SsrView::Steps) {
         const gpu::ComputePipeline& view = debugViewPipeline(settings.view);
         TextureHandle shown =

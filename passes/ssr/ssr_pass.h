@@ -1,7 +1,9 @@
 #pragma once
-// Screen-space reflections as one compute pass (plus small helper passes for the debug
-// views and statistics). Adding SSR to a pipeline is one call with three inputs; the
-// pass never knows which pipeline produced them.
+// Screen-space reflections: a tracing compute pass that writes the reflection colour and
+// its confidence, and a composite pass that puts it into the scene colour in place of
+// the environment's specular term (plus small helper passes for the debug views and
+// statistics). Adding SSR to a pipeline is one call; the pass never knows which
+// pipeline produced its inputs.
 #include "gpu/pipeline.h"
 #include "graph/render_graph.h"
 #include "ssr/ssr_settings.h"
@@ -14,17 +16,20 @@ namespace glint::passes {
 struct SsrInputs {
     graph::TextureHandle sceneColor; // linear HDR (kSceneColorFormat)
     graph::TextureHandle depth;      // D32, clip-space depth in [0,1]
-    graph::TextureHandle normalMask; // world normal xyz, reflection mask w
+    graph::TextureHandle normalMask; // world normal xyz, smoothness w (0: not traced)
     graph::BufferHandle frameUniforms;
     // Optional: a host-visible buffer of sizeof(SsrStatistics) that receives this frame's
     // statistics (instrumented runs only).
     graph::BufferHandle statisticsReadback;
     graph::TextureHandle hiz; // the Hi-Z pass's pyramid; needed by (only) the hiz tracer
+    // Shading's environment specular weight (rgb) and roughness (a); needed by the
+    // Fresnel composite (LightingPass / ForwardPass outputs).
+    graph::TextureHandle specular;
 };
 
 struct SsrOutputs {
-    graph::TextureHandle color;      // what settings.view asks for (scene + reflection by default)
-    graph::TextureHandle reflection; // reflection color only (valid for the Reflection view)
+    graph::TextureHandle color;      // what settings.view asks for (the composited scene by default)
+    graph::TextureHandle reflection; // RGBA16F: reflection colour (environment on a miss), confidence
     graph::TextureHandle hits;       // RGBA32F: hit uv, status, samples (instrumented only)
 };
 
@@ -50,8 +55,8 @@ public:
     SsrOutputs addTo(graph::RenderGraph& graph, const SsrInputs& inputs, const SsrSettings& settings);
 
 private:
-    const gpu::ComputePipeline& tracePipeline(const SsrSettings& settings, bool instrumented,
-                                              bool reflection);
+    const gpu::ComputePipeline& tracePipeline(const SsrSettings& settings, bool instrumented);
+    const gpu::ComputePipeline& compositePipeline(SsrComposite mode);
     const gpu::ComputePipeline& debugViewPipeline(SsrView view);
 
     gpu::Context& context_;

@@ -2,6 +2,22 @@
 
 namespace glint::passes {
 
+SsrSettings SsrSettings::article() {
+    SsrSettings s;
+    s.thicknessMode = SsrThickness::ClipSpace;
+    s.maxThickness = 0.001f;
+    s.minAdvance = 0.0f;
+    s.rejectBackFaces = false;
+    s.traceTowardCamera = false;
+    s.refineHits = false;
+    s.maxRoughness = 1.0f;
+    s.edgeFade = 0.0f;
+    s.distanceFade = 0.0f;
+    s.towardCameraFade = 0.0f;
+    s.composite = SsrComposite::ArticleAdd;
+    return s;
+}
+
 const char* tracerName(SsrTracer tracer) {
     switch (tracer) {
     case SsrTracer::LinearV0:

@@ -1,5 +1,8 @@
 #pragma once
-// Everything an engineer tunes SSR with. Defaults are the seed's published constants.
+// Everything an engineer tunes SSR with. The defaults are a shipping renderer's:
+// view-space thickness, self-hit and back-face guards, rays toward the camera traced,
+// fades on and a Fresnel-weighted composite over the environment. SsrSettings::article()
+// gives Sugu Lee's tracer as published ("Screen Space Reflection", 2021).
 #include <cstdint>
 #include <glm/glm.hpp>
 #include <optional>
@@ -15,18 +18,42 @@ enum class SsrTracer {
 };
 
 enum class SsrView {
-    Final,      // scene color + reflection
-    Reflection, // reflection color only
+    Final,      // the scene with reflections composited
+    Reflection, // the reflection colour only (environment where the ray missed)
     HitMask,    // hit / miss / not traced in three colours
     Steps,      // heat map of depth samples per pixel, with the ramp as legend
 };
 
+// How far behind a surface the ray may be and still hit it.
+enum class SsrThickness {
+    ClipSpace, // the seed's window in clip-space depth (MAX_THICKNESS = 0.001)
+    ViewSpace, // maxThickness view-space units up to 1 unit away, growing linearly with distance beyond
+};
+
+enum class SsrComposite {
+    Fresnel,    // replace the environment specular by the reflection, weighted by confidence and the BRDF
+    ArticleAdd, // the seed's colour + reflection at full strength (for comparison)
+};
+
 struct SsrSettings {
     SsrTracer tracer = SsrTracer::LinearV2;
-    int maxIterations = 2000;                        // the seed's MAX_ITERATION
-    float maxThickness = 0.001f;                     // the seed's MAX_THICKNESS, in clip-space depth
-    glm::vec4 fallbackColor{0.0f, 0.0f, 1.0f, 1.0f}; // the seed's sky colour for misses
-    float edgeFade = 0.0f; // fade hits within this fraction of the screen border; 0: off (the seed)
+    int maxIterations = 2000; // the seed's MAX_ITERATION
+    SsrThickness thicknessMode = SsrThickness::ViewSpace;
+    float maxThickness = 0.03f; // in the units of thicknessMode (the seed: 0.001 clip-space)
+    // Pixels; hits nearer the ray's start are self-hits and rejected. 1 keeps the linear
+    // tracer's first sample (one pixel out) and rejects Hi-Z hits inside the start pixel;
+    // 2 lost the floor's contact lines (measured in docs/QUALITY.md).
+    float minAdvance = 1.0f;
+    bool rejectBackFaces = true;   // a hit whose normal faces the way the ray goes is behind an object
+    bool traceTowardCamera = true; // off: such rays are not traced (the seed)
+    bool refineHits = true;        // linear tracers: bisect the last step for the crossing (the seed: off)
+    float maxRoughness = 0.6f;     // rougher surfaces are not traced (their environment term stays)
+    // Fades of the confidence (0: off).
+    float edgeFade = 0.05f;        // fraction of the screen at its border
+    float maxDistance = 30.0f;     // view-space units from the ray's start where hits have faded out...
+    float distanceFade = 0.25f;    // ...over this fraction of maxDistance
+    float towardCameraFade = 0.6f; // view-space z of the reflection direction where hits have faded out
+    SsrComposite composite = SsrComposite::Fresnel;
     SsrView view = SsrView::Final;
     // Also write the hit buffer (hit position, status, samples) and step statistics;
     // implied by the HitMask and Steps views. Same tracer code, one extra specialization.
@@ -37,12 +64,14 @@ struct SsrSettings {
     // Hi-Z tracer only.
     int hizStartLevel = 2;
     int hizStopLevel = 0;
-    bool traceTowardCamera = false; // the author's backward-ray handling; off: such rays are not traced
     // Threads per workgroup of the tracing pass. 8x16 was the fastest of six shapes for
     // every tracer on an H100 at 3840x2160 (docs/PERFORMANCE.md).
     uint32_t workgroupWidth = 8;
     uint32_t workgroupHeight = 16;
 
+    // The seed's tracer and composite: clip-space thickness 0.001, no guards, rays
+    // toward the camera not traced, no fades, colour + reflection.
+    static SsrSettings article();
 };
 
 const char* tracerName(SsrTracer tracer);

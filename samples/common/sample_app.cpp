@@ -19,11 +19,13 @@ SampleApp::SampleApp(const SampleOptions& options) : options_(options) {
     gpu::ContextOptions contextOptions;
     contextOptions.deviceFilter = options.device;
     context_ = std::make_unique<gpu::Context>(contextOptions);
-    const scene::Scene scene =
+    scene::Scene scene =
         options.scene == "temple"
             ? scene::makeTempleScene()
             : scene::loadGltf(options.scene, {options.reflectiveMetallic, options.reflectiveRoughness});
 
+    if (options.camera)
+        placeCamera(scene, *options.camera);
     scene_ = std::make_unique<scene::SceneGpu>(*context_, scene);
     uniforms_ = std::make_unique<gpu::Buffer>(*context_, sizeof(scene::FrameUniforms),
                                               VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, gpu::MemoryUsage::Upload);

@@ -28,6 +28,8 @@ std::optional<int> parseOptions(int argc, char** argv, const std::string& progra
                    "glTF: materials at most this rough are reflective (mask 1)")
         ->capture_default_str();
     std::string ssr = "linear-v2", view = "final";
+    std::string camera;
+    app.add_option("--camera", camera, "camera position and target: x,y,z:tx,ty,tz");
 
     passes::SsrSettings ssrSettings;
     app.add_option("--ssr", ssr, "off | linear-v0 | linear-v1 | linear-v2 | hiz")->capture_default_str();
@@ -68,6 +70,15 @@ std::optional<int> parseOptions(int argc, char** argv, const std::string& progra
     if (options.compare && !options.ssr) {
         std::fprintf(stderr, "%s: --compare needs SSR on\n", program.c_str());
         return 2;
+    }
+    if (!camera.empty()) {
+        options.camera = parseCameraPlacement(camera);
+        if (!options.camera) {
+            std::fprintf(stderr,
+                         "%s: --camera must be x,y,z:tx,ty,tz (six numbers, position != target), got '%s'\n",
+                         program.c_str(), camera.c_str());
+            return 2;
+        }
     }
     const std::regex pattern(R"((\d+)x(\d+))");
     std::smatch m;

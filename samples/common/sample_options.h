@@ -1,5 +1,6 @@
 #pragma once
 // Command-line options shared by glint-deferred and glint-forward.
+#include "camera_option.h"
 #include "ssr/ssr_settings.h"
 
 #include <cstdint>
@@ -23,6 +24,7 @@ struct SampleOptions {
     // glTF reflection-mask rule (see scene::GltfOptions).
     float reflectiveMetallic = 0.5f;
     float reflectiveRoughness = 0.35f;
+    std::optional<CameraPlacement> camera; // --camera; nullopt: the scene's own camera
 };
 
 // Parses argv; on --help or a bad option prints to stdout/stderr and returns the exit

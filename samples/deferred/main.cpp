@@ -25,19 +25,19 @@ int main(int argc, char** argv) {
             const auto g = gbuffer.addTo(graph, {app.scene(), frame.frameUniforms});
             const auto lit =
                 lighting.addTo(graph, {g.albedo, g.material, g.normalMask, g.depth, frame.frameUniforms});
-            auto shown = lit;
+            auto shown = lit.color;
             if (options.ssr) { // SSR is one call (two with the Hi-Z tracer's pyramid)
                 const auto pyramid = options.ssr->tracer == passes::SsrTracer::HiZ ? hiz.addTo(graph, g.depth)
                                                                                    : graph::TextureHandle{};
-                shown =
-                    ssr.addTo(graph,
-                              {lit, g.depth, g.normalMask, frame.frameUniforms, frame.ssrStatistics, pyramid},
-                              *options.ssr)
-                        .color;
+                shown = ssr.addTo(graph,
+                                  {lit.color, g.depth, g.normalMask, frame.frameUniforms, frame.ssrStatistics,
+                                   pyramid, lit.specular},
+                                  *options.ssr)
+                            .color;
             }
             composite.addTo(graph, shown, frame.output);
             if (frame.comparison.valid())
-                composite.addTo(graph, lit, frame.comparison, {}, "composite-no-ssr");
+                composite.addTo(graph, lit.color, frame.comparison, {}, "composite-no-ssr");
         });
     });
 }

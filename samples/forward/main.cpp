@@ -29,11 +29,11 @@ int main(int argc, char** argv) {
                 const auto normals = normalMask.addTo(graph, sceneInputs, f.depth);
                 const auto pyramid = options.ssr->tracer == passes::SsrTracer::HiZ ? hiz.addTo(graph, f.depth)
                                                                                    : graph::TextureHandle{};
-                shown =
-                    ssr.addTo(graph,
-                              {f.color, f.depth, normals, frame.frameUniforms, frame.ssrStatistics, pyramid},
-                              *options.ssr)
-                        .color;
+                shown = ssr.addTo(graph,
+                                  {f.color, f.depth, normals, frame.frameUniforms, frame.ssrStatistics,
+                                   pyramid, f.specular},
+                                  *options.ssr)
+                            .color;
             }
             composite.addTo(graph, shown, frame.output);
             if (frame.comparison.valid())

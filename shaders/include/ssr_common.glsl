@@ -10,13 +10,53 @@
 layout(set = 0, binding = 2) uniform sampler2D depthTexture;
 
 // Point sampling, as the seed's pointSampler: the texel containing uv (clamped).
-ivec2 texelOf(vec2 uv) { return clamp(ivec2(uv * frame.viewport.xy), ivec2(0), ivec2(frame.viewport.xy) - 1); }
-float depthAt(vec2 uv) { return texelFetch(depthTexture, texelOf(uv), 0).r; }
+ivec2 texelOf(vec2 uv) {
+    return clamp(ivec2(uv * frame.viewport.xy), ivec2(0), ivec2(frame.viewport.xy) - 1);
+}
+float depthAt(vec2 uv) {
+    return texelFetch(depthTexture, texelOf(uv), 0).r;
+}
+
+// Thickness models (specialization constant 6, SsrThickness): 0 = the seed's window in
+// clip-space depth; 1 = a window in view-space units that grows linearly with distance
+// beyond one unit (a pixel's footprint grows that way, and the ray advances about a
+// pixel per step, so a fixed world-space window would let far rays step through
+// surfaces while a clip-space one grows with distance squared and swallows silhouettes).
+layout(constant_id = 6) const int kThicknessMode = 1;
+
+// Distance from the camera plane (positive) of a clip-space depth.
+float viewDistance(float depth) {
+    return -(frame.inverseProjection[2].z * depth + frame.inverseProjection[3].z) /
+           (frame.inverseProjection[2].w * depth + frame.inverseProjection[3].w);
+}
+
+// The acceptance window of a hit: the thickness setting, and how far in depth the ray
+// moves per pixel along its major axis (texture-space depth, signed).
+struct HitWindow {
+    float maxThickness;
+    float depthStep;
+};
+
+// True when the ray, behind the surface, is farther behind it than the thickness window:
+// it passes behind the object rather than into it. In view space the window is at least
+// the depth the ray covers in one pixel, so a ray steep in depth cannot step over a
+// surface between two samples (at any resolution).
+bool beyondThickness(float rayDepth, float surfaceDepth, HitWindow window) {
+    if (kThicknessMode == 0)
+        return rayDepth - surfaceDepth >= window.maxThickness;
+    float surface = viewDistance(surfaceDepth);
+    float ray = viewDistance(rayDepth);
+    float previous = viewDistance(clamp(rayDepth - window.depthStep, 0.0, 0.9999999));
+    return ray - surface >= max(window.maxThickness * max(surface, 1.0), abs(ray - previous));
+}
 
 struct SsrRay {
     vec3 positionTS;   // texture-space start (pixel centre, sampled depth)
     vec3 directionTS;  // normalized in clip space, then scaled to texture space
     float maxDistance; // along directionTS until the ray leaves [0,1] in x, y or z
+    vec3 positionVS;   // view-space start
+    vec3 directionVS;  // view-space reflection direction (normalized); +z points toward the camera
+    float depthStep;   // texture-space depth change per pixel along the major axis
 };
 
 SsrRay computePositionAndReflection(ivec2 pixel, vec3 normalVS) {
@@ -35,6 +75,8 @@ SsrRay computePositionAndReflection(ivec2 pixel, vec3 normalVS) {
     vec3 directionCS = normalize((endCS - positionCS).xyz);
 
     SsrRay ray;
+    ray.positionVS = positionVS.xyz;
+    ray.directionVS = reflectionVS.xyz;
     ray.positionTS = vec3(positionCS.xy * 0.5 + 0.5, positionCS.z);
     ray.directionTS = vec3(directionCS.xy * 0.5, directionCS.z);
     vec3 p = ray.positionTS, d = ray.directionTS;
@@ -44,6 +86,7 @@ SsrRay computePositionAndReflection(ivec2 pixel, vec3 normalVS) {
     // plane for rays toward it (traced only by the Hi-Z tracer, on request).
     dist = min(dist, d.z > 0.0 ? (1.0 - p.z) / d.z : d.z < 0.0 ? -p.z / d.z : 1e30);
     ray.maxDistance = dist;
+    ray.depthStep = d.z / max(max(abs(d.x) * frame.viewport.x, abs(d.y) * frame.viewport.y), 1e-12);
     return ray;
 }
 

@@ -14,10 +14,16 @@ layout(set = 0, binding = 8) uniform sampler2D hizTexture; // R32F min-depth pyr
 // Level sizes follow Vulkan's mip rule (floor, at least 1) from the screen size; computed
 // rather than queried with textureSize(), which returned wrong sizes for a dynamic level
 // on lavapipe (Mesa 22.3).
-vec2 cellCountAt(int level) { return vec2(max(ivec2(1), ivec2(frame.viewport.xy) >> level)); }
-vec2 cellOf(vec2 uv, vec2 cellCount) { return floor(uv * cellCount); }
+vec2 cellCountAt(int level) {
+    return vec2(max(ivec2(1), ivec2(frame.viewport.xy) >> level));
+}
+vec2 cellOf(vec2 uv, vec2 cellCount) {
+    return floor(uv * cellCount);
+}
 
-vec3 intersectDepthPlane(vec3 o, vec3 d, float t) { return o + d * t; }
+vec3 intersectDepthPlane(vec3 o, vec3 d, float t) {
+    return o + d * t;
+}
 
 vec3 intersectCellBoundary(vec3 o, vec3 d, vec2 cell, vec2 cellCount, vec2 crossStep, vec2 crossOffset) {
     vec2 boundary = (cell + crossStep) / cellCount + crossOffset;
@@ -31,7 +37,7 @@ float minimumDepthAt(vec2 cell, vec2 cellCount, int level) {
 }
 
 // Returns true on a hit, with the hit position in `hit`.
-bool traceHiZ(SsrRay ray, int maxIterations, float maxThickness, int startLevel, int stopLevel, out vec3 hit,
+bool traceHiZ(SsrRay ray, int maxIterations, HitWindow window, int startLevel, int stopLevel, out vec3 hit,
               inout uint samples) {
     int maxLevel = findMSB(max(int(frame.viewport.x), int(frame.viewport.y))); // full chain
     startLevel = min(startLevel, maxLevel);
@@ -48,7 +54,8 @@ bool traceHiZ(SsrRay ray, int maxIterations, float maxThickness, int startLevel,
     float rayDir = backward ? -1.0 : 1.0;
 
     vec2 startCellCount = cellCountAt(startLevel);
-    vec3 p = intersectCellBoundary(o, d, cellOf(o.xy, startCellCount), startCellCount, crossStep, crossOffset * 64.0);
+    vec3 p = intersectCellBoundary(o, d, cellOf(o.xy, startCellCount), startCellCount, crossStep,
+                                   crossOffset * 64.0);
 
     int level = startLevel;
     int iteration = 0;
@@ -57,12 +64,13 @@ bool traceHiZ(SsrRay ray, int maxIterations, float maxThickness, int startLevel,
         vec2 oldCell = cellOf(p.xy, cellCount);
         float cellMinZ = minimumDepthAt(oldCell, cellCount, level);
         samples++;
-        vec3 advanced = (cellMinZ > p.z && !backward) ? intersectDepthPlane(o, d, (cellMinZ - minZ) / deltaZ) : p;
+        vec3 advanced =
+            (cellMinZ > p.z && !backward) ? intersectDepthPlane(o, d, (cellMinZ - minZ) / deltaZ) : p;
         vec2 newCell = cellOf(advanced.xy, cellCount);
-        float thickness = level == 0 ? (p.z - cellMinZ) : 0.0;
+        bool tooThick = level == 0 && p.z > cellMinZ && beyondThickness(p.z, cellMinZ, window);
         // A cell of background only (min depth 1) holds nothing to hit: always move on.
-        bool crossed = (backward && cellMinZ > p.z) || thickness > maxThickness || cellMinZ >= 1.0 ||
-                       any(notEqual(oldCell, newCell));
+        bool crossed =
+            (backward && cellMinZ > p.z) || tooThick || cellMinZ >= 1.0 || any(notEqual(oldCell, newCell));
 
         p = crossed ? intersectCellBoundary(o, d, oldCell, cellCount, crossStep, crossOffset) : advanced;
         level = crossed ? min(maxLevel, level + 1) : level - 1;

@@ -13,7 +13,8 @@ struct LinearTrace {
     int limit;  // samples to take: to the screen border, at most maxIterations
 };
 
-LinearTrace setUpLinearTrace(SsrRay ray, int maxIterations) {
+// `skip`: samples not taken at the start (the minimum advance, beyond the seed's one step).
+LinearTrace setUpLinearTrace(SsrRay ray, int maxIterations, int skip) {
     vec3 end = ray.positionTS + ray.directionTS * ray.maxDistance;
     vec3 dp = end - ray.positionTS;
     ivec2 startPixel = ivec2(ray.positionTS.xy * frame.viewport.xy);
@@ -22,8 +23,9 @@ LinearTrace setUpLinearTrace(SsrRay ray, int maxIterations) {
     int maxDist = max(abs(dp2.x), abs(dp2.y));
     LinearTrace t;
     t.step = dp / float(max(maxDist, 1));
-    t.start = ray.positionTS + t.step;
-    t.limit = min(maxDist, maxIterations); // maxDist 0: the ray leaves the screen in this pixel
+    skip = min(skip, maxDist);
+    t.start = ray.positionTS + t.step * float(1 + skip);
+    t.limit = min(maxDist - skip, maxIterations); // 0: the ray leaves the screen in this pixel
     return t;
 }
 
@@ -39,17 +41,34 @@ vec3 rayAt(LinearTrace t, int k) {
 // far plane there is a miss and gets the fallback (sky) colour. The seed's listing lets
 // such rays "hit" the far plane; excluding them makes sky reflections the same in every
 // tracer instead of depending on rounding at z = 1.
-bool isHit(vec3 rayTS, float depth, float maxThickness) {
-    float thickness = rayTS.z - depth;
-    return depth < 1.0 && thickness >= 0.0 && thickness < maxThickness;
+bool isHit(vec3 rayTS, float depth, HitWindow window) {
+    return depth < 1.0 && rayTS.z >= depth && !beyondThickness(rayTS.z, depth, window);
+}
+
+// The hit lies between sample k - 1 (in front of the surface) and sample k (behind it,
+// within the window): bisect that pixel-long segment for where the ray goes behind the
+// surface, so the hit is no longer up to a whole step past the true intersection. Done
+// once after the loop, the same for every loop version.
+vec3 refineHit(LinearTrace t, int k) {
+    vec3 behind = rayAt(t, k);
+    vec3 before = behind - t.step;
+    for (int i = 0; i < 4; ++i) {
+        vec3 middle = 0.5 * (before + behind);
+        float depth = depthAt(middle.xy);
+        if (depth < 1.0 && middle.z >= depth)
+            behind = middle;
+        else
+            before = middle;
+    }
+    return behind;
 }
 
 // v0: one sample per iteration, `if (hit) break`.
-int traceLinearV0(LinearTrace t, float maxThickness, inout uint samples) {
+int traceLinearV0(LinearTrace t, HitWindow window, inout uint samples) {
     for (int i = 0; i < t.limit; i++) {
         samples++;
         vec3 ray = rayAt(t, i);
-        if (isHit(ray, depthAt(ray.xy), maxThickness))
+        if (isHit(ray, depthAt(ray.xy), window))
             return i;
     }
     return -1;
@@ -80,57 +99,57 @@ Batch fetchBatch(LinearTrace t, int i) {
 }
 
 // v1's test: four branches, the nearest first.
-int firstHitBranching(Batch b, int i, int valid, float maxThickness) {
-    if (isHit(b.r0, b.d0, maxThickness))
+int firstHitBranching(Batch b, int i, int valid, HitWindow window) {
+    if (isHit(b.r0, b.d0, window))
         return i;
-    if (1 < valid && isHit(b.r1, b.d1, maxThickness))
+    if (1 < valid && isHit(b.r1, b.d1, window))
         return i + 1;
-    if (2 < valid && isHit(b.r2, b.d2, maxThickness))
+    if (2 < valid && isHit(b.r2, b.d2, window))
         return i + 2;
-    if (3 < valid && isHit(b.r3, b.d3, maxThickness))
+    if (3 < valid && isHit(b.r3, b.d3, window))
         return i + 3;
     return -1;
 }
 
 // v2's test: conditional assignment in the order 3, 2, 1, 0 so the nearest wins.
-int firstHitSelecting(Batch b, int i, int valid, float maxThickness) {
+int firstHitSelecting(Batch b, int i, int valid, HitWindow window) {
     int hitIndex = -1;
-    hitIndex = (3 < valid && isHit(b.r3, b.d3, maxThickness)) ? i + 3 : hitIndex;
-    hitIndex = (2 < valid && isHit(b.r2, b.d2, maxThickness)) ? i + 2 : hitIndex;
-    hitIndex = (1 < valid && isHit(b.r1, b.d1, maxThickness)) ? i + 1 : hitIndex;
-    hitIndex = isHit(b.r0, b.d0, maxThickness) ? i : hitIndex;
+    hitIndex = (3 < valid && isHit(b.r3, b.d3, window)) ? i + 3 : hitIndex;
+    hitIndex = (2 < valid && isHit(b.r2, b.d2, window)) ? i + 2 : hitIndex;
+    hitIndex = (1 < valid && isHit(b.r1, b.d1, window)) ? i + 1 : hitIndex;
+    hitIndex = isHit(b.r0, b.d0, window) ? i : hitIndex;
     return hitIndex;
 }
 
 // v1: four samples per iteration (batched texture fetches), then four branches.
-int traceLinearV1(LinearTrace t, float maxThickness, inout uint samples) {
+int traceLinearV1(LinearTrace t, HitWindow window, inout uint samples) {
     int i = 0;
     for (; i + 4 <= t.limit; i += 4) {
         samples += 4u;
-        int hit = firstHitBranching(fetchBatch(t, i), i, 4, maxThickness);
+        int hit = firstHitBranching(fetchBatch(t, i), i, 4, window);
         if (hit != -1)
             return hit;
     }
     if (i < t.limit) { // the last, partial batch
         samples += 4u;
-        return firstHitBranching(fetchBatch(t, i), i, t.limit - i, maxThickness);
+        return firstHitBranching(fetchBatch(t, i), i, t.limit - i, window);
     }
     return -1;
 }
 
 // v2: four samples per iteration, hits chosen by conditional assignment; one branch per
 // batch.
-int traceLinearV2(LinearTrace t, float maxThickness, inout uint samples) {
+int traceLinearV2(LinearTrace t, HitWindow window, inout uint samples) {
     int i = 0;
     for (; i + 4 <= t.limit; i += 4) {
         samples += 4u;
-        int hit = firstHitSelecting(fetchBatch(t, i), i, 4, maxThickness);
+        int hit = firstHitSelecting(fetchBatch(t, i), i, 4, window);
         if (hit != -1)
             return hit;
     }
     if (i < t.limit) { // the last, partial batch
         samples += 4u;
-        return firstHitSelecting(fetchBatch(t, i), i, t.limit - i, maxThickness);
+        return firstHitSelecting(fetchBatch(t, i), i, t.limit - i, window);
     }
     return -1;
 }

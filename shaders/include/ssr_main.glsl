@@ -1,26 +1,28 @@
 // The body of the SSR compute shader; ssr*.comp choose its compile-time variant.
+// Output: the reflection image, rgb = the colour the reflected ray finds (the scene
+// colour at the hit, the pre-filtered environment on a miss), a = confidence (hit,
+// times the screen-edge, distance and toward-camera fades). ssr_composite.comp turns it
+// into the final colour.
+#include "environment.glsl"
 #include "ssr_hiz.glsl"
 #include "ssr_linear.glsl"
 
 // Workgroup shape: specialization constants 4 and 5 (SsrSettings::workgroupWidth/Height).
 layout(local_size_x_id = 4, local_size_y_id = 5) in;
 
-
-layout(constant_id = 0) const int kTracer = 2;   // 0, 1, 2: linear v0, v1, v2; 3: Hi-Z
+layout(constant_id = 0) const int kTracer = 2; // 0, 1, 2: linear v0, v1, v2; 3: Hi-Z
 layout(constant_id = 1) const int kHiZStartLevel = 2;
 layout(constant_id = 2) const int kHiZStopLevel = 0;
-layout(constant_id = 3) const bool kTraceTowardCamera = false; // Hi-Z only: trace rays toward the camera backward
-// SSR_INSTRUMENTED: also write the hit buffer and step statistics.
-// SSR_WRITE_REFLECTION: also write the reflection-only image.
-// They are compile-time switches (thin wrapper files) rather than specialization
-// constants so that a variant has no bindings it does not use.
+layout(constant_id = 3) const bool kTraceTowardCamera = true; // both tracers; Hi-Z traces such rays backward
+layout(constant_id = 7) const bool kRejectBackFaces = true;
+layout(constant_id = 8) const bool kRefineHits = true; // linear tracers: bisect the last step
+// SSR_INSTRUMENTED: also write the hit buffer and step statistics. A compile-time
+// switch (thin wrapper files) rather than a specialization constant so that a variant
+// has no bindings it does not use.
 
 layout(set = 0, binding = 1) uniform sampler2D sceneColorTexture;
 layout(set = 0, binding = 3) uniform sampler2D normalMaskTexture;
-layout(set = 0, binding = 4, rgba16f) uniform writeonly image2D outputImage;
-#if SSR_WRITE_REFLECTION
 layout(set = 0, binding = 5, rgba16f) uniform writeonly image2D reflectionImage;
-#endif
 #if SSR_INSTRUMENTED
 // x, y: hit position (texture space); z: status; w: depth samples taken.
 layout(set = 0, binding = 6, rgba32f) uniform writeonly image2D hitImage;
@@ -34,14 +36,18 @@ layout(set = 0, binding = 7, std430) buffer SsrStatistics {
 #endif
 
 layout(push_constant) uniform SsrParams {
-    vec4 fallbackColor;
     int maxIterations;
     float maxThickness;
-    float edgeFade; // fraction of the screen over which hits fade out at its border; 0: off
+    float minAdvance;       // pixels: hits nearer the start are self-hits
+    float maxRoughness;     // rougher surfaces are not traced
+    float edgeFade;         // fraction of the screen over which hits fade at its border; 0: off
+    float maxDistance;      // view-space units from the start at which hits have faded out
+    float distanceFade;     // fraction of maxDistance over which they fade; 0: off
+    float towardCameraFade; // view-space z of the reflection direction at which hits have faded out; 0: off
 } params;
 
 const float kStatusNotReflective = 0.0;
-const float kStatusNotTraced = 1.0; // ray toward the camera
+const float kStatusNotTraced = 1.0; // ray toward the camera with tracing toward it off
 const float kStatusMiss = 2.0;
 const float kStatusHit = 3.0;
 
@@ -52,57 +58,101 @@ float edgeFactor(vec2 uv) {
     return clamp(min(distanceToEdge.x, distanceToEdge.y) / params.edgeFade, 0.0, 1.0);
 }
 
+float distanceFactor(vec3 startVS, vec3 hitTS) {
+    if (params.distanceFade <= 0.0)
+        return 1.0;
+    vec4 hitVS = frame.inverseProjection * vec4(hitTS.xy * 2.0 - 1.0, depthAt(hitTS.xy), 1.0);
+    float d = length(hitVS.xyz / hitVS.w - startVS);
+    return clamp((params.maxDistance - d) / (params.distanceFade * params.maxDistance), 0.0, 1.0);
+}
+
+float towardCameraFactor(vec3 directionVS) {
+    if (params.towardCameraFade <= 0.0)
+        return 1.0;
+    return 1.0 - smoothstep(0.0, params.towardCameraFade, directionVS.z);
+}
+
+const int kMaxTraces = 4; // the first trace and up to three continuations past rejected hits
+
+// One trace with the chosen tracer; true on a hit, at `hit` (texture space).
+bool traceFrom(SsrRay ray, HitWindow window, out vec3 hit, inout uint samples) {
+    hit = vec3(0.0);
+    if (kTracer == 3)
+        return traceHiZ(ray, params.maxIterations, window, kHiZStartLevel, kHiZStopLevel, hit, samples);
+    // The linear tracer's first sample is one pixel out: skip the rest of the minimum
+    // advance instead of stopping at a self-hit there.
+    LinearTrace trace = setUpLinearTrace(ray, params.maxIterations, max(int(ceil(params.minAdvance)) - 1, 0));
+    int hitIndex = kTracer == 0   ? traceLinearV0(trace, window, samples)
+                   : kTracer == 1 ? traceLinearV1(trace, window, samples)
+                                  : traceLinearV2(trace, window, samples);
+    if (hitIndex >= 0)
+        hit = kRefineHits ? refineHit(trace, hitIndex) : rayAt(trace, hitIndex);
+    return hitIndex >= 0;
+}
+
+// The guards against wrong hits: a surface seen from behind (its normal faces the way
+// the ray goes) and hits within the minimum advance of the start (self-hits).
+bool acceptedHit(SsrRay ray, vec3 hit) {
+    if (length((hit.xy - ray.positionTS.xy) * frame.viewport.xy) < params.minAdvance)
+        return false;
+    if (!kRejectBackFaces)
+        return true;
+    vec3 normal = texelFetch(normalMaskTexture, texelOf(hit.xy), 0).xyz;
+    vec3 normalVS = (frame.view * vec4(normalize(normal), 0.0)).xyz;
+    return dot(normalVS, ray.directionVS) < 0.0;
+}
+
 void main() {
     ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
     if (any(greaterThanEqual(pixel, ivec2(frame.viewport.xy))))
         return;
-    vec4 normalAndMask = texelFetch(normalMaskTexture, pixel, 0);
-    vec4 color = texelFetch(sceneColorTexture, pixel, 0);
-    if (normalAndMask.w == 0.0) {
-        imageStore(outputImage, pixel, color);
-#if SSR_WRITE_REFLECTION
+    vec4 normalAndSmoothness = texelFetch(normalMaskTexture, pixel, 0);
+    float roughness = 1.0 - normalAndSmoothness.w;
+    // w = smoothness: 0 for background and surfaces SSR must not trace.
+    if (normalAndSmoothness.w <= 0.0 || roughness > params.maxRoughness) {
         imageStore(reflectionImage, pixel, vec4(0.0));
-#endif
 #if SSR_INSTRUMENTED
         imageStore(hitImage, pixel, vec4(0.0, 0.0, kStatusNotReflective, 0.0));
 #endif
         return;
     }
-    vec3 normalVS = (frame.view * vec4(normalize(normalAndMask.xyz), 0.0)).xyz;
+    vec3 normalVS = (frame.view * vec4(normalize(normalAndSmoothness.xyz), 0.0)).xyz;
     SsrRay ray = computePositionAndReflection(pixel, normalVS);
+    vec3 directionWS = (transpose(frame.view) * vec4(ray.directionVS, 0.0)).xyz;
 
-    vec4 reflection = params.fallbackColor;
+    vec3 reflection = prefilteredEnvironment(directionWS, clamp(roughness, 0.04, 1.0));
+    float confidence = 0.0;
     float status = kStatusNotTraced;
     vec2 hitUv = vec2(0.0);
     uint samples = 0u;
-    bool traced = ray.directionTS.z > 0.0 || (kTracer == 3 && kTraceTowardCamera && ray.directionTS.z < 0.0);
-    if (traced) { // by default only rays moving away from the camera, as in the seed
-        bool found = false;
-        vec3 hit = vec3(0.0);
-        if (kTracer == 3) {
-            found = traceHiZ(ray, params.maxIterations, params.maxThickness, kHiZStartLevel, kHiZStopLevel, hit,
-                             samples);
-        } else {
-            LinearTrace trace = setUpLinearTrace(ray, params.maxIterations);
-            int hitIndex = kTracer == 0 ? traceLinearV0(trace, params.maxThickness, samples)
-                         : kTracer == 1 ? traceLinearV1(trace, params.maxThickness, samples)
-                                        : traceLinearV2(trace, params.maxThickness, samples);
-            found = hitIndex >= 0;
-            if (found)
-                hit = rayAt(trace, hitIndex);
-        }
+    bool traced = ray.directionTS.z > 0.0 || (kTraceTowardCamera && ray.directionTS.z < 0.0);
+    if (traced) {
         status = kStatusMiss;
-        if (found) {
-            hitUv = hit.xy;
-            status = kStatusHit;
-            reflection = mix(params.fallbackColor, texelFetch(sceneColorTexture, texelOf(hit.xy), 0),
-                             edgeFactor(hit.xy));
+        HitWindow window = HitWindow(params.maxThickness, ray.depthStep);
+        // A rejected hit (back face, self-hit) is not the end of the ray: trace on from
+        // just past it, a few times at most (rejections are rare; each costs a trace).
+        SsrRay current = ray;
+        for (int attempt = 0; attempt < kMaxTraces; ++attempt) {
+            vec3 hit;
+            if (!traceFrom(current, window, hit, samples))
+                break;
+            if (acceptedHit(ray, hit)) {
+                hitUv = hit.xy;
+                status = kStatusHit;
+                reflection = texelFetch(sceneColorTexture, texelOf(hit.xy), 0).rgb;
+                confidence = edgeFactor(hit.xy) * distanceFactor(ray.positionVS, hit) *
+                             towardCameraFactor(ray.directionVS);
+                break;
+            }
+            float travelled = dot(hit - current.positionTS, current.directionTS) /
+                              dot(current.directionTS, current.directionTS);
+            current.positionTS = hit;
+            current.maxDistance -= travelled;
+            if (current.maxDistance <= 0.0)
+                break;
         }
     }
-    imageStore(outputImage, pixel, color + reflection);
-#if SSR_WRITE_REFLECTION
-    imageStore(reflectionImage, pixel, reflection);
-#endif
+    imageStore(reflectionImage, pixel, vec4(reflection, confidence));
 #if SSR_INSTRUMENTED
     {
         imageStore(hitImage, pixel, vec4(hitUv, status, float(samples)));

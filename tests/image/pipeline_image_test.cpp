@@ -50,7 +50,8 @@ TEST_F(GpuTest, TempleShowsTempleSphereAndFloor) {
     const uint8_t* floor = r.image.at(kW / 2, kH - 5);
     EXPECT_GT(sphere[0], sphere[2] + 20) << "the gold sphere is warm";
     EXPECT_GT(column[0], 120) << "the stone columns are bright";
-    EXPECT_LT(floor[0], 90) << "the floor is dark";
+    EXPECT_GT(floor[2], floor[0] + 10) << "the polished floor reflects the blue sky (environment specular)";
+    EXPECT_LT(floor[0], 160) << "the floor stone itself is dark";
     EXPECT_NE(sky[2], floor[2]);
 }
 

@@ -90,14 +90,16 @@ RenderResult renderScene(gpu::Context& ctx, const scene::Scene& scene, const Ren
                 graph.importBuffer("ssr-statistics-out", statistics, graph::ImportedState::readByHost());
     }
     const passes::SceneFrameTargets t = sceneFrame.addTo(graph, {sceneGpu, frameUniforms}, request, out);
-    Capture captures[6];
+    Capture captures[8];
     if (options.capture) {
         captures[0].add(ctx, graph, t.depth, passes::kDepthFormat, "depth-copy");
         captures[1].add(ctx, graph, t.normalMask, passes::kNormalMaskFormat, "normal-mask-copy");
         captures[2].add(ctx, graph, t.sceneColor, passes::kSceneColorFormat, "scene-color-copy");
+        captures[7].add(ctx, graph, t.specular, passes::kSpecularFormat, "specular-copy");
         if (options.ssr) {
             captures[3].add(ctx, graph, t.shown, passes::kSceneColorFormat, "ssr-color-copy");
             captures[4].add(ctx, graph, t.ssr.hits, VK_FORMAT_R32G32B32A32_SFLOAT, "ssr-hits-copy");
+            captures[6].add(ctx, graph, t.ssr.reflection, passes::kSceneColorFormat, "ssr-reflection-copy");
         }
         if (t.hiz.valid())
             captures[5].add(ctx, graph, t.hiz, passes::kHiZFormat, "hiz-copy",
@@ -114,6 +116,8 @@ RenderResult renderScene(gpu::Context& ctx, const scene::Scene& scene, const Ren
     result.sceneColor = captures[2].read(ctx);
     result.ssrColor = captures[3].read(ctx);
     result.hits = captures[4].read(ctx);
+    result.ssrReflection = captures[6].read(ctx);
+    result.specular = captures[7].read(ctx);
     if (captures[5].image)
         for (uint32_t m = 0; m < captures[5].mips; ++m)
             result.hizLevels.push_back(captures[5].read(ctx, m));

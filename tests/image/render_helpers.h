@@ -30,7 +30,8 @@ struct RenderResult {
     scene::FrameUniforms uniforms{};
     // With RenderOptions::capture:
     gpu::HostImage depth, normalMask, sceneColor, ssrColor, hits;
-    std::vector<gpu::HostImage> hizLevels; // with the hiz tracer
+    gpu::HostImage ssrReflection, specular; // reflection colour + confidence; specular weight + roughness
+    std::vector<gpu::HostImage> hizLevels;  // with the hiz tracer
     passes::SsrStatistics statistics;
 };
 

@@ -1,0 +1,13 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+// The forward pass's background: the environment along each pixel's view ray, drawn
+// before the scene (what the deferred lighting pass writes where depth is 1).
+#include "environment.glsl"
+
+layout(location = 0) out vec4 outColor;
+layout(location = 1) out vec4 outSpecular;
+
+void main() {
+    outColor = vec4(environment(viewDirectionAt(floor(gl_FragCoord.xy))), 1.0);
+    outSpecular = vec4(0.0);
+}
