@@ -52,3 +52,14 @@ if(GLINT_BUILD_SAMPLES)
   add_test(NAME sample_rejects_bad_size COMMAND glint-forward --size 0x10)
   set_tests_properties(sample_rejects_bad_size PROPERTIES WILL_FAIL TRUE)
 endif()
+
+# --camera x,y,z:tx,ty,tz: a placement renders; a malformed one is a usage error (exit 2) naming the option.
+if(GLINT_BUILD_SAMPLES)
+  add_test(NAME sample_renders_with_camera
+           COMMAND glint-deferred --camera 3,1.5,6:0,0.8,0 --size 64x36 --out ${CMAKE_CURRENT_BINARY_DIR}/camera.png)
+  set_tests_properties(sample_renders_with_camera PROPERTIES ENVIRONMENT "${GLINT_TEST_ENV}" PASS_REGULAR_EXPRESSION "wrote ")
+  add_test(NAME sample_rejects_bad_camera COMMAND glint-forward --camera 1,2:3,4,5)
+  set_tests_properties(sample_rejects_bad_camera PROPERTIES PASS_REGULAR_EXPRESSION "--camera must be x,y,z:tx,ty,tz")
+  add_test(NAME sample_bad_camera_exits_2 COMMAND glint-forward --camera 1,1,1:1,1,1)
+  set_tests_properties(sample_bad_camera_exits_2 PROPERTIES WILL_FAIL TRUE)
+endif()

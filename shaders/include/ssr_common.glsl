@@ -23,6 +23,9 @@ float depthAt(vec2 uv) {
 // pixel per step, so a fixed world-space window would let far rays step through
 // surfaces while a clip-space one grows with distance squared and swallows silhouettes).
 layout(constant_id = 6) const int kThicknessMode = 1;
+// Specialization constant 3 (SsrSettings::traceTowardCamera): rays toward the camera are
+// traced, so their end point must lie on the ray.
+layout(constant_id = 3) const bool kTowardCameraEnd = true;
 
 // Distance from the camera plane (positive) of a clip-space depth.
 float viewDistance(float depth) {
@@ -67,9 +70,17 @@ SsrRay computePositionAndReflection(ivec2 pixel, vec3 normalVS) {
     vec3 cameraToSample = normalize(positionVS.xyz);
     vec4 reflectionVS = vec4(reflect(cameraToSample, normalVS), 0.0);
     vec4 endVS = positionVS + reflectionVS * 1000.0;
-    // An end point behind the camera (z > 0 in glint's right-handed view space) would
-    // project wrongly: move it in front, as the seed does (it divides by its z).
-    endVS /= (endVS.z > 0.0 ? -endVS.z : 1.0);
+    if (kTowardCameraEnd && endVS.z > -viewDistance(0.0)) {
+        // A ray toward the camera ends where it meets the near plane (just in front of
+        // it), so the end point lies on the ray and projects correctly.
+        float toNear = (-viewDistance(0.0) * 1.001 - positionVS.z) / reflectionVS.z;
+        endVS = positionVS + reflectionVS * max(toNear, 0.0);
+    } else {
+        // An end point behind the camera (z > 0 in glint's right-handed view space) would
+        // project wrongly: move it in front, as the seed does (it divides by its z; only
+        // rays away from the camera are traced then, whose end is never behind it).
+        endVS /= (endVS.z > 0.0 ? -endVS.z : 1.0);
+    }
     vec4 endCS = frame.projection * vec4(endVS.xyz, 1.0);
     endCS /= endCS.w;
     vec3 directionCS = normalize((endCS - positionCS).xyz);

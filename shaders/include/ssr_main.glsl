@@ -13,7 +13,7 @@ layout(local_size_x_id = 4, local_size_y_id = 5) in;
 layout(constant_id = 0) const int kTracer = 2; // 0, 1, 2: linear v0, v1, v2; 3: Hi-Z
 layout(constant_id = 1) const int kHiZStartLevel = 2;
 layout(constant_id = 2) const int kHiZStopLevel = 0;
-layout(constant_id = 3) const bool kTraceTowardCamera = true; // both tracers; Hi-Z traces such rays backward
+const bool kTraceTowardCamera = kTowardCameraEnd; // constant 3: both tracers; Hi-Z traces such rays backward
 layout(constant_id = 7) const bool kRejectBackFaces = true;
 layout(constant_id = 8) const bool kRefineHits = true; // linear tracers: bisect the last step
 // SSR_INSTRUMENTED: also write the hit buffer and step statistics. A compile-time
