@@ -36,7 +36,8 @@ std::optional<int> parseOptions(int argc, char** argv, const std::string& progra
     app.add_option("--view", view, "final | reflection | hitmask | steps")->capture_default_str();
     app.add_flag("--compare", options.compare, "write SSR on (left) and off (right) side by side");
     app.add_option("--max-iterations", ssrSettings.maxIterations, "SSR iteration cap")->capture_default_str();
-    app.add_option("--thickness", ssrSettings.maxThickness, "SSR hit thickness (view-space units at 1 unit away, growing with distance)")
+    app.add_option("--thickness", ssrSettings.maxThickness,
+                   "SSR hit thickness (view-space units at 1 unit away, growing with distance)")
         ->capture_default_str();
     app.add_option("--edge-fade", ssrSettings.edgeFade, "fade reflections near the screen border (fraction)")
         ->capture_default_str();
