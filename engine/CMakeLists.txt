@@ -25,6 +25,7 @@ add_library(glint_engine
   graph/compile_content.cpp
   graph/compile_declarations.cpp
   graph/compiler.cpp
+  graph/declaration_checks.cpp
   graph/executor.cpp
   graph/graph_export.cpp
   graph/pass_context.cpp

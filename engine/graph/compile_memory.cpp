@@ -2,10 +2,17 @@
 // Resources are visited in order of first use; each takes the smallest free slot (a
 // range of a block whose last occupant is done) that fits it, growing the slot at the
 // end of the block if that one is free, else a new slot is appended. O(n log n), so a
-// thousand-pass graph plans in microseconds. A resource that takes over a slot waits,
-// in its first barriers, for the previous occupant's last accesses.
+// thousand-pass graph plans in microseconds.
+//
+// Who must be waited for is tracked by byte range, not by slot: a slot can be larger than
+// its occupant (a smaller resource took a bigger free slot, or a merged run outgrew it), so
+// the slot's last occupant does not cover all of it, and bytes beyond it were last used by
+// older residents. Each block keeps, for every byte range ever occupied, the resource that
+// used it last; a new resident waits, in its first barriers, for every one of them that its
+// range overlaps, and then becomes the last user of its range.
 #include "graph/access_info.h"
 #include "graph/compile_phases.h"
+#include "graph/declaration_checks.h"
 
 #include <algorithm>
 #include <map>
@@ -18,23 +25,47 @@ constexpr VkAccessFlags2 kWriteBits =
     VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT |
     VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_TRANSFER_WRITE_BIT;
 
-VkDeviceSize alignUp(VkDeviceSize value, VkDeviceSize alignment) {
-    return alignment <= 1 ? value : (value + alignment - 1) / alignment * alignment;
-}
-
 struct Slot {
     VkDeviceSize offset = 0;
     VkDeviceSize size = 0;
-    ResourceId occupant = kInvalidId;
     bool free = false;
     bool merged = false; // absorbed into its left neighbour: no longer a slot
+};
+
+struct LastUser {
+    VkDeviceSize end = 0;
+    ResourceId resource = kInvalidId;
 };
 
 struct BlockState {
     std::vector<Slot> slots;
     std::vector<std::pair<VkDeviceSize, uint32_t>> freeBySize; // (slot size, slot index), sorted
     VkDeviceSize end = 0;
+    std::map<VkDeviceSize, LastUser> lastUsers; // disjoint ranges [begin, end) -> their last resident
 };
+
+// Makes `r` the last user of [begin, end) and appends to `waitFor` every earlier resident
+// of any byte of it. O(log n + ranges overlapped).
+void occupy(BlockState& block, VkDeviceSize begin, VkDeviceSize end, ResourceId r,
+            std::vector<ResourceId>& waitFor) {
+    auto& users = block.lastUsers;
+    auto it = users.lower_bound(begin);
+    if (it != users.begin() && std::prev(it)->second.end > begin)
+        --it;
+    while (it != users.end() && it->first < end) {
+        const VkDeviceSize first = it->first;
+        const LastUser user = it->second;
+        waitFor.push_back(user.resource);
+        it = users.erase(it);
+        if (first < begin) // keep the part before the new range
+            users.emplace(first, LastUser{begin, user.resource});
+        if (user.end > end) // and the part after it
+            it = users.emplace(end, LastUser{user.end, user.resource}).first;
+    }
+    users.emplace(begin, LastUser{end, r});
+    std::sort(waitFor.begin(), waitFor.end());
+    waitFor.erase(std::unique(waitFor.begin(), waitFor.end()), waitFor.end());
+}
 
 struct StageAccess {
     VkPipelineStageFlags2 stages = 0;
@@ -56,9 +87,9 @@ void forgetFree(BlockState& block, uint32_t slot) {
 }
 
 // When no single free slot fits: the smallest run of neighbouring free slots that does
-// (the last run may grow past the block's end), merged into one slot. Every previous
-// occupant of the run is waited for. kInvalidId when there is none.
-uint32_t takeMergedRun(BlockState& block, const MemoryRequirements& req, std::vector<ResourceId>& waitFor) {
+// (the last run may grow past the block's end), merged into one slot. kInvalidId when there
+// is none.
+uint32_t takeMergedRun(BlockState& block, const MemoryRequirements& req) {
     const auto count = static_cast<uint32_t>(block.slots.size());
     uint32_t bestFirst = kInvalidId, bestLast = 0;
     VkDeviceSize bestSize = ~VkDeviceSize(0);
@@ -94,13 +125,10 @@ uint32_t takeMergedRun(BlockState& block, const MemoryRequirements& req, std::ve
         if (s.merged)
             continue;
         forgetFree(block, i);
-        if (s.occupant != kInvalidId)
-            waitFor.push_back(s.occupant);
         if (i != bestFirst)
             s.merged = true;
     }
     merged.size = bestSize;
-    merged.occupant = kInvalidId; // recorded in waitFor already
     block.end = std::max(block.end, merged.offset + merged.size);
     return bestFirst;
 }
@@ -119,8 +147,15 @@ void planMemory(const GraphDesc& desc, const CompileOptions& options, const Requ
             continue;
         reqs[r] = requirements(r, desc.resources[r], plan);
         reqs[r].alignment = std::max<VkDeviceSize>(1, reqs[r].alignment);
+        // Bounded so that offsets, ends and merged spans below stay far from wrapping.
+        constexpr VkDeviceSize kMaxBytes = VkDeviceSize(1) << 56;
+        if (reqs[r].size > kMaxBytes || reqs[r].alignment > kMaxBytes)
+            throw GraphError("render graph: " + resourceLabel(desc, r) + " needs " +
+                             std::to_string(reqs[r].size) + " bytes aligned to " +
+                             std::to_string(reqs[r].alignment) + ", more than any memory plan can place");
         plan.memorySize = reqs[r].size;
-        memory.bytesWithoutAliasing += reqs[r].size;
+        memory.bytesWithoutAliasing =
+            checkedAdd(memory.bytesWithoutAliasing, reqs[r].size, resourceLabel(desc, r) + " memory");
         transient.push_back(r);
     }
     std::stable_sort(transient.begin(), transient.end(), [&](ResourceId a, ResourceId b) {
@@ -164,18 +199,16 @@ void planMemory(const GraphDesc& desc, const CompileOptions& options, const Requ
                 break;
             }
         if (slotIndex == kInvalidId)
-            slotIndex = takeMergedRun(block, req, plan.aliasedAfter);
+            slotIndex = takeMergedRun(block, req);
         if (slotIndex == kInvalidId) {
-            const VkDeviceSize offset = alignUp(block.end, req.alignment);
-            block.slots.push_back({offset, req.size, kInvalidId});
-            block.end = offset + req.size;
+            const std::string what = resourceLabel(desc, r) + " memory";
+            const VkDeviceSize offset = checkedAlignUp(block.end, req.alignment, what);
+            block.slots.push_back({offset, req.size});
+            block.end = checkedAdd(offset, req.size, what);
             slotIndex = static_cast<uint32_t>(block.slots.size() - 1);
         }
-        Slot& slot = block.slots[slotIndex];
-        if (slot.occupant != kInvalidId)
-            plan.aliasedAfter.push_back(slot.occupant);
-        std::sort(plan.aliasedAfter.begin(), plan.aliasedAfter.end());
-        slot.occupant = r;
+        const Slot& slot = block.slots[slotIndex];
+        occupy(block, slot.offset, slot.offset + req.size, r, plan.aliasedAfter);
         plan.memoryBlock = blockIndex;
         plan.memoryOffset = slot.offset;
         memory.blocks[blockIndex].residents.push_back(r);
@@ -183,7 +216,7 @@ void planMemory(const GraphDesc& desc, const CompileOptions& options, const Requ
         busy.push({plan.lastUse, {blockIndex, slotIndex}});
     }
     for (const MemoryBlockPlan& b : memory.blocks)
-        memory.bytesWithAliasing += b.size;
+        memory.bytesWithAliasing = checkedAdd(memory.bytesWithAliasing, b.size, "memory plan");
 
     // A new occupant's first barriers wait for everything the previous one did.
     std::vector<StageAccess> uses(desc.resources.size());

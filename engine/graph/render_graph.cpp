@@ -4,53 +4,103 @@
 #include "gpu/buffer.h"
 #include "gpu/image.h"
 #include "graph/access_info.h"
+#include "graph/compiler.h"
+#include "graph/declaration_checks.h"
+
+#include <limits>
 
 namespace glint::graph {
+namespace {
 
-uint32_t PassBuilder::declare(ResourceId id, uint32_t version, Access access, SubresourceRange range,
-                              std::optional<ClearValue> clear) {
-    if (id == kInvalidId || id >= desc_.resources.size())
-        throw Error("render graph: pass '" + desc_.passes[pass_].name + "' uses an invalid handle (" +
-                    accessName(access) + ")");
-    desc_.passes[pass_].accesses.push_back({id, version, access, range, clear});
-    return isWrite(access) ? version + 1 : version;
+const char* kindName(ResourceKind kind) {
+    return kind == ResourceKind::Texture ? "texture" : "buffer";
+}
+
+} // namespace
+
+// Every handle is checked against this graph when it is declared: an id or version this
+// graph never produced (a handle from another graph, a default-constructed one, a corrupted
+// version) would otherwise reach the compiler's per-version tables.
+uint32_t PassBuilder::declare(ResourceKind kind, ResourceId id, uint32_t version, Access access,
+                              SubresourceRange range, std::optional<ClearValue> clear) {
+    const GraphDesc& desc = graph_.desc();
+    const std::string pass = "pass '" + staged_.name + "'";
+    auto fail = [&](const std::string& message) { throw GraphError("render graph: " + message); };
+    if (id == kInvalidId || id >= desc.resources.size())
+        fail(pass + " " + accessName(access) + " uses a " + kindName(kind) +
+             " handle this graph did not create (resource id " +
+             (id == kInvalidId ? std::string("invalid") : std::to_string(id)) + ")");
+    const ResourceDecl& r = desc.resources[id];
+    const std::string where = pass + " " + accessName(access) + " of resource '" + r.name + "'";
+    if (r.kind != kind)
+        fail(where + ": a " + kindName(r.kind) + " used through a " + kindName(kind) + " handle");
+    if (!validFor(access, kind))
+        fail(where + ": access is not valid for a " + kindName(kind));
+    uint32_t latest = graph_.latestVersion(id);
+    if (auto it = produced_.find(id); it != produced_.end())
+        latest = std::max(latest, it->second);
+    if (version > latest)
+        fail(where + ": handle version " + std::to_string(version) + " was never produced (latest is " +
+             std::to_string(latest) + ")");
+    if (kind == ResourceKind::Texture) {
+        // A history pair swaps its two images every frame, so both take the shape of `current`.
+        const ResourceDecl& shape = r.historyOf < desc.resources.size() ? desc.resources[r.historyOf] : r;
+        checkMipRange(where, range, textureMips(desc, shape));
+    }
+    staged_.accesses.push_back({id, version, access, range, clear});
+    if (!isWrite(access))
+        return version;
+    if (version == std::numeric_limits<uint32_t>::max())
+        fail(where + ": too many versions");
+    uint32_t& made = produced_[id];
+    made = std::max(made, version + 1);
+    return version + 1;
 }
 
 TextureHandle PassBuilder::sample(TextureHandle t, SubresourceRange r) {
-    return {t.id, declare(t.id, t.version, Access::SampledRead, r, {})};
+    return {t.id, declare(ResourceKind::Texture, t.id, t.version, Access::SampledRead, r, {})};
 }
 TextureHandle PassBuilder::readStorage(TextureHandle t, SubresourceRange r) {
-    return {t.id, declare(t.id, t.version, Access::StorageRead, r, {})};
+    return {t.id, declare(ResourceKind::Texture, t.id, t.version, Access::StorageRead, r, {})};
 }
 TextureHandle PassBuilder::writeStorage(TextureHandle t, SubresourceRange r) {
-    return {t.id, declare(t.id, t.version, Access::StorageWrite, r, {})};
+    return {t.id, declare(ResourceKind::Texture, t.id, t.version, Access::StorageWrite, r, {})};
 }
 TextureHandle PassBuilder::readWriteStorage(TextureHandle t, SubresourceRange r) {
-    return {t.id, declare(t.id, t.version, Access::StorageReadWrite, r, {})};
+    return {t.id, declare(ResourceKind::Texture, t.id, t.version, Access::StorageReadWrite, r, {})};
 }
 TextureHandle PassBuilder::colorAttachment(TextureHandle t, std::optional<ClearValue> clear, uint32_t mip) {
-    return {t.id, declare(t.id, t.version, Access::ColorAttachment, SubresourceRange::mip(mip), clear)};
+    return {t.id, declare(ResourceKind::Texture, t.id, t.version, Access::ColorAttachment,
+                          SubresourceRange::mip(mip), clear)};
 }
 TextureHandle PassBuilder::depthAttachment(TextureHandle t, std::optional<ClearValue> clear) {
-    return {t.id, declare(t.id, t.version, Access::DepthAttachment, SubresourceRange::mip(0), clear)};
+    return {t.id, declare(ResourceKind::Texture, t.id, t.version, Access::DepthAttachment,
+                          SubresourceRange::mip(0), clear)};
 }
 TextureHandle PassBuilder::depthReadOnly(TextureHandle t) {
-    return {t.id, declare(t.id, t.version, Access::DepthRead, SubresourceRange::mip(0), {})};
+    return {t.id,
+            declare(ResourceKind::Texture, t.id, t.version, Access::DepthRead, SubresourceRange::mip(0), {})};
 }
 TextureHandle PassBuilder::copySource(TextureHandle t) {
-    return {t.id, declare(t.id, t.version, Access::TransferSrc, {}, {})};
+    return {t.id, declare(ResourceKind::Texture, t.id, t.version, Access::TransferSrc, {}, {})};
 }
 TextureHandle PassBuilder::copyDestination(TextureHandle t) {
-    return {t.id, declare(t.id, t.version, Access::TransferDst, {}, {})};
+    return {t.id, declare(ResourceKind::Texture, t.id, t.version, Access::TransferDst, {}, {})};
 }
 BufferHandle PassBuilder::read(BufferHandle b, Access access) {
-    return {b.id, declare(b.id, b.version, access, {}, {})};
+    if (isWrite(access))
+        throw GraphError("render graph: pass '" + staged_.name + "' reads a buffer with the write access " +
+                         accessName(access));
+    return {b.id, declare(ResourceKind::Buffer, b.id, b.version, access, {}, {})};
 }
 BufferHandle PassBuilder::write(BufferHandle b, Access access) {
-    return {b.id, declare(b.id, b.version, access, {}, {})};
+    if (!isWrite(access))
+        throw GraphError("render graph: pass '" + staged_.name + "' writes a buffer with the read access " +
+                         accessName(access));
+    return {b.id, declare(ResourceKind::Buffer, b.id, b.version, access, {}, {})};
 }
 void PassBuilder::sideEffect() {
-    desc_.passes[pass_].sideEffect = true;
+    staged_.sideEffect = true;
 }
 
 RenderGraph::RenderGraph(Extent outputExtent) {
@@ -58,13 +108,39 @@ RenderGraph::RenderGraph(Extent outputExtent) {
 }
 
 ResourceId RenderGraph::addResource(ResourceDecl decl) {
+    if (desc_.resources.size() >= kInvalidId)
+        throw GraphError("render graph: too many resources (at '" + decl.name + "')");
     desc_.resources.push_back(std::move(decl));
     importedImages_.push_back(nullptr);
     importedBuffers_.push_back(nullptr);
+    latestVersion_.push_back(0);
     return static_cast<ResourceId>(desc_.resources.size() - 1);
 }
 
+void RenderGraph::setLatestVersion(ResourceId id, uint32_t version) {
+    if (setupDepth_ > 0)
+        versionUndo_.emplace_back(id, latestVersion_[id]);
+    latestVersion_[id] = version;
+}
+
+void RenderGraph::rollback(const Mark& mark) {
+    for (std::size_t i = versionUndo_.size(); i > mark.undo; --i) {
+        const auto [id, old] = versionUndo_[i - 1];
+        if (id < mark.resources)
+            latestVersion_[id] = old;
+    }
+    versionUndo_.resize(mark.undo);
+    desc_.resources.resize(mark.resources);
+    importedImages_.resize(mark.resources);
+    importedBuffers_.resize(mark.resources);
+    latestVersion_.resize(mark.resources);
+    desc_.passes.resize(mark.passes);
+    execute_.resize(mark.passes);
+    desc_.outputs.resize(mark.outputs);
+}
+
 TextureHandle RenderGraph::createTexture(std::string name, const TextureDesc& desc) {
+    checkTextureDecl(name, desc, desc_.outputExtent);
     ResourceDecl d;
     d.name = std::move(name);
     d.kind = ResourceKind::Texture;
@@ -73,6 +149,7 @@ TextureHandle RenderGraph::createTexture(std::string name, const TextureDesc& de
 }
 
 BufferHandle RenderGraph::createBuffer(std::string name, const BufferDesc& desc) {
+    checkBufferDecl(name, desc);
     ResourceDecl d;
     d.name = std::move(name);
     d.kind = ResourceKind::Buffer;
@@ -82,6 +159,7 @@ BufferHandle RenderGraph::createBuffer(std::string name, const BufferDesc& desc)
 
 TextureHandle RenderGraph::importTexture(std::string name, VkFormat format, Extent extent, uint32_t mips,
                                          const ImportedState& state) {
+    checkImportedTextureShape(name, format, extent, mips, 1);
     ResourceDecl d;
     d.name = std::move(name);
     d.kind = ResourceKind::Texture;
@@ -97,6 +175,7 @@ TextureHandle RenderGraph::importTexture(std::string name, VkFormat format, Exte
 
 TextureHandle RenderGraph::importTexture(std::string name, gpu::Image& image, const ImportedState& state) {
     const gpu::ImageDesc& i = image.desc();
+    checkImportedTextureShape(name, i.format, {i.width, i.height}, i.mipLevels, i.arrayLayers);
     const TextureHandle handle =
         importTexture(std::move(name), i.format, {i.width, i.height}, i.mipLevels, state);
     desc_.resources[handle.id].texture.layers = i.arrayLayers;
@@ -106,6 +185,7 @@ TextureHandle RenderGraph::importTexture(std::string name, gpu::Image& image, co
 }
 
 BufferHandle RenderGraph::importBuffer(std::string name, gpu::Buffer& buffer, const ImportedState& state) {
+    checkBufferDecl(name, {buffer.size()});
     ResourceDecl d;
     d.name = std::move(name);
     d.kind = ResourceKind::Buffer;
@@ -119,6 +199,7 @@ BufferHandle RenderGraph::importBuffer(std::string name, gpu::Buffer& buffer, co
 
 HistoryTexture RenderGraph::createHistoryTexture(std::string name, const TextureDesc& desc,
                                                  VkImageLayout historyLayout) {
+    checkTextureDecl(name, desc, desc_.outputExtent);
     ResourceDecl current;
     current.name = name;
     current.texture = desc;
@@ -133,23 +214,57 @@ HistoryTexture RenderGraph::createHistoryTexture(std::string name, const Texture
     return {{currentId, 0}, {previousId, 0}};
 }
 
+// Transactional: the pass and its accesses are staged and committed only when setup
+// returns. A setup that throws leaves the graph as it was (including anything it declared
+// itself), so the pass list and the execute callbacks can never get out of step.
 PassId RenderGraph::addPass(std::string name, PassKind kind, const std::function<void(PassBuilder&)>& setup,
                             ExecuteFn execute) {
-    PassDecl pass;
-    pass.name = std::move(name);
-    pass.kind = kind;
-    desc_.passes.push_back(std::move(pass));
-    const auto id = static_cast<PassId>(desc_.passes.size() - 1);
-    PassBuilder builder(desc_, id);
-    setup(builder);
+    const Mark mark{desc_.resources.size(), desc_.passes.size(), desc_.outputs.size(), versionUndo_.size()};
+    PassDecl staged;
+    staged.name = std::move(name);
+    staged.kind = kind;
+    PassBuilder builder(*this, staged);
+    ++setupDepth_;
+    try {
+        setup(builder);
+    } catch (...) {
+        --setupDepth_;
+        rollback(mark);
+        throw;
+    }
+    --setupDepth_;
+    if (desc_.passes.size() >= kInvalidId)
+        throw GraphError("render graph: too many passes (at '" + staged.name + "')");
+    for (const auto& [id, version] : builder.produced_)
+        if (version > latestVersion_[id])
+            setLatestVersion(id, version);
+    if (setupDepth_ == 0)
+        versionUndo_.clear();
+    desc_.passes.push_back(std::move(staged));
     execute_.push_back(std::move(execute));
-    return id;
+    return static_cast<PassId>(desc_.passes.size() - 1);
+}
+
+void RenderGraph::checkHandle(const char* what, ResourceKind kind, ResourceId id, uint32_t version) const {
+    if (id == kInvalidId || id >= desc_.resources.size())
+        throw GraphError(std::string("render graph: ") + what + " names a " + kindName(kind) +
+                         " handle this graph did not create");
+    const ResourceDecl& r = desc_.resources[id];
+    if (r.kind != kind)
+        throw GraphError(std::string("render graph: ") + what + " of resource '" + r.name + "': a " +
+                         kindName(r.kind) + " used through a " + kindName(kind) + " handle");
+    if (version > latestVersion_[id])
+        throw GraphError(std::string("render graph: ") + what + " of resource '" + r.name +
+                         "': handle version " + std::to_string(version) + " was never produced (latest is " +
+                         std::to_string(latestVersion_[id]) + ")");
 }
 
 void RenderGraph::markOutput(TextureHandle texture) {
+    checkHandle("markOutput", ResourceKind::Texture, texture.id, texture.version);
     desc_.outputs.push_back({texture.id});
 }
 void RenderGraph::markOutput(BufferHandle buffer) {
+    checkHandle("markOutput", ResourceKind::Buffer, buffer.id, buffer.version);
     desc_.outputs.push_back({buffer.id});
 }
 

@@ -8,6 +8,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace glint::gpu {
@@ -18,6 +19,7 @@ class Image;
 namespace glint::graph {
 
 class PassContext;
+class RenderGraph;
 
 struct TextureHandle {
     ResourceId id = kInvalidId;
@@ -58,11 +60,13 @@ public:
 
 private:
     friend class RenderGraph;
-    PassBuilder(GraphDesc& desc, PassId pass) : desc_(desc), pass_(pass) {}
-    uint32_t declare(ResourceId id, uint32_t version, Access access, SubresourceRange range,
-                     std::optional<ClearValue> clear);
-    GraphDesc& desc_;
-    PassId pass_;
+    // Accesses go to `staged`, which the graph commits only once setup has returned.
+    PassBuilder(const RenderGraph& graph, PassDecl& staged) : graph_(graph), staged_(staged) {}
+    uint32_t declare(ResourceKind kind, ResourceId id, uint32_t version, Access access,
+                     SubresourceRange range, std::optional<ClearValue> clear);
+    const RenderGraph& graph_;
+    PassDecl& staged_;
+    std::unordered_map<ResourceId, uint32_t> produced_; // versions this pass's writes make
 };
 
 using ExecuteFn = std::function<void(PassContext&)>;
@@ -102,9 +106,22 @@ public:
     gpu::Image* importedImage(ResourceId id) const { return importedImages_[id]; }
     gpu::Buffer* importedBuffer(ResourceId id) const { return importedBuffers_[id]; }
 
+    // The newest version of a resource that any committed write produced.
+    uint32_t latestVersion(ResourceId id) const { return latestVersion_[id]; }
+
 private:
+    // Everything a setup callback may add, so a throwing setup can be undone.
+    struct Mark {
+        std::size_t resources, passes, outputs, undo;
+    };
     ResourceId addResource(ResourceDecl decl);
+    void checkHandle(const char* what, ResourceKind kind, ResourceId id, uint32_t version) const;
+    void setLatestVersion(ResourceId id, uint32_t version);
+    void rollback(const Mark& mark);
     GraphDesc desc_;
+    std::vector<uint32_t> latestVersion_;
+    uint32_t setupDepth_ = 0; // > 0 while a setup callback runs (it may declare more)
+    std::vector<std::pair<ResourceId, uint32_t>> versionUndo_; // (id, old latest) while in setup
     std::vector<ExecuteFn> execute_;
     std::vector<gpu::Image*> importedImages_;
     std::vector<gpu::Buffer*> importedBuffers_;

@@ -288,9 +288,18 @@ TEST(GraphValidation, AttachmentInComputePassAndConflictingLayoutsAreRejected) {
 TEST(GraphValidation, MipRangeBeyondTheTextureIsRejected) {
     RenderGraph g({8, 8});
     auto t = g.createTexture("pyramid", {VK_FORMAT_R32_SFLOAT, TextureSize::relative(), kAllMips, 1});
-    g.addPass(
-        "deep", PassKind::Compute, [&](PassBuilder& b) { (void)b.writeStorage(t, SubresourceRange::mip(4)); },
-        noop);
-    const std::string e = compileError(g.desc());
-    EXPECT_NE(e.find("mip range starting at 4 exceeds its 4 mip level(s)"), std::string::npos) << e;
+    // Rejected where it is declared (issue 15), naming the pass and the resource.
+    std::string e = "(no error)";
+    try {
+        g.addPass(
+            "deep", PassKind::Compute,
+            [&](PassBuilder& b) { (void)b.writeStorage(t, SubresourceRange::mip(4)); }, noop);
+    } catch (const GraphError& error) {
+        e = error.what();
+    }
+    EXPECT_NE(
+        e.find("pass 'deep' storage-write of resource 'pyramid': mip range starts at 4 but it has 4 mip "
+               "level(s)"),
+        std::string::npos)
+        << e;
 }
