@@ -27,6 +27,7 @@ add_library(glint_engine
   graph/compiler.cpp
   graph/declaration_checks.cpp
   graph/executor.cpp
+  graph/executor_checks.cpp
   graph/graph_export.cpp
   graph/pass_context.cpp
   graph/render_graph.cpp

@@ -5,6 +5,7 @@
 #include "gpu/context.h"
 #include "gpu/format.h"
 #include "graph/access_info.h"
+#include "graph/executor_checks.h"
 
 #include <algorithm>
 
@@ -273,6 +274,8 @@ void GraphExecutor::record(const RenderGraph& graph, VkCommandBuffer cmd) {
 
 const CompiledGraph& GraphExecutor::execute(const RenderGraph& graph, const ExecuteOptions& options) {
     const GraphDesc& desc = graph.desc();
+    const DeviceLimits limits = deviceLimits(context_);
+    checkRunnable(graph, limits); // before any Vulkan object is made for this frame
     CompileOptions compileOptions;
     compileOptions.aliasing = options.aliasing;
     plan_ = compileGraph(
@@ -283,6 +286,7 @@ const CompiledGraph& GraphExecutor::execute(const RenderGraph& graph, const Exec
                     : gpu::Buffer::memoryRequirements(context_, decl.buffer.size, plan.bufferUsage);
             return MemoryRequirements{req.size, req.alignment, req.memoryTypeBits};
         });
+    checkMemoryPlan(desc, plan_, limits);
     allocateTransients(graph);
     physical_.assign(desc.resources.size(), {});
     for (ResourceId r = 0; r < desc.resources.size(); ++r) {
