@@ -115,6 +115,11 @@ void checkMipRange(const std::string& where, SubresourceRange range, uint32_t mi
              " exceeds its " + std::to_string(mips) + " mip level(s)");
 }
 
+bool validMipRange(SubresourceRange range, uint32_t mips) {
+    return range.mipCount != 0 && range.baseMip < mips &&
+           (range.mipCount == kAllMips || range.mipCount <= mips - range.baseMip);
+}
+
 VkDeviceSize checkedAdd(VkDeviceSize a, VkDeviceSize b, const std::string& what) {
     if (b > std::numeric_limits<VkDeviceSize>::max() - a)
         fail(what + ": size overflows 64 bits");

@@ -27,6 +27,8 @@ void checkBufferDecl(const std::string& name, const BufferDesc& desc);
 // (base + count overflows) or one past the last level is rejected. `where` names the pass
 // and resource.
 void checkMipRange(const std::string& where, SubresourceRange range, uint32_t mips);
+// The same test without building a message (declarations run every frame).
+bool validMipRange(SubresourceRange range, uint32_t mips);
 
 // a + b, or GraphError naming `what` when the sum does not fit 64 bits.
 VkDeviceSize checkedAdd(VkDeviceSize a, VkDeviceSize b, const std::string& what);

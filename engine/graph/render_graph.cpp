@@ -24,34 +24,36 @@ const char* kindName(ResourceKind kind) {
 uint32_t PassBuilder::declare(ResourceKind kind, ResourceId id, uint32_t version, Access access,
                               SubresourceRange range, std::optional<ClearValue> clear) {
     const GraphDesc& desc = graph_.desc();
-    const std::string pass = "pass '" + staged_.name + "'";
+    // Messages are built only on failure: this runs for every access of every frame.
+    auto pass = [&] { return "pass '" + staged_.name + "' " + accessName(access); };
     auto fail = [&](const std::string& message) { throw GraphError("render graph: " + message); };
     if (id == kInvalidId || id >= desc.resources.size())
-        fail(pass + " " + accessName(access) + " uses a " + kindName(kind) +
-             " handle this graph did not create (resource id " +
+        fail(pass() + " uses a " + kindName(kind) + " handle this graph did not create (resource id " +
              (id == kInvalidId ? std::string("invalid") : std::to_string(id)) + ")");
     const ResourceDecl& r = desc.resources[id];
-    const std::string where = pass + " " + accessName(access) + " of resource '" + r.name + "'";
+    auto where = [&] { return pass() + " of resource '" + r.name + "'"; };
     if (r.kind != kind)
-        fail(where + ": a " + kindName(r.kind) + " used through a " + kindName(kind) + " handle");
+        fail(where() + ": a " + kindName(r.kind) + " used through a " + kindName(kind) + " handle");
     if (!validFor(access, kind))
-        fail(where + ": access is not valid for a " + kindName(kind));
+        fail(where() + ": access is not valid for a " + kindName(kind));
     uint32_t latest = graph_.latestVersion(id);
     if (auto it = produced_.find(id); it != produced_.end())
         latest = std::max(latest, it->second);
     if (version > latest)
-        fail(where + ": handle version " + std::to_string(version) + " was never produced (latest is " +
+        fail(where() + ": handle version " + std::to_string(version) + " was never produced (latest is " +
              std::to_string(latest) + ")");
     if (kind == ResourceKind::Texture) {
         // A history pair swaps its two images every frame, so both take the shape of `current`.
         const ResourceDecl& shape = r.historyOf < desc.resources.size() ? desc.resources[r.historyOf] : r;
-        checkMipRange(where, range, textureMips(desc, shape));
+        const uint32_t mips = textureMips(desc, shape);
+        if (!validMipRange(range, mips))
+            checkMipRange(where(), range, mips); // throws, with the reason
     }
     staged_.accesses.push_back({id, version, access, range, clear});
     if (!isWrite(access))
         return version;
     if (version == std::numeric_limits<uint32_t>::max())
-        fail(where + ": too many versions");
+        fail(where() + ": too many versions");
     uint32_t& made = produced_[id];
     made = std::max(made, version + 1);
     return version + 1;
