@@ -7,6 +7,7 @@
 #include "graph/compiler.h"
 #include "graph/declaration_checks.h"
 
+#include <algorithm>
 #include <limits>
 
 namespace glint::graph {
@@ -227,13 +228,16 @@ PassId RenderGraph::addPass(std::string name, PassKind kind, const std::function
     staged.kind = kind;
     PassBuilder builder(*this, staged);
     ++setupDepth_;
+    activeBuilders_.push_back(&builder);
     try {
         setup(builder);
     } catch (...) {
+        activeBuilders_.pop_back();
         --setupDepth_;
         rollback(mark);
         throw;
     }
+    activeBuilders_.pop_back();
     --setupDepth_;
     if (desc_.passes.size() >= kInvalidId)
         throw GraphError("render graph: too many passes (at '" + staged.name + "')");
@@ -255,10 +259,16 @@ void RenderGraph::checkHandle(const char* what, ResourceKind kind, ResourceId id
     if (r.kind != kind)
         throw GraphError(std::string("render graph: ") + what + " of resource '" + r.name + "': a " +
                          kindName(r.kind) + " used through a " + kindName(kind) + " handle");
-    if (version > latestVersion_[id])
+    // A setup may mark what its own pass writes: staged versions count (and are rolled back
+    // with the output if that setup throws).
+    uint32_t latest = latestVersion_[id];
+    for (const PassBuilder* builder : activeBuilders_)
+        if (auto it = builder->produced_.find(id); it != builder->produced_.end())
+            latest = std::max(latest, it->second);
+    if (version > latest)
         throw GraphError(std::string("render graph: ") + what + " of resource '" + r.name +
                          "': handle version " + std::to_string(version) + " was never produced (latest is " +
-                         std::to_string(latestVersion_[id]) + ")");
+                         std::to_string(latest) + ")");
 }
 
 void RenderGraph::markOutput(TextureHandle texture) {

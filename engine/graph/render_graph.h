@@ -121,6 +121,8 @@ private:
     GraphDesc desc_;
     std::vector<uint32_t> latestVersion_;
     uint32_t setupDepth_ = 0; // > 0 while a setup callback runs (it may declare more)
+    // Builders whose setup is running: their staged writes count for markOutput.
+    std::vector<const PassBuilder*> activeBuilders_;
     std::vector<std::pair<ResourceId, uint32_t>> versionUndo_; // (id, old latest) while in setup
     std::vector<ExecuteFn> execute_;
     std::vector<gpu::Image*> importedImages_;

@@ -296,3 +296,21 @@ TEST(DeclarationMisuse, CheckedArithmeticHelpers) {
     EXPECT_MENTIONS(errorOf([] { checkedAdd(~VkDeviceSize(0), 1, "thing"); }), "thing", "overflows");
     EXPECT_MENTIONS(errorOf([] { checkedAlignUp(~VkDeviceSize(0) - 1, 4096, "other"); }), "other");
 }
+
+TEST(DeclarationMisuse, SetupMayMarkItsOwnWriteAsOutputAndLosesItOnThrow) {
+    RenderGraph g({8, 8});
+    auto t = g.createTexture("t", rgba8());
+    EXPECT_THROW(g.addPass(
+                     "throws", PassKind::Compute,
+                     [&](PassBuilder& b) {
+                         g.markOutput(b.writeStorage(t));
+                         throw std::runtime_error("after markOutput");
+                     },
+                     noop),
+                 std::runtime_error);
+    EXPECT_TRUE(g.desc().outputs.empty());
+    g.addPass(
+        "writes", PassKind::Compute, [&](PassBuilder& b) { g.markOutput(b.writeStorage(t)); }, noop);
+    EXPECT_EQ(g.desc().outputs.size(), 1u);
+    EXPECT_MENTIONS(errorOf([&] { g.markOutput(TextureHandle{t.id, 2}); }), "markOutput", "version 2");
+}
