@@ -1,8 +1,6 @@
-find_package(CLI11 REQUIRED)
-
 add_library(glint_sample_common STATIC common/sample_app.cpp common/sample_options.cpp common/camera_option.cpp)
 target_include_directories(glint_sample_common PUBLIC common)
-target_link_libraries(glint_sample_common PUBLIC glint::engine glint::passes CLI11::CLI11 PRIVATE glint_warnings)
+target_link_libraries(glint_sample_common PUBLIC glint::engine glint::passes glint_cli PRIVATE glint_warnings)
 
 add_executable(glint-deferred deferred/main.cpp)
 target_link_libraries(glint-deferred PRIVATE glint_sample_common glint_warnings)

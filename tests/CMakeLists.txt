@@ -42,24 +42,19 @@ target_compile_definitions(glint_image_tests PRIVATE
 target_link_libraries(glint_image_tests PRIVATE glint_test_support glint::passes GTest::gtest_main glint_warnings)
 gtest_discover_tests(glint_image_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${GLINT_TEST_ENV}" TIMEOUT 300)
 
-# A bad scene file makes the samples fail with a message that names it, not crash.
-if(GLINT_BUILD_SAMPLES)
-  add_test(NAME sample_reports_missing_scene_file
-           COMMAND glint-deferred --scene /nonexistent/scene.gltf --size 64x36 --out ${CMAKE_CURRENT_BINARY_DIR}/x.png)
-  set_tests_properties(sample_reports_missing_scene_file PROPERTIES
-    ENVIRONMENT "${GLINT_TEST_ENV}"
-    PASS_REGULAR_EXPRESSION "glint-deferred: error: glTF '/nonexistent/scene.gltf': no such file")
-  add_test(NAME sample_rejects_bad_size COMMAND glint-forward --size 0x10)
-  set_tests_properties(sample_rejects_bad_size PROPERTIES WILL_FAIL TRUE)
-endif()
+# Command-line tests of the samples and tools (exit codes, usage errors before any work).
+add_subdirectory(cli)
 
 # --camera x,y,z:tx,ty,tz: a placement renders; a malformed one is a usage error (exit 2) naming the option.
 if(GLINT_BUILD_SAMPLES)
   add_test(NAME sample_renders_with_camera
            COMMAND glint-deferred --camera 3,1.5,6:0,0.8,0 --size 64x36 --out ${CMAKE_CURRENT_BINARY_DIR}/camera.png)
   set_tests_properties(sample_renders_with_camera PROPERTIES ENVIRONMENT "${GLINT_TEST_ENV}" PASS_REGULAR_EXPRESSION "wrote ")
-  add_test(NAME sample_rejects_bad_camera COMMAND glint-forward --camera 1,2:3,4,5)
-  set_tests_properties(sample_rejects_bad_camera PROPERTIES PASS_REGULAR_EXPRESSION "--camera must be x,y,z:tx,ty,tz")
-  add_test(NAME sample_bad_camera_exits_2 COMMAND glint-forward --camera 1,1,1:1,1,1)
-  set_tests_properties(sample_bad_camera_exits_2 PROPERTIES WILL_FAIL TRUE)
+  foreach(camera "1,2:3,4,5" "1,1,1:1,1,1" "nan,0,0:0,0,1")
+    string(MAKE_C_IDENTIFIER "${camera}" id)
+    add_test(NAME sample_rejects_camera_${id}
+             COMMAND ${CMAKE_COMMAND} -DEXPECT_EXIT=2 "-DEXPECT_REGEX=--camera: must be x,y,z:tx,ty,tz"
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_usage_error.cmake -- $<TARGET_FILE:glint-forward>
+                     --camera ${camera})
+  endforeach()
 endif()

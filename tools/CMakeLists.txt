@@ -1,5 +1,4 @@
 find_package(benchmark REQUIRED)
-find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 
 # Compile-time benchmark of the render graph (no GPU): synthetic graphs of 10, 100, 1000 passes.
@@ -9,9 +8,9 @@ target_link_libraries(glint-graph-bench PRIVATE glint::engine benchmark::benchma
 
 # GPU timing of SSR configurations: JSON + Markdown.
 add_executable(glint-bench bench/glint_bench.cpp bench/bench_config.cpp bench/bench_runner.cpp bench/bench_report.cpp)
-target_link_libraries(glint-bench PRIVATE glint::engine glint::passes CLI11::CLI11 nlohmann_json::nlohmann_json
+target_link_libraries(glint-bench PRIVATE glint::engine glint::passes glint_cli nlohmann_json::nlohmann_json
                                           glint_warnings)
 
 # Image comparison, as the image tests do it.
-add_executable(glint-imgdiff image_diff.cpp)
-target_link_libraries(glint-imgdiff PRIVATE glint::engine CLI11::CLI11 glint_warnings)
+add_executable(glint-imgdiff imgdiff/image_diff.cpp)
+target_link_libraries(glint-imgdiff PRIVATE glint::engine glint_cli glint_warnings)

@@ -43,7 +43,7 @@ void validateSettings(const SsrSettings& s) {
                     ")");
     if (!(s.maxThickness > 0.0f) || !std::isfinite(s.maxThickness))
         throw Error("SSR pass: maxThickness must be a positive number");
-    if (s.edgeFade < 0.0f || s.edgeFade > 0.5f)
+    if (!(s.edgeFade >= 0.0f && s.edgeFade <= 0.5f)) // also rejects NaN
         throw Error("SSR pass: edgeFade must be within [0, 0.5]");
     if (!(s.minAdvance >= 0.0f) || s.minAdvance > 64.0f)
         throw Error("SSR pass: minAdvance must be within [0, 64] pixels");

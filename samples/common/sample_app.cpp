@@ -2,9 +2,11 @@
 
 #include "common/formats.h"
 #include "core/error.h"
+#include "exit_codes.h"
 #include "gpu/readback.h"
 #include "graph/graph_export.h"
 #include "io/image_convert.h"
+#include "run_outcome.h"
 #include "scene/builtin_scenes.h"
 #include "scene/frame_uniforms.h"
 #include "scene/gltf_loader.h"
@@ -120,13 +122,16 @@ void SampleApp::run(const std::function<void(graph::RenderGraph&, const FrameInp
     std::printf("wrote %s\n", options_.out.c_str());
 }
 
-int guardedMain(const std::string& program, const std::function<void()>& body) {
+int SampleApp::exitCode(const std::string& program) const {
+    return cli::exitCodeAfterRun(program, context_->validationLog());
+}
+
+int guardedMain(const std::string& program, const std::function<int()>& body) {
     try {
-        body();
-        return 0;
+        return body();
     } catch (const std::exception& e) {
         std::fprintf(stderr, "%s: error: %s\n", program.c_str(), e.what());
-        return 1;
+        return cli::kExitFailure;
     }
 }
 

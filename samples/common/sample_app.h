@@ -35,6 +35,10 @@ public:
     // FrameInputs::output), then writes the PNG and exports and prints the report.
     void run(const std::function<void(graph::RenderGraph&, const FrameInputs&)>& buildFrame);
 
+    // After run(): 0, or cli::kExitValidation (3, with a summary on stderr) when the
+    // validation layer reported an error.
+    int exitCode(const std::string& program) const;
+
 private:
     SampleOptions options_;
     std::unique_ptr<gpu::Context> context_;
@@ -47,7 +51,8 @@ private:
     std::unique_ptr<graph::GraphExecutor> executor_;
 };
 
-// Runs `body`, turning glint errors into a message on stderr and exit code 1.
-int guardedMain(const std::string& program, const std::function<void()>& body);
+// Runs `body` and returns its exit code, turning glint errors into a message on stderr
+// and exit code 1 (cli::kExitFailure).
+int guardedMain(const std::string& program, const std::function<int()>& body);
 
 } // namespace glint::samples

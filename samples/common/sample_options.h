@@ -9,6 +9,10 @@
 
 namespace glint::samples {
 
+constexpr uint32_t kMaxSampleSize = 16384; // per side; the largest image size Vulkan devices commonly allow
+constexpr uint64_t kMaxSampleFrames = 100000;
+constexpr int64_t kMaxSsrIterations = 1000000;
+
 struct SampleOptions {
     std::string scene = "temple"; // "temple" or a .gltf/.glb path
     uint32_t width = 1280;
@@ -27,8 +31,9 @@ struct SampleOptions {
     std::optional<CameraPlacement> camera; // --camera; nullopt: the scene's own camera
 };
 
-// Parses argv; on --help or a bad option prints to stdout/stderr and returns the exit
-// code to leave with.
+// Parses and checks argv (values, input file, output folders) before any work starts;
+// on --help (exit 0) or a usage error (exit 2, message naming the option) prints to
+// stdout/stderr and returns the exit code to leave with.
 std::optional<int> parseOptions(int argc, char** argv, const std::string& program, SampleOptions& options);
 
 } // namespace glint::samples

@@ -39,5 +39,6 @@ int main(int argc, char** argv) {
             if (frame.comparison.valid())
                 composite.addTo(graph, f.color, frame.comparison, {}, "composite-no-ssr");
         });
+        return app.exitCode("glint-forward");
     });
 }

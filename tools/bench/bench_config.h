@@ -17,7 +17,7 @@ struct BenchOptions {
     std::vector<std::optional<passes::SsrTracer>> tracers{passes::SsrTracer::LinearV2}; // nullopt: SSR off
     std::vector<int> iterations{2000};
     std::vector<std::pair<uint32_t, uint32_t>> workgroups{{8, 16}}; // SSR tracing workgroup shapes
-    std::vector<int> hizStartLevels{2};                            // Hi-Z tracer only
+    std::vector<int> hizStartLevels{2};                             // Hi-Z tracer only
     PipelineKind pipeline = PipelineKind::Deferred;
     std::string scene = "temple";
     uint32_t warmup = 5;
@@ -28,7 +28,8 @@ struct BenchOptions {
     bool countSteps = true; // a separate instrumented frame per configuration
 };
 
-// Parses argv; returns an exit code when the program should stop (help, bad option).
+// Parses and checks argv (values, scene file, output folders) before any work starts;
+// returns the exit code when the program should stop (--help: 0, usage error: 2).
 std::optional<int> parseBenchOptions(int argc, char** argv, BenchOptions& options);
 
 const char* pipelineName(PipelineKind kind);

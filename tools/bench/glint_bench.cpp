@@ -4,7 +4,9 @@
 #include "bench_config.h"
 #include "bench_report.h"
 #include "bench_runner.h"
+#include "exit_codes.h"
 #include "graph/graph_export.h"
+#include "run_outcome.h"
 #include "scene/builtin_scenes.h"
 #include "scene/gltf_loader.h"
 
@@ -51,9 +53,9 @@ int main(int argc, char** argv) {
             graph::writeTextFile(options.json, bench::resultsJson(info, results));
         if (!options.markdown.empty())
             graph::writeTextFile(options.markdown, table);
+        return cli::exitCodeAfterRun("glint-bench", context.validationLog());
     } catch (const std::exception& e) {
         std::fprintf(stderr, "glint-bench: error: %s\n", e.what());
-        return 1;
+        return cli::kExitFailure;
     }
-    return 0;
 }

@@ -1,0 +1,160 @@
+# Command-line tests (issue 15): the shared parser and path checks, the exit-code
+# mapping, and every usage-error class of glint-deferred, glint-forward, glint-bench and
+# glint-imgdiff run as processes: exit 2, a message naming the option, and nothing from
+# Vulkan before it: with VK_LOADER_DEBUG=info the loader prints "Found manifest file" as
+# soon as glint asks for layers or creates an instance, and "Insert instance layer" when
+# it creates one (cli_loader_marker_control proves a real run prints them; the loader's
+# own "Vulkan Loader Version" line comes at library load and says nothing).
+
+add_executable(glint_cli_tests number_parse_test.cpp command_line_test.cpp)
+target_link_libraries(glint_cli_tests PRIVATE glint_cli GTest::gtest_main glint_warnings)
+gtest_discover_tests(glint_cli_tests DISCOVERY_TIMEOUT 60)
+
+add_executable(glint_cli_gpu_tests validation_exit_gpu_test.cpp)
+target_link_libraries(glint_cli_gpu_tests PRIVATE glint_cli glint_test_support GTest::gtest_main glint_warnings)
+gtest_discover_tests(glint_cli_gpu_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${GLINT_TEST_ENV}" TIMEOUT 300)
+
+set(glint_cli_out "${CMAKE_CURRENT_BINARY_DIR}/cli-output")
+file(MAKE_DIRECTORY "${glint_cli_out}")
+set(glint_cli_env ${GLINT_TEST_ENV} "VK_LOADER_DEBUG=info")
+set(glint_cli_no_vulkan "Found manifest file|Insert instance layer|device: ")
+
+# glint_cli_usage_test(NAME name TARGET program EXPECT regex [NO_FILE path] ARGS ...)
+function(glint_cli_usage_test)
+  cmake_parse_arguments(T "" "NAME;TARGET;EXPECT;NO_FILE" "ARGS" ${ARGN})
+  set(no_file "")
+  if(T_NO_FILE)
+    set(no_file "-DNO_FILE=${T_NO_FILE}")
+  endif()
+  add_test(NAME cli_${T_NAME}
+           COMMAND ${CMAKE_COMMAND} -DEXPECT_EXIT=2 "-DEXPECT_REGEX=${T_EXPECT}" "-DFORBID_REGEX=${glint_cli_no_vulkan}"
+                   ${no_file} -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_usage_error.cmake -- $<TARGET_FILE:${T_TARGET}>
+                   ${T_ARGS})
+  set_tests_properties(cli_${T_NAME} PROPERTIES ENVIRONMENT "${glint_cli_env}" TIMEOUT 60)
+endfunction()
+
+if(GLINT_BUILD_SAMPLES)
+  add_test(NAME cli_loader_marker_control
+           COMMAND ${CMAKE_COMMAND} -DEXPECT_EXIT=0 "-DEXPECT_REGEX=Found manifest file.*Insert instance layer.*device: " -P
+                   ${CMAKE_CURRENT_SOURCE_DIR}/expect_usage_error.cmake -- $<TARGET_FILE:glint-deferred> --size 32x18
+                   --out ${glint_cli_out}/control.png)
+  set_tests_properties(cli_loader_marker_control PROPERTIES ENVIRONMENT "${glint_cli_env}" TIMEOUT 120)
+
+  # A scene file that exists but is not glTF is a scene error (exit 1) naming the file.
+  add_test(NAME cli_deferred_bad_scene_file
+           COMMAND ${CMAKE_COMMAND} -DEXPECT_EXIT=1 "-DEXPECT_REGEX=glint-deferred: error: .*temple_deferred.png" -P
+                   ${CMAKE_CURRENT_SOURCE_DIR}/expect_usage_error.cmake -- $<TARGET_FILE:glint-deferred> --scene
+                   ${PROJECT_SOURCE_DIR}/tests/golden/temple_deferred.png --size 32x18 --out ${glint_cli_out}/bad-scene.png)
+  set_tests_properties(cli_deferred_bad_scene_file PROPERTIES ENVIRONMENT "${GLINT_TEST_ENV}" TIMEOUT 120)
+
+  foreach(sample deferred forward)
+    set(p glint-${sample})
+    set(png "${glint_cli_out}/${sample}-not-written.png")
+    glint_cli_usage_test(NAME ${sample}_unknown_option TARGET ${p} EXPECT "usage error: .*--bogus" ARGS --bogus)
+    glint_cli_usage_test(NAME ${sample}_missing_value TARGET ${p} EXPECT "usage error: --size" ARGS --size)
+    glint_cli_usage_test(NAME ${sample}_size_overflow TARGET ${p} EXPECT "--size: '99999999999999999999x10' is out of range"
+                         NO_FILE ${png} ARGS --size 99999999999999999999x10 --out ${png})
+    glint_cli_usage_test(NAME ${sample}_size_zero TARGET ${p} EXPECT "--size: '0x10' is out of range" ARGS --size 0x10)
+    glint_cli_usage_test(NAME ${sample}_size_garbage TARGET ${p} EXPECT "--size: '64x36abc' is not WxH"
+                         ARGS --size 64x36abc)
+    glint_cli_usage_test(NAME ${sample}_frames_not_integer TARGET ${p} EXPECT "--frames: '1e12' is not an integer"
+                         ARGS --frames 1e12)
+    glint_cli_usage_test(NAME ${sample}_frames_zero TARGET ${p} EXPECT "--frames: '0' is out of range" ARGS --frames 0)
+    glint_cli_usage_test(NAME ${sample}_iterations_negative TARGET ${p} EXPECT "--max-iterations: '-5' is out of range"
+                         ARGS --max-iterations -5)
+    glint_cli_usage_test(NAME ${sample}_edge_fade_nan TARGET ${p} EXPECT "--edge-fade: 'nan' is not finite"
+                         NO_FILE ${png} ARGS --edge-fade nan --out ${png})
+    glint_cli_usage_test(NAME ${sample}_edge_fade_range TARGET ${p} EXPECT "--edge-fade: '0.6' is out of range"
+                         ARGS --edge-fade 0.6)
+    glint_cli_usage_test(NAME ${sample}_thickness_inf TARGET ${p} EXPECT "--thickness: 'inf' is not finite"
+                         ARGS --thickness inf)
+    glint_cli_usage_test(NAME ${sample}_thickness_zero TARGET ${p} EXPECT "--thickness: '0' is out of range"
+                         ARGS --thickness 0)
+    glint_cli_usage_test(NAME ${sample}_thickness_garbage TARGET ${p} EXPECT "--thickness: '0.01x' is not a number"
+                         ARGS --thickness 0.01x)
+    glint_cli_usage_test(NAME ${sample}_metallic_negative TARGET ${p}
+                         EXPECT "--reflective-metallic: '-0.1' is out of range" ARGS --reflective-metallic -0.1)
+    glint_cli_usage_test(NAME ${sample}_roughness_nan TARGET ${p} EXPECT "--reflective-roughness: 'nan' is not finite"
+                         ARGS --reflective-roughness nan)
+    glint_cli_usage_test(NAME ${sample}_unknown_tracer TARGET ${p} EXPECT "--ssr: unknown tracer 'bogus'"
+                         ARGS --ssr bogus)
+    glint_cli_usage_test(NAME ${sample}_unknown_view TARGET ${p} EXPECT "--view: unknown view 'bogus'"
+                         ARGS --view bogus)
+    glint_cli_usage_test(NAME ${sample}_compare_without_ssr TARGET ${p} EXPECT "--compare: needs SSR on"
+                         ARGS --ssr off --compare)
+    glint_cli_usage_test(NAME ${sample}_missing_scene TARGET ${p}
+                         EXPECT "--scene: no such file '/nonexistent/scene.gltf'" ARGS --scene /nonexistent/scene.gltf)
+    glint_cli_usage_test(NAME ${sample}_scene_is_folder TARGET ${p} EXPECT "--scene: '/tmp' is not a regular file"
+                         ARGS --scene /tmp)
+    glint_cli_usage_test(NAME ${sample}_out_folder_missing TARGET ${p}
+                         EXPECT "--out: cannot write '/nonexistent/x.png': folder '/nonexistent' does not exist"
+                         ARGS --out /nonexistent/x.png)
+    glint_cli_usage_test(NAME ${sample}_out_is_folder TARGET ${p} EXPECT "--out: '${glint_cli_out}' is a directory"
+                         ARGS --out ${glint_cli_out})
+    glint_cli_usage_test(NAME ${sample}_dot_folder_missing TARGET ${p} EXPECT "--dot: cannot write '/nonexistent/g.dot'"
+                         NO_FILE ${png} ARGS --dot /nonexistent/g.dot --out ${png})
+    glint_cli_usage_test(NAME ${sample}_json_folder_missing TARGET ${p}
+                         EXPECT "--json: cannot write '/nonexistent/g.json'" ARGS --json /nonexistent/g.json)
+    add_test(NAME cli_${sample}_help_lists_exit_codes COMMAND ${p} --help)
+    set_tests_properties(cli_${sample}_help_lists_exit_codes PROPERTIES
+      PASS_REGULAR_EXPRESSION "Exit codes:.*0  ok.*1  runtime or scene error.*2  usage error.*3  the Vulkan validation")
+  endforeach()
+endif()
+
+if(GLINT_BUILD_TOOLS)
+  set(json "${glint_cli_out}/bench-not-written.json")
+  glint_cli_usage_test(NAME bench_unknown_option TARGET glint-bench EXPECT "usage error: .*--bogus" ARGS --bogus)
+  glint_cli_usage_test(NAME bench_iterations_exponent TARGET glint-bench EXPECT "--iterations: '1e12' is not an integer"
+                       NO_FILE ${json} ARGS --iterations 1e12 --json ${json})
+  glint_cli_usage_test(NAME bench_iterations_overflow TARGET glint-bench
+                       EXPECT "--iterations: '99999999999' is out of range" ARGS --iterations 2000,99999999999)
+  glint_cli_usage_test(NAME bench_sizes_wrap TARGET glint-bench EXPECT "--sizes: '4294967300x4' is out of range"
+                       ARGS --sizes 4294967300x4)
+  glint_cli_usage_test(NAME bench_sizes_too_small TARGET glint-bench EXPECT "--sizes: '2x2' is out of range"
+                       ARGS --sizes 64x36,2x2)
+  glint_cli_usage_test(NAME bench_sizes_empty_item TARGET glint-bench EXPECT "--sizes: '64x36,' has an empty item"
+                       ARGS --sizes 64x36,)
+  glint_cli_usage_test(NAME bench_workgroup_too_large TARGET glint-bench
+                       EXPECT "--workgroups: '64x64' has more than 1024 threads" ARGS --workgroups 64x64)
+  glint_cli_usage_test(NAME bench_hiz_start_range TARGET glint-bench EXPECT "--hiz-start: '16' is out of range"
+                       ARGS --hiz-start 16)
+  glint_cli_usage_test(NAME bench_warmup_negative TARGET glint-bench EXPECT "--warmup: '-1' is not an integer"
+                       ARGS --warmup -1)
+  glint_cli_usage_test(NAME bench_frames_zero TARGET glint-bench EXPECT "--frames: '0' is out of range" ARGS --frames 0)
+  glint_cli_usage_test(NAME bench_unknown_tracer TARGET glint-bench EXPECT "--tracers: unknown tracer 'bogus'"
+                       ARGS --tracers linear-v2,bogus)
+  glint_cli_usage_test(NAME bench_unknown_pipeline TARGET glint-bench EXPECT "--pipeline: 'sideways' is not deferred"
+                       ARGS --pipeline sideways)
+  glint_cli_usage_test(NAME bench_missing_scene TARGET glint-bench EXPECT "--scene: no such file '/nonexistent/s.glb'"
+                       ARGS --scene /nonexistent/s.glb)
+  glint_cli_usage_test(NAME bench_json_folder_missing TARGET glint-bench
+                       EXPECT "--json: cannot write '/nonexistent/r.json'" ARGS --json /nonexistent/r.json)
+  glint_cli_usage_test(NAME bench_markdown_folder_missing TARGET glint-bench
+                       EXPECT "--markdown: cannot write '/nonexistent/r.md'" ARGS --markdown /nonexistent/r.md)
+  add_test(NAME cli_bench_help_lists_exit_codes COMMAND glint-bench --help)
+  set_tests_properties(cli_bench_help_lists_exit_codes PROPERTIES
+    PASS_REGULAR_EXPRESSION "Exit codes:.*2  usage error.*3  the Vulkan validation")
+
+  set(golden "${PROJECT_SOURCE_DIR}/tests/golden/temple_ssr_deferred.png")
+  set(diff "${glint_cli_out}/imgdiff-not-written.png")
+  glint_cli_usage_test(NAME imgdiff_unknown_option TARGET glint-imgdiff EXPECT "usage error: .*--bogus"
+                       ARGS ${golden} ${golden} --bogus)
+  glint_cli_usage_test(NAME imgdiff_missing_positional TARGET glint-imgdiff EXPECT "usage error: expected is required"
+                       ARGS ${golden})
+  glint_cli_usage_test(NAME imgdiff_negative_tolerance TARGET glint-imgdiff EXPECT "--tolerance: '-1' is out of range"
+                       NO_FILE ${diff} ARGS ${golden} ${golden} --tolerance -1 --diff ${diff})
+  glint_cli_usage_test(NAME imgdiff_tolerance_range TARGET glint-imgdiff EXPECT "--tolerance: '256' is out of range"
+                       ARGS ${golden} ${golden} --tolerance 256)
+  glint_cli_usage_test(NAME imgdiff_max_failing_nan TARGET glint-imgdiff EXPECT "--max-failing: 'nan' is not finite"
+                       ARGS ${golden} ${golden} --max-failing nan)
+  glint_cli_usage_test(NAME imgdiff_max_failing_negative TARGET glint-imgdiff
+                       EXPECT "--max-failing: '-0.5' is out of range" ARGS ${golden} ${golden} --max-failing -0.5)
+  glint_cli_usage_test(NAME imgdiff_missing_input TARGET glint-imgdiff EXPECT "actual: no such file '/nonexistent/a.png'"
+                       ARGS /nonexistent/a.png ${golden})
+  glint_cli_usage_test(NAME imgdiff_diff_folder_missing TARGET glint-imgdiff
+                       EXPECT "--diff: cannot write '/nonexistent/d.png'" ARGS ${golden} ${golden} --diff /nonexistent/d.png)
+  add_test(NAME cli_imgdiff_help_lists_exit_codes COMMAND glint-imgdiff --help)
+  set_tests_properties(cli_imgdiff_help_lists_exit_codes PROPERTIES
+    PASS_REGULAR_EXPRESSION "Exit codes:.*1  the images differ.*2  usage error")
+  add_test(NAME cli_imgdiff_same_image_matches COMMAND glint-imgdiff ${golden} ${golden})
+endif()
