@@ -34,6 +34,22 @@ MessageSeverity toSeverity(VkDebugUtilsMessageSeverityFlagBitsEXT s) {
     return MessageSeverity::Verbose;
 }
 
+// One log call instead of a switch over four: clang 14's ASan reports a false
+// stack-use-after-scope for the logger temporaries of a switch's cases at -O1.
+spdlog::level::level_enum logLevel(MessageSeverity s) {
+    switch (s) {
+    case MessageSeverity::Error:
+        return spdlog::level::err;
+    case MessageSeverity::Warning:
+        return spdlog::level::warn;
+    case MessageSeverity::Info:
+        return spdlog::level::debug;
+    case MessageSeverity::Verbose:
+        break;
+    }
+    return spdlog::level::trace;
+}
+
 VKAPI_ATTR VkBool32 VKAPI_CALL onDebugMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
                                               VkDebugUtilsMessageTypeFlagsEXT,
                                               const VkDebugUtilsMessengerCallbackDataEXT* data, void* user) {
@@ -41,20 +57,7 @@ VKAPI_ATTR VkBool32 VKAPI_CALL onDebugMessage(VkDebugUtilsMessageSeverityFlagBit
     const MessageSeverity s = toSeverity(severity);
     const char* id = data->pMessageIdName ? data->pMessageIdName : "";
     const char* text = data->pMessage ? data->pMessage : "";
-    switch (s) {
-    case MessageSeverity::Error:
-        logger()->error("vulkan: {}", text);
-        break;
-    case MessageSeverity::Warning:
-        logger()->warn("vulkan: {}", text);
-        break;
-    case MessageSeverity::Info:
-        logger()->debug("vulkan: {}", text);
-        break;
-    case MessageSeverity::Verbose:
-        logger()->trace("vulkan: {}", text);
-        break;
-    }
+    logger()->log(logLevel(s), "vulkan: {}", text);
     log->record(s, id, text);
     return VK_FALSE; // never abort the call: the test decides what a message means
 }
