@@ -8,6 +8,8 @@ add_library(glint_engine
   gpu/debug_name.cpp
   gpu/device_selection.cpp
   gpu/format.cpp
+  gpu/host_device.cpp
+  gpu/host_context.cpp
   gpu/gpu_timer.cpp
   gpu/image.cpp
   gpu/memory.cpp
@@ -28,9 +30,11 @@ add_library(glint_engine
   graph/declaration_checks.cpp
   graph/executor.cpp
   graph/executor_checks.cpp
+  graph/frame_slot.cpp
   graph/graph_export.cpp
   graph/pass_context.cpp
   graph/render_graph.cpp
+  graph/render_graph_import.cpp
   graph/vk_names.cpp
   io/image_compare.cpp
   io/image_convert.cpp

@@ -9,9 +9,14 @@ set(GLINT_TEST_ENV
   "GLINT_VALIDATION=1"
   "LP_NUM_THREADS=2")
 
+# Test-only shaders: a library of their own, never part of glint's.
+file(GLOB glint_test_shader_sources CONFIGURE_DEPENDS shaders/*.comp shaders/*.frag)
+glint_add_shader_library(glint_test_shaders INCLUDE_DIR "${PROJECT_SOURCE_DIR}/shaders/include"
+  SOURCES ${glint_test_shader_sources})
+
 add_library(glint_test_support STATIC support/gpu_test.cpp)
 target_include_directories(glint_test_support PUBLIC support)
-target_link_libraries(glint_test_support PUBLIC glint::engine GTest::gtest PRIVATE glint_warnings)
+target_link_libraries(glint_test_support PUBLIC glint::engine GTest::gtest glint_test_shaders PRIVATE glint_warnings)
 
 # Unit tests: no GPU, no Vulkan calls.
 file(GLOB glint_unit_tests CONFIGURE_DEPENDS unit/*.cpp)

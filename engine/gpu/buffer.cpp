@@ -54,13 +54,18 @@ VkMemoryRequirements Buffer::memoryRequirements(Context& context, VkDeviceSize s
     return out.memoryRequirements;
 }
 
+Buffer::Buffer(VkDevice device, VkBuffer buffer, VkDeviceSize size)
+    : device_(device), buffer_(buffer), size_(size), owning_(false) {}
+
 Buffer::~Buffer() {
-    vkDestroyBuffer(device_, buffer_, nullptr);
+    if (owning_)
+        vkDestroyBuffer(device_, buffer_, nullptr);
 }
 
 void* Buffer::mapped() const {
-    if (!memory_->mapped())
-        throw Error("buffer of " + std::to_string(size_) + " bytes is GPU-only and cannot be mapped");
+    if (!memory_ || !memory_->mapped())
+        throw Error("buffer of " + std::to_string(size_) +
+                    " bytes is GPU-only (or not glint's) and cannot be mapped");
     return memory_->mapped();
 }
 

@@ -16,6 +16,8 @@ public:
     // Placed in a shared block at an offset (render graph aliasing); GPU-only.
     Buffer(Context& context, VkDeviceSize size, VkBufferUsageFlags usage, std::shared_ptr<MemoryBlock> block,
            VkDeviceSize offset);
+    // Wraps a buffer someone else owns (a host renderer's): nothing is created or destroyed.
+    Buffer(VkDevice device, VkBuffer buffer, VkDeviceSize size);
     static VkMemoryRequirements memoryRequirements(Context& context, VkDeviceSize size,
                                                    VkBufferUsageFlags usage);
     ~Buffer();
@@ -34,6 +36,7 @@ private:
     VkBuffer buffer_ = VK_NULL_HANDLE;
     VkDeviceSize size_;
     std::shared_ptr<MemoryBlock> memory_;
+    bool owning_ = true;
 };
 
 } // namespace glint::gpu

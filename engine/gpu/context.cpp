@@ -147,9 +147,12 @@ void Context::destroy() {
             vkDestroyFence(device_, fence_, nullptr);
         if (commandPool_)
             vkDestroyCommandPool(device_, commandPool_, nullptr);
-        vkDestroyDevice(device_, nullptr);
+        if (ownsDevice_)
+            vkDestroyDevice(device_, nullptr);
         device_ = VK_NULL_HANDLE;
     }
+    if (!ownsDevice_)
+        return; // the host destroys its instance (and its messenger)
     if (messenger_) {
         auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
             vkGetInstanceProcAddr(instance_, "vkDestroyDebugUtilsMessengerEXT"));
@@ -246,14 +249,17 @@ void Context::pickPhysicalDevice(const std::string& filter) {
     const std::size_t chosen = selectDevice(candidates, filter);
     physicalDevice_ = devices[chosen];
     queueFamily_ = *graphicsComputeFamily(physicalDevice_);
-    vkGetPhysicalDeviceProperties(physicalDevice_, &properties_);
+    readDeviceProperties();
+    logger()->info("device: {} ({}), driver {}", properties_.deviceName,
+                   deviceKindName(candidates[chosen].kind), driverDescription_);
+}
 
+void Context::readDeviceProperties() {
+    vkGetPhysicalDeviceProperties(physicalDevice_, &properties_);
     VkPhysicalDeviceDriverProperties driver{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES};
     VkPhysicalDeviceProperties2 p2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &driver};
     vkGetPhysicalDeviceProperties2(physicalDevice_, &p2);
     driverDescription_ = std::string(driver.driverName) + " " + driver.driverInfo;
-    logger()->info("device: {} ({}), driver {}", properties_.deviceName,
-                   deviceKindName(candidates[chosen].kind), driverDescription_);
 }
 
 void Context::createDevice() {
@@ -278,7 +284,10 @@ void Context::createDevice() {
     info.ppEnabledExtensionNames = extensions;
     check(vkCreateDevice(physicalDevice_, &info, nullptr, &device_), "vkCreateDevice");
     vkGetDeviceQueue(device_, queueFamily_, 0, &queue_);
+    createCommandObjects();
+}
 
+void Context::createCommandObjects() {
     cmdPushDescriptorSet = reinterpret_cast<PFN_vkCmdPushDescriptorSetKHR>(
         vkGetDeviceProcAddr(device_, "vkCmdPushDescriptorSetKHR"));
     if (!cmdPushDescriptorSet)

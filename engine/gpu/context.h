@@ -1,7 +1,11 @@
 #pragma once
-// The headless Vulkan 1.3 device: instance, physical device, logical device, one queue,
-// the validation messenger, the memory allocator and a few shared samplers. No window
-// system is touched, so it runs on lavapipe in CI and on any GPU without a display.
+// The Vulkan 1.3 device glint runs on. By default glint's own headless device: instance,
+// physical device, logical device, one queue, the validation messenger, the memory
+// allocator and a few shared samplers; no window system is touched, so it runs on
+// lavapipe in CI and on any GPU without a display. Or, non-owning, a host renderer's
+// instance/device/queue (HostDevice): glint then creates only its allocator, samplers,
+// a command pool and a fence, and destroys only those.
+#include "gpu/host_device.h"
 #include "gpu/memory.h"
 #include "gpu/validation_log.h"
 
@@ -27,6 +31,9 @@ enum class SamplerKind { NearestClamp, LinearClamp, LinearRepeat };
 class Context {
 public:
     explicit Context(const ContextOptions& options = {});
+    // Non-owning: runs on the host's objects (host_context.cpp). Throws glint::Error
+    // naming every missing feature, extension or queue property.
+    explicit Context(const HostDevice& host);
     ~Context();
     Context(const Context&) = delete;
     Context& operator=(const Context&) = delete;
@@ -40,6 +47,8 @@ public:
     std::string deviceName() const { return properties_.deviceName; }
     // e.g. "Mesa 22.3.6 (LLVM 15.0.6)" or "NVIDIA 550.54": benchmarks print it with every figure.
     const std::string& driverDescription() const { return driverDescription_; }
+    // False for a Context over a HostDevice: the host owns instance, device and queue.
+    bool ownsDevice() const { return ownsDevice_; }
     bool isCpuDevice() const { return properties_.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU; }
 
     bool validationEnabled() const { return validationEnabled_; }
@@ -57,6 +66,8 @@ private:
     void pickPhysicalDevice(const std::string& filter);
     void createDevice();
     void createSamplers();
+    void createCommandObjects();
+    void readDeviceProperties();
     void destroy();
 
     ValidationLog validationLog_;
@@ -72,6 +83,7 @@ private:
     VkFence fence_ = VK_NULL_HANDLE;
     VkSampler samplers_[3]{};
     bool validationEnabled_ = false;
+    bool ownsDevice_ = true;
     std::unique_ptr<MemoryAllocator> allocator_;
 };
 

@@ -45,14 +45,24 @@ void GpuTimer::end(VkCommandBuffer cmd, uint32_t region) {
 }
 
 std::vector<TimedRegion> GpuTimer::results() const {
+    return *read(VK_QUERY_RESULT_WAIT_BIT);
+}
+
+std::optional<std::vector<TimedRegion>> GpuTimer::tryResults() const {
+    return read(0);
+}
+
+std::optional<std::vector<TimedRegion>> GpuTimer::read(VkQueryResultFlags wait) const {
     std::vector<TimedRegion> out;
     if (names_.empty())
         return out;
     std::vector<uint64_t> ticks(names_.size() * 2);
-    check(vkGetQueryPoolResults(device_, pool_, 0, static_cast<uint32_t>(ticks.size()),
-                                ticks.size() * sizeof(uint64_t), ticks.data(), sizeof(uint64_t),
-                                VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT),
-          "vkGetQueryPoolResults");
+    const VkResult result = vkGetQueryPoolResults(device_, pool_, 0, static_cast<uint32_t>(ticks.size()),
+                                                  ticks.size() * sizeof(uint64_t), ticks.data(),
+                                                  sizeof(uint64_t), VK_QUERY_RESULT_64_BIT | wait);
+    if (result == VK_NOT_READY)
+        return std::nullopt;
+    check(result, "vkGetQueryPoolResults");
     for (std::size_t i = 0; i < names_.size(); ++i) {
         TimedRegion r;
         r.name = names_[i];

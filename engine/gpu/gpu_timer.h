@@ -2,6 +2,7 @@
 // Per-region GPU timing with timestamp queries. On lavapipe the timestamps are CPU time,
 // so tests check only that they are ordered; durations come from benchmarks.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 #include <vulkan/vulkan.h>
@@ -30,9 +31,13 @@ public:
     void end(VkCommandBuffer cmd, uint32_t region);
     // Reads the regions recorded since reset(); the command buffer must have completed.
     std::vector<TimedRegion> results() const;
+    // The same without waiting: empty when the GPU has not written every timestamp yet
+    // (frames in flight read a slot's times only once its frame has completed).
+    std::optional<std::vector<TimedRegion>> tryResults() const;
     uint32_t capacity() const { return maxRegions_; }
 
 private:
+    std::optional<std::vector<TimedRegion>> read(VkQueryResultFlags wait) const;
     VkDevice device_;
     VkQueryPool pool_ = VK_NULL_HANDLE;
     uint32_t maxRegions_;

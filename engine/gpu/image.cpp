@@ -62,11 +62,18 @@ Image::Image(Context& context, const ImageDesc& desc, std::shared_ptr<MemoryBloc
     }
 }
 
+Image::Image(VkDevice device, const ImageDesc& desc, VkImage image, VkImageView view,
+             std::vector<VkImageView> mipViews)
+    : device_(device), desc_(desc), image_(image), view_(view), mipViews_(std::move(mipViews)),
+      owning_(false) {}
+
 Image::~Image() {
     release();
 }
 
 void Image::release() {
+    if (!owning_)
+        return; // the host destroys its own image and views
     for (VkImageView v : mipViews_)
         vkDestroyImageView(device_, v, nullptr);
     mipViews_.clear();

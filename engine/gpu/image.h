@@ -26,6 +26,11 @@ class Image {
 public:
     Image(Context& context, const ImageDesc& desc);
     Image(Context& context, const ImageDesc& desc, std::shared_ptr<MemoryBlock> block, VkDeviceSize offset);
+    // Wraps an image someone else owns (a host renderer's): nothing is created or destroyed.
+    // `mipViews` holds one single-mip view per mip when the image has several mips (passes
+    // that write one mip need them); empty for a single-mip image.
+    Image(VkDevice device, const ImageDesc& desc, VkImage image, VkImageView view,
+          std::vector<VkImageView> mipViews = {});
     ~Image();
     Image(const Image&) = delete;
     Image& operator=(const Image&) = delete;
@@ -51,6 +56,7 @@ private:
     VkImageView view_ = VK_NULL_HANDLE;
     std::vector<VkImageView> mipViews_;
     std::shared_ptr<MemoryBlock> memory_;
+    bool owning_ = true;
 };
 
 VkImageCreateInfo imageCreateInfo(const ImageDesc& desc);

@@ -11,8 +11,14 @@ namespace {
 
 class ShaderModule {
 public:
-    ShaderModule(VkDevice device, const std::string& name) : device_(device) {
-        const auto code = embeddedShader(name);
+    // `code` empty: glint's own embedded shader of that name.
+    ShaderModule(VkDevice device, const std::string& name, std::span<const uint32_t> code = {})
+        : device_(device) {
+        if (code.empty())
+            code = embeddedShader(name);
+        if (code.size() < 5 || code[0] != 0x07230203u)
+            throw Error("shader '" + name + "' is not SPIR-V (" + std::to_string(code.size_bytes()) +
+                        " bytes)");
         VkShaderModuleCreateInfo info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
         info.codeSize = code.size_bytes();
         info.pCode = code.data();
@@ -79,8 +85,14 @@ PipelineLayout::~PipelineLayout() {
 ComputePipeline::ComputePipeline(Context& context, const std::string& shader,
                                  const std::vector<DescriptorBinding>& bindings, uint32_t pushConstantBytes,
                                  const std::vector<SpecializationConstant>& constants)
+    : ComputePipeline(context, std::span<const uint32_t>{}, bindings, pushConstantBytes, constants, shader) {}
+
+ComputePipeline::ComputePipeline(Context& context, std::span<const uint32_t> spirv,
+                                 const std::vector<DescriptorBinding>& bindings, uint32_t pushConstantBytes,
+                                 const std::vector<SpecializationConstant>& constants,
+                                 const std::string& shader)
     : device_(context.device()), layout_(context, bindings, VK_SHADER_STAGE_COMPUTE_BIT, pushConstantBytes) {
-    ShaderModule module(device_, shader);
+    ShaderModule module(device_, shader, spirv);
     Specialization spec(constants);
     VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
     info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
@@ -102,8 +114,8 @@ GraphicsPipeline::GraphicsPipeline(Context& context, const GraphicsPipelineDesc&
     : device_(context.device()),
       layout_(context, desc.bindings, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT,
               desc.pushConstantBytes) {
-    ShaderModule vertex(device_, desc.vertexShader);
-    ShaderModule fragment(device_, desc.fragmentShader);
+    ShaderModule vertex(device_, desc.vertexShader, desc.vertexSpirv);
+    ShaderModule fragment(device_, desc.fragmentShader, desc.fragmentSpirv);
     Specialization spec(desc.constants);
     VkPipelineShaderStageCreateInfo stages[2]{};
     stages[0] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,

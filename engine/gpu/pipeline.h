@@ -3,6 +3,7 @@
 // Push descriptors (VK_KHR_push_descriptor, on lavapipe and every desktop driver) let a
 // pass bind its graph resources at record time without descriptor pools.
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 #include <vulkan/vulkan.h>
@@ -45,6 +46,12 @@ public:
     ComputePipeline(Context& context, const std::string& shader,
                     const std::vector<DescriptorBinding>& bindings, uint32_t pushConstantBytes,
                     const std::vector<SpecializationConstant>& constants = {});
+    // From SPIR-V the caller holds (its own shader library, a file it loaded); `name` only
+    // labels errors and debug names. The span is read during construction only.
+    ComputePipeline(Context& context, std::span<const uint32_t> spirv,
+                    const std::vector<DescriptorBinding>& bindings, uint32_t pushConstantBytes,
+                    const std::vector<SpecializationConstant>& constants = {},
+                    const std::string& name = "spirv");
     ~ComputePipeline();
     ComputePipeline(const ComputePipeline&) = delete;
     ComputePipeline& operator=(const ComputePipeline&) = delete;
@@ -64,8 +71,12 @@ struct VertexLayout {
 };
 
 struct GraphicsPipelineDesc {
+    // glint's embedded shaders by name, or (when the spans are set) the caller's SPIR-V,
+    // the names then only label errors.
     std::string vertexShader;
     std::string fragmentShader;
+    std::span<const uint32_t> vertexSpirv;
+    std::span<const uint32_t> fragmentSpirv;
     std::vector<DescriptorBinding> bindings;
     uint32_t pushConstantBytes = 0;
     VertexLayout vertexLayout; // empty: vertices are generated in the shader

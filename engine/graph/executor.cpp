@@ -12,18 +12,6 @@
 namespace glint::graph {
 namespace {
 
-gpu::ImageDesc imageDescFor(const ResourceDecl& decl, const ResourcePlan& plan) {
-    gpu::ImageDesc d;
-    d.name = decl.name;
-    d.format = decl.texture.format;
-    d.width = plan.extent.width;
-    d.height = plan.extent.height;
-    d.mipLevels = plan.mipLevels;
-    d.arrayLayers = plan.layers;
-    d.usage = plan.imageUsage;
-    return d;
-}
-
 VkImageSubresourceRange rangeOf(const gpu::Image& image, uint32_t baseMip, uint32_t mipCount) {
     return {gpu::aspectFlags(image.desc().format), baseMip, mipCount, 0, image.desc().arrayLayers};
 }
@@ -113,46 +101,15 @@ bool planWrites(const GraphDesc& desc, const CompiledGraph& plan, ResourceId res
 
 } // namespace
 
-GraphExecutor::GraphExecutor(gpu::Context& context) : context_(context) {}
+GraphExecutor::GraphExecutor(gpu::Context& context, uint32_t framesInFlight) : context_(context) {
+    if (framesInFlight == 0)
+        throw GraphError("GraphExecutor: framesInFlight must be at least 1");
+    slots_.resize(framesInFlight); // empty until a frame uses them
+}
 GraphExecutor::~GraphExecutor() = default;
 
 gpu::Image* GraphExecutor::physicalImage(ResourceId id) const {
     return id < physical_.size() ? physical_[id].image : nullptr;
-}
-
-void GraphExecutor::allocateTransients(const RenderGraph& graph) {
-    const GraphDesc& desc = graph.desc();
-    std::string signature;
-    for (const MemoryBlockPlan& b : plan_.memory.blocks)
-        signature += "B" + std::to_string(b.size) + ":" + std::to_string(b.memoryTypeBits) + ";";
-    for (ResourceId r = 0; r < desc.resources.size(); ++r) {
-        const ResourcePlan& p = plan_.resources[r];
-        if (p.used && p.aliasable)
-            signature += describe(desc.resources[r], p) + "@" + std::to_string(p.memoryBlock) + "+" +
-                         std::to_string(p.memoryOffset) + ";";
-    }
-    if (signature == transientSignature_)
-        return;                                     // same plan as last frame: keep everything
-    context_.submitAndWait([](VkCommandBuffer) {}); // nothing in flight uses the old ones
-    transientImages_.clear();
-    transientBuffers_.clear();
-    blocks_.clear();
-    for (const MemoryBlockPlan& b : plan_.memory.blocks)
-        blocks_.push_back(context_.allocator().allocate(b.size, b.memoryTypeBits, gpu::MemoryUsage::GpuOnly));
-    for (ResourceId r = 0; r < desc.resources.size(); ++r) {
-        const ResourcePlan& p = plan_.resources[r];
-        if (!p.used || !p.aliasable)
-            continue;
-        const ResourceDecl& d = desc.resources[r];
-        if (d.kind == ResourceKind::Texture)
-            transientImages_[r] = std::make_unique<gpu::Image>(context_, imageDescFor(d, p),
-                                                               blocks_[p.memoryBlock], p.memoryOffset);
-        else
-            transientBuffers_[r] = std::make_unique<gpu::Buffer>(context_, d.buffer.size, p.bufferUsage,
-                                                                 blocks_[p.memoryBlock], p.memoryOffset);
-    }
-    transientSignature_ = signature;
-    ++allocations_;
 }
 
 void GraphExecutor::bindHistories(const RenderGraph& graph, VkCommandBuffer cmd) {
@@ -218,16 +175,16 @@ void GraphExecutor::bindHistories(const RenderGraph& graph, VkCommandBuffer cmd)
     }
 }
 
-void GraphExecutor::record(const RenderGraph& graph, VkCommandBuffer cmd) {
+void GraphExecutor::recordCommands(const RenderGraph& graph, VkCommandBuffer cmd, gpu::GpuTimer& timer) {
     const GraphDesc& desc = graph.desc();
-    timer_->reset(cmd);
-    const uint32_t frameRegion = timer_->begin(cmd, "frame");
+    timer.reset(cmd);
+    const uint32_t frameRegion = timer.begin(cmd, "frame");
     bindHistories(graph, cmd);
     std::vector<uint32_t> regions;
     for (const PassPlan& plan : plan_.passes) {
         const PassDecl& pass = desc.passes[plan.pass];
         recordBarriers(cmd, plan.barriers, physical_);
-        regions.push_back(timer_->begin(cmd, pass.name));
+        regions.push_back(timer.begin(cmd, pass.name));
         const bool rendering = pass.kind == PassKind::Graphics && !plan.attachments.empty();
         if (rendering) {
             std::vector<VkRenderingAttachmentInfo> colors;
@@ -266,13 +223,13 @@ void GraphExecutor::record(const RenderGraph& graph, VkCommandBuffer cmd) {
             fn(ctx);
         if (rendering)
             vkCmdEndRendering(cmd);
-        timer_->end(cmd, regions.back());
+        timer.end(cmd, regions.back());
     }
     recordBarriers(cmd, plan_.finalBarriers, physical_);
-    timer_->end(cmd, frameRegion);
+    timer.end(cmd, frameRegion);
 }
 
-const CompiledGraph& GraphExecutor::execute(const RenderGraph& graph, const ExecuteOptions& options) {
+void GraphExecutor::prepare(const RenderGraph& graph, const ExecuteOptions& options, uint32_t slotIndex) {
     const GraphDesc& desc = graph.desc();
     const DeviceLimits limits = deviceLimits(context_);
     checkRunnable(graph, limits); // before any Vulkan object is made for this frame
@@ -287,13 +244,13 @@ const CompiledGraph& GraphExecutor::execute(const RenderGraph& graph, const Exec
             return MemoryRequirements{req.size, req.alignment, req.memoryTypeBits};
         });
     checkMemoryPlan(desc, plan_, limits);
-    allocateTransients(graph);
+    FrameSlot& slot = slots_[slotIndex];
+    if (slot.prepareTransients(context_, desc, plan_))
+        ++allocations_;
     physical_.assign(desc.resources.size(), {});
     for (ResourceId r = 0; r < desc.resources.size(); ++r) {
-        if (auto it = transientImages_.find(r); it != transientImages_.end())
-            physical_[r].image = it->second.get();
-        if (auto it = transientBuffers_.find(r); it != transientBuffers_.end())
-            physical_[r].buffer = it->second.get();
+        physical_[r].image = slot.image(r);
+        physical_[r].buffer = slot.buffer(r);
         if (graph.importedImage(r))
             physical_[r].image = graph.importedImage(r);
         if (graph.importedBuffer(r))
@@ -303,17 +260,54 @@ const CompiledGraph& GraphExecutor::execute(const RenderGraph& graph, const Exec
             throw GraphError("render graph: imported resource '" + decl.name +
                              "' has no Vulkan object to run with");
     }
-    const auto regionsNeeded = static_cast<uint32_t>(plan_.passes.size() + 1); // + the whole frame
-    if (!timer_ || timer_->capacity() < regionsNeeded)
-        timer_ = std::make_unique<gpu::GpuTimer>(context_, regionsNeeded);
-    context_.submitAndWait([&](VkCommandBuffer cmd) { record(graph, cmd); });
-    timings_.clear();
-    const std::vector<gpu::TimedRegion> regions = timer_->results();
-    frameMilliseconds_ = regions.front().milliseconds; // region 0 spans the frame
-    for (std::size_t i = 1; i < regions.size(); ++i)
-        timings_.push_back(
-            {regions[i].name, regions[i].milliseconds, regions[i].beginTicks, regions[i].endTicks});
+}
 
+bool GraphExecutor::readTimings(FrameSlot& slot, bool wait) {
+    gpu::GpuTimer* timer = slot.existingTimer();
+    if (!slot.timingsPending || !timer)
+        return false;
+    std::optional<std::vector<gpu::TimedRegion>> regions = wait ? timer->results() : timer->tryResults();
+    if (!regions || regions->empty())
+        return false;
+    slot.timingsPending = false;
+    timings_.clear();
+    frameMilliseconds_ = regions->front().milliseconds; // region 0 spans the frame
+    for (std::size_t i = 1; i < regions->size(); ++i)
+        timings_.push_back({(*regions)[i].name, (*regions)[i].milliseconds, (*regions)[i].beginTicks,
+                            (*regions)[i].endTicks});
+    return true;
+}
+
+bool GraphExecutor::collectTimings() {
+    return readTimings(slots_[lastSlot_], false);
+}
+
+const CompiledGraph& GraphExecutor::record(const RenderGraph& graph, VkCommandBuffer cmd,
+                                           const ExecuteOptions& options) {
+    const auto slotIndex = static_cast<uint32_t>(frame_ % slots_.size());
+    FrameSlot& slot = slots_[slotIndex];
+    // The slot's previous frame has completed (the caller's contract): keep its times
+    // before the queries are reset for this frame.
+    readTimings(slot, false);
+    prepare(graph, options, slotIndex);
+    const auto regionsNeeded = static_cast<uint32_t>(plan_.passes.size() + 1); // + the whole frame
+    gpu::GpuTimer& timer = slot.timer(context_, regionsNeeded);
+    recordCommands(graph, cmd, timer);
+    slot.timingsPending = true;
+    lastSlot_ = slotIndex;
+    ++frame_;
+    return plan_;
+}
+
+const CompiledGraph& GraphExecutor::execute(const RenderGraph& graph, const ExecuteOptions& options) {
+    prepare(graph, options, 0);
+    FrameSlot& slot = slots_[0];
+    const auto regionsNeeded = static_cast<uint32_t>(plan_.passes.size() + 1); // + the whole frame
+    gpu::GpuTimer& timer = slot.timer(context_, regionsNeeded);
+    context_.submitAndWait([&](VkCommandBuffer cmd) { recordCommands(graph, cmd, timer); });
+    slot.timingsPending = true;
+    lastSlot_ = 0;
+    readTimings(slot, true);
     ++frame_;
     return plan_;
 }

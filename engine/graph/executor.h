@@ -1,13 +1,16 @@
 #pragma once
 // Runs a RenderGraph on the device: compiles it, allocates (or reuses) physical
 // resources per the memory plan, records barriers, dynamic rendering and every pass with
-// a GPU timestamp around it, submits, and waits. One executor lives across frames: it
-// keeps the transient resources while the plan is unchanged and owns history textures.
+// a GPU timestamp around it. record() writes the frame into a command buffer the host
+// owns and submits; execute() is the convenience that records, submits and waits. One
+// executor lives across frames: it keeps the transient resources while the plan is
+// unchanged, one set per frame-in-flight slot, and owns history textures.
 #include "gpu/gpu_timer.h"
 #include "gpu/image.h"
 #include "gpu/memory.h"
 #include "graph/compiled_graph.h"
 #include "graph/compiler.h"
+#include "graph/frame_slot.h"
 #include "graph/pass_context.h"
 #include "graph/render_graph.h"
 
@@ -34,21 +37,41 @@ struct PassTiming {
     uint64_t endTicks = 0;
 };
 
+constexpr uint32_t kDefaultFramesInFlight = 2;
+
 class GraphExecutor {
 public:
-    explicit GraphExecutor(gpu::Context& context);
+    explicit GraphExecutor(gpu::Context& context, uint32_t framesInFlight = kDefaultFramesInFlight);
     ~GraphExecutor();
 
-    // Compiles, runs and waits for one frame. Throws GraphError for invalid graphs.
+    // Records one whole frame (history set-up, barriers, passes, timestamps, the final
+    // barriers that leave imported resources as declared) into `cmd`, which the host has
+    // begun and will end and submit. It never waits on the GPU. The frame uses slot
+    // frameIndex() % framesInFlight(); contract: the frame recorded framesInFlight() frames
+    // earlier has completed (the host waited on its fence), since this one reuses that
+    // slot's transient memory and timestamp queries. Throws GraphError for invalid graphs.
+    const CompiledGraph& record(const RenderGraph& graph, VkCommandBuffer cmd,
+                                const ExecuteOptions& options = {});
+    // Compiles, runs and waits for one frame on the context's queue (record + submit +
+    // wait). It always uses slot 0, so call it only while no record()ed frame is in flight.
     const CompiledGraph& execute(const RenderGraph& graph, const ExecuteOptions& options = {});
 
+    uint32_t framesInFlight() const { return static_cast<uint32_t>(slots_.size()); }
+
     const CompiledGraph& plan() const { return plan_; }
-    // GPU time of every executed pass of the last frame, in execution order.
+    // GPU time of every pass of the last completed frame whose times were read, in
+    // execution order: execute()'s frame, or for record() the slot's previous frame
+    // (read when the slot is recorded again) or whatever collectTimings() read.
     const std::vector<PassTiming>& timings() const { return timings_; }
     // GPU time of the whole last frame: first pass start to last barrier, barriers included.
     double frameMilliseconds() const { return frameMilliseconds_; }
+    // Frames recorded so far (the next frame's index).
     uint64_t frameIndex() const { return frame_; }
-    // How many times transient resources were (re)allocated: stays at 1 while plans repeat.
+    // Reads the times of the newest recorded frame if the GPU has finished it (no wait).
+    // Returns false when it has not.
+    bool collectTimings();
+    // How many times a slot's transient resources were (re)allocated: while plans repeat it
+    // stays at the number of slots used (1 with execute() alone).
     uint32_t allocationCount() const { return allocations_; }
     // The physical image behind a texture in the last frame (for tests and tools).
     gpu::Image* physicalImage(ResourceId id) const;
@@ -61,19 +84,17 @@ private:
         std::unique_ptr<gpu::Image> images[2];
         bool initialized = false;
     };
-    void allocateTransients(const RenderGraph& graph);
+    void prepare(const RenderGraph& graph, const ExecuteOptions& options, uint32_t slot);
     void bindHistories(const RenderGraph& graph, VkCommandBuffer cmd);
-    void record(const RenderGraph& graph, VkCommandBuffer cmd);
+    void recordCommands(const RenderGraph& graph, VkCommandBuffer cmd, gpu::GpuTimer& timer);
+    bool readTimings(FrameSlot& slot, bool wait);
 
     gpu::Context& context_;
     CompiledGraph plan_;
-    std::string transientSignature_;
-    std::vector<std::shared_ptr<gpu::MemoryBlock>> blocks_;
-    std::map<ResourceId, std::unique_ptr<gpu::Image>> transientImages_;
-    std::map<ResourceId, std::unique_ptr<gpu::Buffer>> transientBuffers_;
+    std::vector<FrameSlot> slots_;
+    uint32_t lastSlot_ = 0;
     std::map<std::string, HistoryPair> histories_;
     std::vector<PhysicalResource> physical_;
-    std::unique_ptr<gpu::GpuTimer> timer_;
     std::vector<PassTiming> timings_;
     double frameMilliseconds_ = 0.0;
 

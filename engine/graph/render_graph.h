@@ -71,6 +71,28 @@ private:
 
 using ExecuteFn = std::function<void(PassContext&)>;
 
+// A VkImage (and views) a host renderer owns. The host keeps them alive until every frame
+// that used them has completed; glint creates and destroys nothing for them.
+struct ExternalImage {
+    VkImage image = VK_NULL_HANDLE;
+    VkImageView view = VK_NULL_HANDLE; // all mips and layers
+    VkFormat format = VK_FORMAT_UNDEFINED;
+    Extent extent;
+    uint32_t mipLevels = 1;
+    uint32_t arrayLayers = 1;
+    VkImageUsageFlags usage = 0; // the usage it was created with (checked against the accesses)
+    // One single-mip view per mip, needed only when a pass addresses single mips of a
+    // multi-mip image (e.g. a Hi-Z pyramid the host owns).
+    std::vector<VkImageView> mipViews;
+};
+
+// A VkBuffer a host renderer owns, used from offset 0 for `size` bytes.
+struct ExternalBuffer {
+    VkBuffer buffer = VK_NULL_HANDLE;
+    VkDeviceSize size = 0;
+    VkBufferUsageFlags usage = 0; // the usage it was created with (checked against the accesses)
+};
+
 class RenderGraph {
 public:
     explicit RenderGraph(Extent outputExtent);
@@ -82,6 +104,9 @@ public:
     TextureHandle importTexture(std::string name, VkFormat format, Extent extent, uint32_t mips,
                                 const ImportedState& state);
     BufferHandle importBuffer(std::string name, gpu::Buffer& buffer, const ImportedState& state);
+    // A host renderer's own Vulkan objects, without glint's wrapper types (render_graph_import.cpp).
+    TextureHandle importTexture(std::string name, const ExternalImage& image, const ImportedState& state);
+    BufferHandle importBuffer(std::string name, const ExternalBuffer& buffer, const ImportedState& state);
     HistoryTexture createHistoryTexture(std::string name, const TextureDesc& desc,
                                         VkImageLayout historyLayout = VK_IMAGE_LAYOUT_READ_ONLY_OPTIMAL);
 
@@ -127,6 +152,10 @@ private:
     std::vector<ExecuteFn> execute_;
     std::vector<gpu::Image*> importedImages_;
     std::vector<gpu::Buffer*> importedBuffers_;
+    // Non-owning wrappers of ExternalImage/ExternalBuffer imports; shared so that a graph
+    // stays copyable and the wrappers outlive the executor's use of this graph.
+    std::vector<std::shared_ptr<gpu::Image>> externalImages_;
+    std::vector<std::shared_ptr<gpu::Buffer>> externalBuffers_;
 };
 
 } // namespace glint::graph

@@ -39,8 +39,8 @@ TEST_F(GpuTest, ComputeShaderWritesExactPattern) {
     const PatternParams params{67, 45, 11}; // odd sizes: partial workgroups must be handled
     Image image(ctx, {"pattern", VK_FORMAT_R8G8B8A8_UNORM, params.width, params.height, 1, 1,
                       VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT});
-    ComputePipeline pipeline(ctx, "test_pattern.comp", {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}},
-                             sizeof(PatternParams));
+    ComputePipeline pipeline(ctx, glint::testing::testShader("test_pattern.comp"),
+                             {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}}, sizeof(PatternParams));
     ctx.submitAndWait([&](VkCommandBuffer cmd) {
         transition(cmd, image.handle(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL,
                    VK_PIPELINE_STAGE_2_NONE, 0, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,

@@ -15,13 +15,24 @@ TEST_F(GpuTest, CreatesLavapipeDeviceWithValidation) {
 }
 
 TEST(ShaderLibrary, EmbedsEveryShaderAndNamesUnknownOnes) {
-    EXPECT_FALSE(glint::gpu::embeddedShader("test_pattern.comp").empty());
-    EXPECT_EQ(glint::gpu::embeddedShader("test_pattern.comp")[0], 0x07230203u); // SPIR-V magic
+    EXPECT_FALSE(glint::gpu::embeddedShader("ssr.comp").empty());
+    EXPECT_EQ(glint::gpu::embeddedShader("ssr.comp")[0], 0x07230203u); // SPIR-V magic
     try {
         glint::gpu::embeddedShader("nope.comp");
         FAIL() << "expected an error";
     } catch (const std::exception& e) {
-        EXPECT_NE(std::string(e.what()).find("unknown shader 'nope.comp'"), std::string::npos);
-        EXPECT_NE(std::string(e.what()).find("test_pattern.comp"), std::string::npos);
+        EXPECT_NE(std::string(e.what()).find("unknown shader 'nope.comp' in shader library 'glint'"),
+                  std::string::npos);
+        EXPECT_NE(std::string(e.what()).find("ssr.comp"), std::string::npos);
     }
+}
+
+// Each library has its own registry: the tests' shaders are not glint's, and glint's are
+// still all there next to them.
+TEST(ShaderLibrary, LibrariesAreSeparate) {
+    const auto names = glint::gpu::embeddedShaderNames();
+    for (std::string_view n : names)
+        EXPECT_NE(n.substr(0, 5), "test_") << "test-only shader in glint's library: " << n;
+    EXPECT_EQ(glint::testing::testShader("test_pattern.comp")[0], 0x07230203u);
+    EXPECT_THROW(glint::gpu::embeddedShader("test_pattern.comp"), std::exception);
 }

@@ -24,13 +24,15 @@ void dispatch2d(VkCommandBuffer cmd, Extent e) {
 
 struct Pipelines {
     explicit Pipelines(gpu::Context& ctx)
-        : pattern(ctx, "test_pattern.comp", {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}}, 12),
-          invert(ctx, "test_invert.comp",
+        : pattern(ctx, glint::testing::testShader("test_pattern.comp"),
+                  {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}}, 12),
+          invert(ctx, glint::testing::testShader("test_invert.comp"),
                  {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}}, 0),
           copy(ctx, [] {
               gpu::GraphicsPipelineDesc d;
               d.vertexShader = "fullscreen.vert";
               d.fragmentShader = "test_copy.frag";
+              d.fragmentSpirv = glint::testing::testShader("test_copy.frag");
               d.bindings = {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}};
               d.colorFormats = {VK_FORMAT_R8G8B8A8_UNORM};
               return d;
@@ -162,9 +164,10 @@ TEST_F(GpuTest, GraphPlacesBarriersBetweenMipLevels) {
     constexpr uint32_t size = 32, mips = 6;
     gpu::Image pyramid(ctx, {"pyramid", VK_FORMAT_R32_SFLOAT, size, size, mips, 1,
                              VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT});
-    gpu::ComputePipeline fill(ctx, "test_fill_r32f.comp", {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}}, 0);
+    gpu::ComputePipeline fill(ctx, glint::testing::testShader("test_fill_r32f.comp"),
+                              {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}}, 0);
     gpu::ComputePipeline reduce(
-        ctx, "test_min_reduce.comp",
+        ctx, glint::testing::testShader("test_min_reduce.comp"),
         {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}, {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}}, 0);
     ImportedState state;
     state.hasContent = false;
@@ -225,7 +228,7 @@ TEST_F(GpuTest, GraphPlacesBarriersBetweenMipLevels) {
 
 TEST_F(GpuTest, HistoryTextureCarriesLastFramesValue) {
     auto& ctx = context();
-    gpu::ComputePipeline step(ctx, "test_history.comp",
+    gpu::ComputePipeline step(ctx, glint::testing::testShader("test_history.comp"),
                               {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}, {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}},
                               0);
     GraphExecutor executor(ctx);

@@ -26,7 +26,8 @@ TEST_F(GpuTest, GuardCatchesMissingBarrierWithSynchronizationValidation) {
     Image image(ctx, {"hazard", VK_FORMAT_R8G8B8A8_UNORM, 16, 16, 1, 1,
                       VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT});
     Buffer staging(ctx, 16 * 16 * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUsage::Readback);
-    ComputePipeline pipeline(ctx, "test_pattern.comp", {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}}, 12);
+    ComputePipeline pipeline(ctx, glint::testing::testShader("test_pattern.comp"),
+                             {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}}, 12);
     const uint32_t params[3] = {16, 16, 0};
     ctx.submitAndWait([&](VkCommandBuffer cmd) {
         VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};

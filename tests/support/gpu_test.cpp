@@ -1,5 +1,8 @@
 #include "gpu_test.h"
 
+#include "glint_test_shaders_shaders.h"
+#include "gpu/shader_library.h"
+
 #include <memory>
 
 namespace glint::testing {
@@ -18,6 +21,11 @@ public:
 const auto* kEnvironment = ::testing::AddGlobalTestEnvironment(new ContextEnvironment);
 
 } // namespace
+
+std::span<const uint32_t> testShader(std::string_view name) {
+    static const gpu::ShaderLibrary library("glint_test_shaders", embedded::glint_test_shaders());
+    return library.find(name);
+}
 
 gpu::Context& GpuTest::context() {
     auto& ctx = sharedContext();

@@ -5,7 +5,9 @@
 #include "gpu/context.h"
 
 #include <gtest/gtest.h>
+#include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace glint::testing {
@@ -21,6 +23,9 @@ protected:
     // the guard does not fail the test for it.
     std::vector<gpu::ValidationMessage> takeValidationMessages();
 };
+
+// SPIR-V of a test-only shader (tests/shaders, its own library glint_test_shaders).
+std::span<const uint32_t> testShader(std::string_view name);
 
 bool containsMessage(const std::vector<gpu::ValidationMessage>& messages, const std::string& needle);
 

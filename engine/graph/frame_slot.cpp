@@ -1,0 +1,91 @@
+#include "graph/frame_slot.h"
+
+#include "gpu/buffer.h"
+#include "gpu/context.h"
+
+namespace glint::graph {
+namespace {
+
+std::string describe(const ResourceDecl& d, const ResourcePlan& p) {
+    return d.name + "|" + std::to_string(int(d.kind)) + "|" + std::to_string(int(d.texture.format)) + "|" +
+           std::to_string(p.extent.width) + "x" + std::to_string(p.extent.height) + "|" +
+           std::to_string(p.mipLevels) + "|" + std::to_string(p.layers) + "|" + std::to_string(p.imageUsage) +
+           "|" + std::to_string(p.bufferUsage) + "|" + std::to_string(d.buffer.size);
+}
+
+std::string transientSignature(const GraphDesc& desc, const CompiledGraph& plan) {
+    std::string signature;
+    for (const MemoryBlockPlan& b : plan.memory.blocks)
+        signature += "B" + std::to_string(b.size) + ":" + std::to_string(b.memoryTypeBits) + ";";
+    for (ResourceId r = 0; r < desc.resources.size(); ++r) {
+        const ResourcePlan& p = plan.resources[r];
+        if (p.used && p.aliasable)
+            signature += describe(desc.resources[r], p) + "@" + std::to_string(p.memoryBlock) + "+" +
+                         std::to_string(p.memoryOffset) + ";";
+    }
+    return signature;
+}
+
+} // namespace
+
+gpu::ImageDesc imageDescFor(const ResourceDecl& decl, const ResourcePlan& plan) {
+    gpu::ImageDesc d;
+    d.name = decl.name;
+    d.format = decl.texture.format;
+    d.width = plan.extent.width;
+    d.height = plan.extent.height;
+    d.mipLevels = plan.mipLevels;
+    d.arrayLayers = plan.layers;
+    d.usage = plan.imageUsage;
+    return d;
+}
+
+FrameSlot::FrameSlot() = default;
+FrameSlot::~FrameSlot() = default;
+FrameSlot::FrameSlot(FrameSlot&&) noexcept = default;
+FrameSlot& FrameSlot::operator=(FrameSlot&&) noexcept = default;
+
+bool FrameSlot::prepareTransients(gpu::Context& context, const GraphDesc& desc, const CompiledGraph& plan) {
+    std::string signature = transientSignature(desc, plan);
+    if (signature == signature_)
+        return false; // same plan as this slot's last frame: keep everything
+    images_.clear();
+    buffers_.clear();
+    blocks_.clear();
+    for (const MemoryBlockPlan& b : plan.memory.blocks)
+        blocks_.push_back(context.allocator().allocate(b.size, b.memoryTypeBits, gpu::MemoryUsage::GpuOnly));
+    for (ResourceId r = 0; r < desc.resources.size(); ++r) {
+        const ResourcePlan& p = plan.resources[r];
+        if (!p.used || !p.aliasable)
+            continue;
+        const ResourceDecl& d = desc.resources[r];
+        if (d.kind == ResourceKind::Texture)
+            images_[r] = std::make_unique<gpu::Image>(context, imageDescFor(d, p), blocks_[p.memoryBlock],
+                                                      p.memoryOffset);
+        else
+            buffers_[r] = std::make_unique<gpu::Buffer>(context, d.buffer.size, p.bufferUsage,
+                                                        blocks_[p.memoryBlock], p.memoryOffset);
+    }
+    signature_ = std::move(signature);
+    return true;
+}
+
+gpu::GpuTimer& FrameSlot::timer(gpu::Context& context, uint32_t regions) {
+    if (!timer_ || timer_->capacity() < regions) {
+        timer_ = std::make_unique<gpu::GpuTimer>(context, regions);
+        timingsPending = false;
+    }
+    return *timer_;
+}
+
+gpu::Image* FrameSlot::image(ResourceId id) const {
+    auto it = images_.find(id);
+    return it == images_.end() ? nullptr : it->second.get();
+}
+
+gpu::Buffer* FrameSlot::buffer(ResourceId id) const {
+    auto it = buffers_.find(id);
+    return it == buffers_.end() ? nullptr : it->second.get();
+}
+
+} // namespace glint::graph

@@ -1,0 +1,56 @@
+#pragma once
+// One frame-in-flight slot of a GraphExecutor: everything a recorded frame uses until the
+// GPU has finished it. The host may record frame f while frames f-1 .. f-N+1 still run, so
+// each of the N slots has its own transient memory, transient images/buffers and timestamp
+// queries; a slot is only touched again once the frame that last used it has completed
+// (the host's fence wait, see GraphExecutor::record).
+#include "gpu/gpu_timer.h"
+#include "gpu/image.h"
+#include "gpu/memory.h"
+#include "graph/compiled_graph.h"
+#include "graph/graph_desc.h"
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace glint::gpu {
+class Buffer;
+class Context;
+} // namespace glint::gpu
+
+namespace glint::graph {
+
+gpu::ImageDesc imageDescFor(const ResourceDecl& decl, const ResourcePlan& plan);
+
+class FrameSlot {
+public:
+    FrameSlot();
+    ~FrameSlot();
+    FrameSlot(FrameSlot&&) noexcept;
+    FrameSlot& operator=(FrameSlot&&) noexcept;
+
+    // (Re)creates the transient resources when the plan's transient set differs from the
+    // one this slot holds. Never waits: the slot's previous frame has completed by contract.
+    // Returns true when it allocated.
+    bool prepareTransients(gpu::Context& context, const GraphDesc& desc, const CompiledGraph& plan);
+    // A timer with room for `regions` regions (recreated when too small).
+    gpu::GpuTimer& timer(gpu::Context& context, uint32_t regions);
+    gpu::GpuTimer* existingTimer() const { return timer_.get(); }
+
+    gpu::Image* image(ResourceId id) const;
+    gpu::Buffer* buffer(ResourceId id) const;
+
+    // Timestamps written by the frame recorded into this slot and not read yet.
+    bool timingsPending = false;
+
+private:
+    std::string signature_;
+    std::vector<std::shared_ptr<gpu::MemoryBlock>> blocks_;
+    std::map<ResourceId, std::unique_ptr<gpu::Image>> images_;
+    std::map<ResourceId, std::unique_ptr<gpu::Buffer>> buffers_;
+    std::unique_ptr<gpu::GpuTimer> timer_;
+};
+
+} // namespace glint::graph
