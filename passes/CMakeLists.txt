@@ -1,6 +1,7 @@
 # One folder per pass; a pass never includes another pass. common/ holds what several
 # passes share (formats, scene drawing) and is not a pass.
 add_library(glint_passes
+  common/depth_input.cpp
   common/scene_frame.cpp
   common/scene_geometry.cpp
   composite/composite_pass.cpp
@@ -9,6 +10,7 @@ add_library(glint_passes
   hiz/hiz_pass.cpp
   lighting/lighting_pass.cpp
   normal_mask/normal_mask_pass.cpp
+  ssr/ssr_camera.cpp
   ssr/ssr_pass.cpp
   ssr/ssr_settings.cpp
 )

@@ -102,7 +102,12 @@ void Image::createViews(Context& context) {
         info.image = image_;
         info.viewType = desc_.arrayLayers > 1 ? VK_IMAGE_VIEW_TYPE_2D_ARRAY : VK_IMAGE_VIEW_TYPE_2D;
         info.format = desc_.format;
-        info.subresourceRange = {aspectFlags(desc_.format), baseMip, mipCount, 0, desc_.arrayLayers};
+        // Views of a depth/stencil image see depth only: that is what shaders sample and
+        // what a depth attachment needs (barriers still cover both aspects).
+        const VkImageAspectFlags aspect = isDepthFormat(desc_.format)
+                                              ? VkImageAspectFlags(VK_IMAGE_ASPECT_DEPTH_BIT)
+                                              : aspectFlags(desc_.format);
+        info.subresourceRange = {aspect, baseMip, mipCount, 0, desc_.arrayLayers};
         VkImageView view;
         check(vkCreateImageView(device_, &info, nullptr, &view), "vkCreateImageView(" + desc_.name + ")");
         setDebugName(context, VK_OBJECT_TYPE_IMAGE_VIEW, reinterpret_cast<uint64_t>(view), desc_.name);

@@ -175,8 +175,10 @@ void GraphExecutor::bindHistories(const RenderGraph& graph, VkCommandBuffer cmd)
     }
 }
 
-void GraphExecutor::recordCommands(const RenderGraph& graph, VkCommandBuffer cmd, gpu::GpuTimer& timer) {
+void GraphExecutor::recordCommands(const RenderGraph& graph, VkCommandBuffer cmd, gpu::GpuTimer& timer,
+                                   UploadRing& uploads) {
     const GraphDesc& desc = graph.desc();
+    uploads.begin(context_);
     timer.reset(cmd);
     const uint32_t frameRegion = timer.begin(cmd, "frame");
     bindHistories(graph, cmd);
@@ -218,7 +220,7 @@ void GraphExecutor::recordCommands(const RenderGraph& graph, VkCommandBuffer cmd
             vkCmdSetViewport(cmd, 0, 1, &viewport);
             vkCmdSetScissor(cmd, 0, 1, &scissor);
         }
-        PassContext ctx(context_, cmd, physical_, pass, plan.renderExtent);
+        PassContext ctx(context_, cmd, physical_, pass, plan.renderExtent, &uploads);
         if (const ExecuteFn& fn = graph.executeFn(plan.pass))
             fn(ctx);
         if (rendering)
@@ -292,7 +294,7 @@ const CompiledGraph& GraphExecutor::record(const RenderGraph& graph, VkCommandBu
     prepare(graph, options, slotIndex);
     const auto regionsNeeded = static_cast<uint32_t>(plan_.passes.size() + 1); // + the whole frame
     gpu::GpuTimer& timer = slot.timer(context_, regionsNeeded);
-    recordCommands(graph, cmd, timer);
+    recordCommands(graph, cmd, timer, slot.uploads());
     slot.timingsPending = true;
     lastSlot_ = slotIndex;
     ++frame_;
@@ -304,7 +306,7 @@ const CompiledGraph& GraphExecutor::execute(const RenderGraph& graph, const Exec
     FrameSlot& slot = slots_[0];
     const auto regionsNeeded = static_cast<uint32_t>(plan_.passes.size() + 1); // + the whole frame
     gpu::GpuTimer& timer = slot.timer(context_, regionsNeeded);
-    context_.submitAndWait([&](VkCommandBuffer cmd) { recordCommands(graph, cmd, timer); });
+    context_.submitAndWait([&](VkCommandBuffer cmd) { recordCommands(graph, cmd, timer, slot.uploads()); });
     slot.timingsPending = true;
     lastSlot_ = 0;
     readTimings(slot, true);

@@ -86,7 +86,8 @@ private:
     };
     void prepare(const RenderGraph& graph, const ExecuteOptions& options, uint32_t slot);
     void bindHistories(const RenderGraph& graph, VkCommandBuffer cmd);
-    void recordCommands(const RenderGraph& graph, VkCommandBuffer cmd, gpu::GpuTimer& timer);
+    void recordCommands(const RenderGraph& graph, VkCommandBuffer cmd, gpu::GpuTimer& timer,
+                        UploadRing& uploads);
     bool readTimings(FrameSlot& slot, bool wait);
 
     gpu::Context& context_;

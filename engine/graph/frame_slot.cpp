@@ -1,7 +1,10 @@
 #include "graph/frame_slot.h"
 
+#include "core/error.h"
 #include "gpu/buffer.h"
 #include "gpu/context.h"
+
+#include <algorithm>
 
 namespace glint::graph {
 namespace {
@@ -27,6 +30,39 @@ std::string transientSignature(const GraphDesc& desc, const CompiledGraph& plan)
 }
 
 } // namespace
+
+constexpr VkDeviceSize kUploadChunkBytes = 64 * 1024;
+
+UploadRing::~UploadRing() = default;
+
+void UploadRing::begin(gpu::Context& context) {
+    context_ = &context;
+    chunk_ = 0;
+    offset_ = 0;
+}
+
+UploadedRange UploadRing::upload(const void* data, VkDeviceSize bytes) {
+    if (!context_)
+        throw Error("render graph: uniform upload outside a recorded frame");
+    if (bytes > kUploadChunkBytes)
+        throw Error("render graph: a uniform upload of " + std::to_string(bytes) + " bytes exceeds " +
+                    std::to_string(kUploadChunkBytes));
+    const VkDeviceSize align =
+        std::max<VkDeviceSize>(context_->properties().limits.minUniformBufferOffsetAlignment, 16);
+    offset_ = (offset_ + align - 1) / align * align;
+    if (chunk_ < chunks_.size() && offset_ + bytes > kUploadChunkBytes) {
+        ++chunk_;
+        offset_ = 0;
+    }
+    if (chunk_ == chunks_.size())
+        chunks_.push_back(std::make_unique<gpu::Buffer>(
+            *context_, kUploadChunkBytes, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, gpu::MemoryUsage::Upload));
+    gpu::Buffer& buffer = *chunks_[chunk_];
+    buffer.upload(data, bytes, offset_);
+    const UploadedRange range{buffer.handle(), offset_, bytes};
+    offset_ += bytes;
+    return range;
+}
 
 gpu::ImageDesc imageDescFor(const ResourceDecl& decl, const ResourcePlan& plan) {
     gpu::ImageDesc d;

@@ -4,11 +4,13 @@
 // each of the N slots has its own transient memory, transient images/buffers and timestamp
 // queries; a slot is only touched again once the frame that last used it has completed
 // (the host's fence wait, see GraphExecutor::record).
+#include "gpu/buffer.h"
 #include "gpu/gpu_timer.h"
 #include "gpu/image.h"
 #include "gpu/memory.h"
 #include "graph/compiled_graph.h"
 #include "graph/graph_desc.h"
+#include "graph/pass_context.h"
 
 #include <map>
 #include <memory>
@@ -23,6 +25,22 @@ class Context;
 namespace glint::graph {
 
 gpu::ImageDesc imageDescFor(const ResourceDecl& decl, const ResourcePlan& plan);
+
+// The slot's uniform ring: host-visible chunks filled linearly during one frame's
+// recording and rewound when the slot records its next frame (its last one completed).
+class UploadRing : public FrameUploads {
+public:
+    UploadRing() = default;
+    ~UploadRing() override;
+    void begin(gpu::Context& context);
+    UploadedRange upload(const void* data, VkDeviceSize bytes) override;
+
+private:
+    gpu::Context* context_ = nullptr;
+    std::vector<std::unique_ptr<gpu::Buffer>> chunks_;
+    std::size_t chunk_ = 0;
+    VkDeviceSize offset_ = 0;
+};
 
 class FrameSlot {
 public:
@@ -42,6 +60,8 @@ public:
     gpu::Image* image(ResourceId id) const;
     gpu::Buffer* buffer(ResourceId id) const;
 
+    UploadRing& uploads() { return *uploads_; }
+
     // Timestamps written by the frame recorded into this slot and not read yet.
     bool timingsPending = false;
 
@@ -51,6 +71,7 @@ private:
     std::map<ResourceId, std::unique_ptr<gpu::Image>> images_;
     std::map<ResourceId, std::unique_ptr<gpu::Buffer>> buffers_;
     std::unique_ptr<gpu::GpuTimer> timer_;
+    std::unique_ptr<UploadRing> uploads_ = std::make_unique<UploadRing>();
 };
 
 } // namespace glint::graph

@@ -43,4 +43,10 @@ VkBuffer PassContext::buffer(BufferHandle buffer) const {
     return p.buffer->handle();
 }
 
+UploadedRange PassContext::uploadUniform(const void* data, VkDeviceSize bytes) const {
+    if (!uploads_)
+        throw Error("render graph: pass '" + pass_.name + "' uploads uniforms outside an executed frame");
+    return uploads_->upload(data, bytes);
+}
+
 } // namespace glint::graph

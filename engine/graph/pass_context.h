@@ -13,6 +13,20 @@ class Context;
 
 namespace glint::graph {
 
+// Per-frame constant data a pass writes at record time (camera matrices, settings): it
+// lives in the frame slot's host-visible ring, so a frame still in flight keeps its own.
+struct UploadedRange {
+    VkBuffer buffer = VK_NULL_HANDLE;
+    VkDeviceSize offset = 0;
+    VkDeviceSize size = 0;
+};
+
+class FrameUploads {
+public:
+    virtual ~FrameUploads() = default;
+    virtual UploadedRange upload(const void* data, VkDeviceSize bytes) = 0;
+};
+
 struct PhysicalResource {
     gpu::Image* image = nullptr;
     gpu::Buffer* buffer = nullptr;
@@ -21,8 +35,9 @@ struct PhysicalResource {
 class PassContext {
 public:
     PassContext(gpu::Context& gpu, VkCommandBuffer cmd, const std::vector<PhysicalResource>& resources,
-                const PassDecl& pass, Extent renderExtent)
-        : gpu_(gpu), cmd_(cmd), resources_(resources), pass_(pass), renderExtent_(renderExtent) {}
+                const PassDecl& pass, Extent renderExtent, FrameUploads* uploads = nullptr)
+        : gpu_(gpu), cmd_(cmd), resources_(resources), pass_(pass), renderExtent_(renderExtent),
+          uploads_(uploads) {}
 
     gpu::Context& gpu() const { return gpu_; }
     VkCommandBuffer cmd() const { return cmd_; }
@@ -35,6 +50,12 @@ public:
     VkImageView mipView(TextureHandle texture, uint32_t mip) const;
     Extent extent(TextureHandle texture, uint32_t mip = 0) const;
     VkBuffer buffer(BufferHandle buffer) const;
+    // Copies `bytes` into this frame's uniform ring (never reused while the frame is in
+    // flight) and returns where, for a uniform-buffer descriptor.
+    UploadedRange uploadUniform(const void* data, VkDeviceSize bytes) const;
+    template <class T> UploadedRange uploadUniform(const T& value) const {
+        return uploadUniform(&value, sizeof(T));
+    }
 
 private:
     const PhysicalResource& physical(ResourceId id, const char* what) const;
@@ -43,6 +64,7 @@ private:
     const std::vector<PhysicalResource>& resources_;
     const PassDecl& pass_;
     Extent renderExtent_;
+    FrameUploads* uploads_;
 };
 
 } // namespace glint::graph

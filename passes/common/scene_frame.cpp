@@ -30,13 +30,26 @@ SceneFrameTargets SceneFrame::addTo(graph::RenderGraph& graph, const SceneInputs
         if (request.ssr->tracer == SsrTracer::HiZ)
             t.hiz = hiz_.addTo(graph, t.depth);
         t.ssr = ssr_.addTo(graph,
-                           {t.sceneColor, t.depth, t.normalMask, inputs.frameUniforms,
+                           {t.sceneColor, t.depth, t.normalMask, request.camera,
                             request.ssrStatisticsReadback, t.hiz, t.specular},
                            *request.ssr);
         t.shown = t.ssr.color;
     }
     composite_.addTo(graph, t.shown, output);
     return t;
+}
+
+SsrCamera ssrCamera(const scene::FrameUniforms& uniforms) {
+    SsrCamera camera;
+    camera.view = uniforms.view;
+    camera.projection = uniforms.projection;
+    camera.width = static_cast<uint32_t>(uniforms.viewport.x);
+    camera.height = static_cast<uint32_t>(uniforms.viewport.y);
+    camera.lightDirection = uniforms.lightDirection;
+    camera.lightColor = uniforms.lightColor;
+    camera.ambient = uniforms.ambient;
+    camera.background = uniforms.background;
+    return camera;
 }
 
 } // namespace glint::passes

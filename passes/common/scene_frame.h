@@ -11,6 +11,7 @@
 #include "hiz/hiz_pass.h"
 #include "lighting/lighting_pass.h"
 #include "normal_mask/normal_mask_pass.h"
+#include "scene/frame_uniforms.h"
 #include "ssr/ssr_pass.h"
 
 #include <optional>
@@ -24,7 +25,11 @@ struct SceneFrameRequest {
     std::optional<SsrSettings> ssr;            // nullopt: SSR off
     graph::BufferHandle ssrStatisticsReadback; // optional, instrumented SSR only
     bool needNormals = false;                  // make normal+mask even without SSR (forward)
+    SsrCamera camera;                          // for SSR: ssrCamera(the frame's uniforms)
 };
+
+// SSR's camera from glint's scene frame uniforms (standard depth, the uniforms' viewport).
+SsrCamera ssrCamera(const scene::FrameUniforms& uniforms);
 
 struct SceneFrameTargets {
     graph::TextureHandle sceneColor; // lit HDR color before SSR

@@ -1,5 +1,6 @@
 #include "hiz/hiz_pass.h"
 
+#include "common/depth_input.h"
 #include "gpu/context.h"
 #include "graph/compiler.h"
 #include "graph/pass_context.h"
@@ -11,10 +12,15 @@ using namespace graph;
 HiZPass::HiZPass(gpu::Context& context)
     : copy_(context, "hiz_copy.comp",
             {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}}, 0),
+      copyReversed_(context, "hiz_copy.comp",
+                    {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}},
+                    0, {{0, 1u}}),
       reduce_(context, "hiz_reduce.comp",
               {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}, {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}}, 0) {}
 
-TextureHandle HiZPass::addTo(RenderGraph& graph, TextureHandle depth) const {
+TextureHandle HiZPass::addTo(RenderGraph& graph, TextureHandle depth, DepthConvention convention) const {
+    checkDepthInput(graph, depth, "Hi-Z pass");
+    const gpu::ComputePipeline& copy = convention == DepthConvention::Reversed ? copyReversed_ : copy_;
     TextureHandle hiz = graph.createTexture("hiz", {kHiZFormat, TextureSize::relative(), kAllMips});
     const uint32_t levels = textureMips(graph.desc(), graph.desc().resources[hiz.id]);
     auto dispatch = [](VkCommandBuffer cmd, Extent e) {
@@ -26,13 +32,13 @@ TextureHandle HiZPass::addTo(RenderGraph& graph, TextureHandle depth) const {
             b.sample(depth);
             hiz = b.writeStorage(hiz, SubresourceRange::mip(0));
         },
-        [this, depth, hiz, dispatch](PassContext& ctx) {
-            vkCmdBindPipeline(ctx.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, copy_.handle());
+        [&copy, depth, hiz, dispatch](PassContext& ctx) {
+            vkCmdBindPipeline(ctx.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, copy.handle());
             gpu::DescriptorWriter()
                 .sampledImage(0, ctx.view(depth), ctx.gpu().sampler(gpu::SamplerKind::NearestClamp),
                               VK_IMAGE_LAYOUT_READ_ONLY_OPTIMAL)
                 .storageImage(1, ctx.mipView(hiz, 0))
-                .push(ctx.gpu(), ctx.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, copy_.layout());
+                .push(ctx.gpu(), ctx.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, copy.layout());
             dispatch(ctx.cmd(), ctx.extent(hiz, 0));
         });
     for (uint32_t mip = 1; mip < levels; ++mip) {

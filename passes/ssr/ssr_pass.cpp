@@ -1,10 +1,10 @@
 #include "ssr/ssr_pass.h"
 
+#include "common/depth_input.h"
 #include "common/formats.h"
 #include "core/error.h"
 #include "gpu/context.h"
 #include "graph/pass_context.h"
-#include "scene/frame_uniforms.h"
 
 #include <cmath>
 
@@ -126,8 +126,43 @@ const gpu::ComputePipeline& SsrPass::debugViewPipeline(SsrView view) {
     return *slot;
 }
 
-SsrOutputs SsrPass::addTo(RenderGraph& graph, const SsrInputs& in, const SsrSettings& settings) {
+const gpu::ComputePipeline& SsrPass::depthConversionPipeline() {
+    auto& slot = pipelines_[0x200u];
+    if (!slot) // the Hi-Z level-0 shader with its reversed-Z constant: stores 1 - depth
+        slot = std::make_unique<gpu::ComputePipeline>(
+            context_, "hiz_copy.comp",
+            std::vector<gpu::DescriptorBinding>{{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
+                                                {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}},
+            0, std::vector<gpu::SpecializationConstant>{{0, 1u}});
+    return *slot;
+}
+
+SsrOutputs SsrPass::addTo(RenderGraph& graph, const SsrInputs& inputs, const SsrSettings& settings) {
     validateSettings(settings);
+    checkDepthInput(graph, inputs.depth, "SSR pass");
+    const SsrCameraUniforms camera = ssrCameraUniforms(inputs.camera);
+    SsrInputs in = inputs;
+    if (in.camera.depth == DepthConvention::Reversed) {
+        // The tracers compare depths in the standard convention only: trace a flipped copy.
+        const gpu::ComputePipeline& convert = depthConversionPipeline();
+        TextureHandle standard = graph.createTexture("ssr-depth-standard", {VK_FORMAT_R32_SFLOAT});
+        graph.addPass(
+            "ssr-depth-standard", PassKind::Compute,
+            [&](PassBuilder& b) {
+                b.sample(in.depth);
+                standard = b.writeStorage(standard);
+            },
+            [&convert, depth = in.depth, standard](PassContext& ctx) {
+                vkCmdBindPipeline(ctx.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, convert.handle());
+                gpu::DescriptorWriter()
+                    .sampledImage(0, ctx.view(depth), ctx.gpu().sampler(gpu::SamplerKind::NearestClamp),
+                                  VK_IMAGE_LAYOUT_READ_ONLY_OPTIMAL)
+                    .storageImage(1, ctx.view(standard))
+                    .push(ctx.gpu(), ctx.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, convert.layout());
+                dispatchFor(ctx.cmd(), ctx.extent(standard));
+            });
+        in.depth = standard;
+    }
     const bool hiz = settings.tracer == SsrTracer::HiZ;
     if (hiz && !in.hiz.valid())
         throw Error("SSR pass: the 'hiz' tracer needs SsrInputs::hiz (add the Hi-Z pass: HiZPass::addTo)");
@@ -158,7 +193,6 @@ SsrOutputs SsrPass::addTo(RenderGraph& graph, const SsrInputs& in, const SsrSett
     graph.addPass(
         "ssr", PassKind::Compute,
         [&](PassBuilder& b) {
-            b.read(in.frameUniforms, Access::UniformRead);
             b.sample(in.sceneColor);
             b.sample(in.depth);
             b.sample(in.normalMask);
@@ -170,12 +204,13 @@ SsrOutputs SsrPass::addTo(RenderGraph& graph, const SsrInputs& in, const SsrSett
                 statistics = b.write(statistics, Access::StorageReadWrite);
             }
         },
-        [&trace, in, out, statistics, params, instrumented, hiz, groupW = settings.workgroupWidth,
+        [&trace, in, out, statistics, params, camera, instrumented, hiz, groupW = settings.workgroupWidth,
          groupH = settings.workgroupHeight](PassContext& ctx) {
             const VkSampler nearest = ctx.gpu().sampler(gpu::SamplerKind::NearestClamp);
             const VkImageLayout ro = VK_IMAGE_LAYOUT_READ_ONLY_OPTIMAL;
+            const UploadedRange cameraData = ctx.uploadUniform(camera);
             gpu::DescriptorWriter w;
-            w.uniformBuffer(0, ctx.buffer(in.frameUniforms), 0, sizeof(scene::FrameUniforms))
+            w.uniformBuffer(0, cameraData.buffer, cameraData.offset, cameraData.size)
                 .sampledImage(1, ctx.view(in.sceneColor), nearest, ro)
                 .sampledImage(2, ctx.view(in.depth), nearest, ro)
                 .sampledImage(3, ctx.view(in.normalMask), nearest, ro)
@@ -197,7 +232,6 @@ SsrOutputs SsrPass::addTo(RenderGraph& graph, const SsrInputs& in, const SsrSett
     graph.addPass(
         "ssr-composite", PassKind::Compute,
         [&](PassBuilder& b) {
-            b.read(in.frameUniforms, Access::UniformRead);
             b.sample(in.sceneColor);
             b.sample(in.depth);
             b.sample(in.normalMask);
@@ -206,12 +240,13 @@ SsrOutputs SsrPass::addTo(RenderGraph& graph, const SsrInputs& in, const SsrSett
             b.readStorage(out.reflection);
             out.color = b.writeStorage(out.color);
         },
-        [&composite, in, out, fresnel](PassContext& ctx) {
+        [&composite, in, out, fresnel, camera](PassContext& ctx) {
+            const UploadedRange cameraData = ctx.uploadUniform(camera);
             const VkSampler nearest = ctx.gpu().sampler(gpu::SamplerKind::NearestClamp);
             const VkImageLayout ro = VK_IMAGE_LAYOUT_READ_ONLY_OPTIMAL;
             vkCmdBindPipeline(ctx.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, composite.handle());
             gpu::DescriptorWriter()
-                .uniformBuffer(0, ctx.buffer(in.frameUniforms), 0, sizeof(scene::FrameUniforms))
+                .uniformBuffer(0, cameraData.buffer, cameraData.offset, cameraData.size)
                 .sampledImage(1, ctx.view(in.sceneColor), nearest, ro)
                 .sampledImage(2, ctx.view(in.depth), nearest, ro)
                 .sampledImage(3, ctx.view(in.normalMask), nearest, ro)

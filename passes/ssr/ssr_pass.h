@@ -6,6 +6,7 @@
 // pipeline produced its inputs.
 #include "gpu/pipeline.h"
 #include "graph/render_graph.h"
+#include "ssr/ssr_camera.h"
 #include "ssr/ssr_settings.h"
 
 #include <map>
@@ -15,9 +16,9 @@ namespace glint::passes {
 
 struct SsrInputs {
     graph::TextureHandle sceneColor; // linear HDR (kSceneColorFormat)
-    graph::TextureHandle depth;      // D32, clip-space depth in [0,1]
+    graph::TextureHandle depth;      // D32, D24S8 or D16 (depth-only view), convention in camera.depth
     graph::TextureHandle normalMask; // world normal xyz, smoothness w (0: not traced)
-    graph::BufferHandle frameUniforms;
+    SsrCamera camera;                // the matrices that rasterized `depth`, and the viewport
     // Optional: a host-visible buffer of sizeof(SsrStatistics) that receives this frame's
     // statistics (instrumented runs only).
     graph::BufferHandle statisticsReadback;
@@ -58,6 +59,7 @@ private:
     const gpu::ComputePipeline& tracePipeline(const SsrSettings& settings, bool instrumented);
     const gpu::ComputePipeline& compositePipeline(SsrComposite mode);
     const gpu::ComputePipeline& debugViewPipeline(SsrView view);
+    const gpu::ComputePipeline& depthConversionPipeline();
 
     gpu::Context& context_;
     std::map<uint64_t, std::unique_ptr<gpu::ComputePipeline>> pipelines_;

@@ -1,4 +1,5 @@
 // glint-deferred: G-buffer -> deferred lighting -> SSR -> composite, rendered to a PNG.
+#include "common/scene_frame.h"
 #include "composite/composite_pass.h"
 #include "gbuffer/gbuffer_pass.h"
 #include "hiz/hiz_pass.h"
@@ -21,6 +22,9 @@ int main(int argc, char** argv) {
         passes::SsrPass ssr(app.context());
         const passes::CompositePass composite(app.context());
 
+        // SSR's camera in the pass library's own terms, from the scene's frame uniforms.
+        const passes::SsrCamera camera =
+            passes::ssrCamera(scene::makeFrameUniforms(app.scene().scene(), options.width, options.height));
         app.run([&](graph::RenderGraph& graph, const samples::FrameInputs& frame) {
             const auto g = gbuffer.addTo(graph, {app.scene(), frame.frameUniforms});
             const auto lit =
@@ -30,8 +34,8 @@ int main(int argc, char** argv) {
                 const auto pyramid = options.ssr->tracer == passes::SsrTracer::HiZ ? hiz.addTo(graph, g.depth)
                                                                                    : graph::TextureHandle{};
                 shown = ssr.addTo(graph,
-                                  {lit.color, g.depth, g.normalMask, frame.frameUniforms, frame.ssrStatistics,
-                                   pyramid, lit.specular},
+                                  {lit.color, g.depth, g.normalMask, camera, frame.ssrStatistics, pyramid,
+                                   lit.specular},
                                   *options.ssr)
                             .color;
             }

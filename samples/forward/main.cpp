@@ -1,4 +1,5 @@
 // glint-forward: forward shading -> normal/mask pre-pass -> SSR -> composite, to a PNG.
+#include "common/scene_frame.h"
 #include "composite/composite_pass.h"
 #include "forward/forward_pass.h"
 #include "hiz/hiz_pass.h"
@@ -21,6 +22,9 @@ int main(int argc, char** argv) {
         passes::SsrPass ssr(app.context());
         const passes::CompositePass composite(app.context());
 
+        // SSR's camera in the pass library's own terms, from the scene's frame uniforms.
+        const passes::SsrCamera camera =
+            passes::ssrCamera(scene::makeFrameUniforms(app.scene().scene(), options.width, options.height));
         app.run([&](graph::RenderGraph& graph, const samples::FrameInputs& frame) {
             const passes::SceneInputs sceneInputs{app.scene(), frame.frameUniforms};
             const auto f = forward.addTo(graph, sceneInputs);
@@ -29,11 +33,11 @@ int main(int argc, char** argv) {
                 const auto normals = normalMask.addTo(graph, sceneInputs, f.depth);
                 const auto pyramid = options.ssr->tracer == passes::SsrTracer::HiZ ? hiz.addTo(graph, f.depth)
                                                                                    : graph::TextureHandle{};
-                shown = ssr.addTo(graph,
-                                  {f.color, f.depth, normals, frame.frameUniforms, frame.ssrStatistics,
-                                   pyramid, f.specular},
-                                  *options.ssr)
-                            .color;
+                shown =
+                    ssr.addTo(graph,
+                              {f.color, f.depth, normals, camera, frame.ssrStatistics, pyramid, f.specular},
+                              *options.ssr)
+                        .color;
             }
             composite.addTo(graph, shown, frame.output);
             if (frame.comparison.valid())

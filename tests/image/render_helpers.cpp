@@ -83,6 +83,7 @@ RenderResult renderScene(gpu::Context& ctx, const scene::Scene& scene, const Ren
     request.pipeline = options.pipeline;
     request.needNormals = options.capture;
     request.ssr = options.ssr;
+    request.camera = passes::ssrCamera(result.uniforms);
     if (request.ssr) {
         request.ssr->instrument = request.ssr->instrument || options.capture;
         if (request.ssr->instrumented())

@@ -40,6 +40,8 @@ struct BenchRunner::Impl {
         passes::SceneFrameRequest request;
         request.pipeline = pipeline;
         request.ssr = settings;
+        request.camera = passes::ssrCamera(
+            scene::makeFrameUniforms(sceneGpu.scene(), output.desc().width, output.desc().height));
         if (settings && settings->instrumented())
             request.ssrStatisticsReadback =
                 graph.importBuffer("ssr-statistics-out", statistics, graph::ImportedState::readByHost());

@@ -1,0 +1,48 @@
+#pragma once
+// What SSR needs to know about the camera, in glint's passes' own terms (no scene types):
+// a host renderer fills it from its camera. Matrices are column-major (glm), map view
+// space to Vulkan clip space (y down, depth in [0,1]) and are the ones that rasterized
+// the depth buffer SSR reads.
+#include "common/depth_input.h"
+
+#include <cstdint>
+#include <glm/glm.hpp>
+
+namespace glint::passes {
+
+struct SsrCamera {
+    glm::mat4 view{1.0f};       // world -> view (normals in the normal/mask target are world space)
+    glm::mat4 projection{1.0f}; // view -> clip
+    uint32_t width = 0;         // the viewport SSR traces, in pixels (the depth buffer's size)
+    uint32_t height = 0;
+    DepthConvention depth = DepthConvention::Standard;
+    // The environment the SSR composite falls back to for rays that leave the screen
+    // (sky with a sun, linear HDR); zero light and black background when not set.
+    glm::vec4 lightDirection{0.0f, -1.0f, 0.0f, 0.0f}; // xyz: the way light travels
+    glm::vec4 lightColor{0.0f};
+    glm::vec4 ambient{0.0f};
+    glm::vec4 background{0.0f};
+};
+
+// The uniform block the SSR shaders read (std140, the layout of
+// shaders/include/frame_uniforms.glsl, so SSR shares its includes with the scene passes).
+// Always in the standard depth convention: a reversed-Z camera's projection is flipped
+// here (z' = w - z) and its depth buffer converted by the SSR pass, so the tracers compare
+// depths one way only.
+struct SsrCameraUniforms {
+    glm::mat4 view;
+    glm::mat4 projection;
+    glm::mat4 viewProjection;
+    glm::mat4 inverseViewProjection;
+    glm::mat4 inverseProjection;
+    glm::vec4 cameraPosition;
+    glm::vec4 lightDirection;
+    glm::vec4 lightColor;
+    glm::vec4 ambient;
+    glm::vec4 background;
+    glm::vec4 viewport; // width, height, 1/width, 1/height
+};
+
+SsrCameraUniforms ssrCameraUniforms(const SsrCamera& camera);
+
+} // namespace glint::passes
