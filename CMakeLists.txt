@@ -15,6 +15,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 find_package(Vulkan 1.3 REQUIRED)
+find_package(fmt REQUIRED)
 find_package(glm REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(TinyGLTF REQUIRED)
@@ -32,12 +33,18 @@ endif()
 if(GLINT_WARNINGS_AS_ERRORS)
   target_compile_options(glint_warnings INTERFACE -Werror)
 endif()
+# Exported only because static glint libraries name it as a (compile-only) private dependency.
+set_target_properties(glint_warnings PROPERTIES EXPORT_NAME warnings)
+install(TARGETS glint_warnings EXPORT glintTargets)
 
 include(cmake/GlintShaders.cmake)
+include(cmake/GlintPublicHeaders.cmake)
 
 add_subdirectory(shaders)
 add_subdirectory(engine)
 add_subdirectory(passes)
+include(cmake/GlintPackage.cmake)
+
 if(GLINT_BUILD_SAMPLES OR GLINT_BUILD_TOOLS OR GLINT_BUILD_TESTS)
   add_subdirectory(tools/cli) # command-line parsing shared by samples and tools
 endif()

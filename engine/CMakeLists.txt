@@ -52,7 +52,20 @@ add_library(glint_engine
   scene/scene_gpu.cpp
 )
 add_library(glint::engine ALIAS glint_engine)
-target_include_directories(glint_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# glint's own code (and its tests, samples and tools) includes "gpu/context.h"; consumers
+# include <glint/gpu/context.h> from the public header copies.
+target_include_directories(glint_engine PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
+glint_public_headers(glint_engine BASE_DIR ${CMAKE_CURRENT_SOURCE_DIR} HEADERS
+  core/error.h core/log.h
+  gpu/buffer.h gpu/context.h gpu/format.h gpu/gpu_timer.h gpu/host_device.h gpu/image.h gpu/memory.h
+  gpu/pipeline.h gpu/readback.h gpu/shader_library.h gpu/validation_log.h
+  graph/compiled_graph.h graph/compiler.h graph/executor.h graph/frame_slot.h graph/graph_desc.h
+  graph/graph_export.h graph/graph_types.h graph/pass_context.h graph/render_graph.h
+  io/image_convert.h io/png.h
+  scene/builtin_scenes.h scene/frame_uniforms.h scene/gltf_loader.h scene/mesh_builders.h scene/scene.h
+  scene/scene_gpu.h)
+set_target_properties(glint_engine PROPERTIES EXPORT_NAME engine)
 target_link_libraries(glint_engine
   PUBLIC Vulkan::Vulkan glm::glm spdlog::spdlog TinyGLTF::TinyGLTF
   PRIVATE glint_warnings glint_shaders nlohmann_json::nlohmann_json ${GLINT_STB_LIBRARY})
+install(TARGETS glint_engine EXPORT glintTargets ARCHIVE DESTINATION lib)

@@ -6,3 +6,5 @@ file(GLOB glint_shader_sources CONFIGURE_DEPENDS
 glint_add_shader_library(glint_shaders
   INCLUDE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/include"
   SOURCES ${glint_shader_sources})
+set_target_properties(glint_shaders PROPERTIES EXPORT_NAME shaders)
+install(TARGETS glint_shaders EXPORT glintTargets ARCHIVE DESTINATION lib)

@@ -63,3 +63,15 @@ if(GLINT_BUILD_SAMPLES)
                      --camera ${camera})
   endforeach()
 endif()
+
+# glint used by another project: against an install prefix made from this build tree, and
+# through add_subdirectory; each consumer checks its own image (tests/consumer).
+foreach(mode installed subdir)
+  add_test(NAME consumer_${mode}
+           COMMAND ${CMAKE_COMMAND} -DMODE=${mode} -DGLINT_BUILD_DIR=${PROJECT_BINARY_DIR}
+                   -DGLINT_SOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-${mode}
+                   "-DGENERATOR=${CMAKE_GENERATOR}" "-DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
+  set_tests_properties(consumer_${mode} PROPERTIES ENVIRONMENT "${GLINT_TEST_ENV}" TIMEOUT 1500
+    PASS_REGULAR_EXPRESSION "glint-consumer-shaders: gradient through glint's composite correct, validation clean")
+endforeach()
