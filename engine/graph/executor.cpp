@@ -55,13 +55,6 @@ void recordBarriers(VkCommandBuffer cmd, const BarrierBatch& batch,
     vkCmdPipelineBarrier2(cmd, &dep);
 }
 
-std::string describe(const ResourceDecl& d, const ResourcePlan& p) {
-    return d.name + "|" + std::to_string(int(d.kind)) + "|" + std::to_string(int(d.texture.format)) + "|" +
-           std::to_string(p.extent.width) + "x" + std::to_string(p.extent.height) + "|" +
-           std::to_string(p.mipLevels) + "|" + std::to_string(p.layers) + "|" + std::to_string(p.imageUsage) +
-           "|" + std::to_string(p.bufferUsage) + "|" + std::to_string(d.buffer.size);
-}
-
 // A history's identity across frames: its name (unique per graph) and its shape. Usage
 // flags are not part of it: they follow this frame's accesses, and a frame that adds a
 // copy of `current` must not zero the history.
@@ -127,6 +120,7 @@ void GraphExecutor::bindHistories(const RenderGraph& graph, VkCommandBuffer cmd)
             // A new shape starts a new history (zeroed); usage is the union over frames.
             pair.usage = historyUsage(context_, decl.texture.format, needed | pair.usage);
             imageDesc.usage = pair.usage;
+            retireHistory(pair);
             pair.images[0] = std::make_unique<gpu::Image>(context_, imageDesc);
             pair.images[1] = std::make_unique<gpu::Image>(context_, imageDesc);
             pair.signature = signature;
@@ -173,6 +167,17 @@ void GraphExecutor::bindHistories(const RenderGraph& graph, VkCommandBuffer cmd)
         vkCmdPipelineBarrier2(cmd, &dep);
         pair.initialized = true;
     }
+}
+
+void GraphExecutor::retireHistory(HistoryPair& pair) {
+    // Frames still in flight may use the old pair: keep it until their slots come round.
+    for (auto& image : pair.images)
+        if (image)
+            retired_.push_back({frame_ + slots_.size(), std::move(image)});
+}
+
+void GraphExecutor::releaseRetired() {
+    std::erase_if(retired_, [&](const Retired& r) { return r.releaseAtFrame <= frame_; });
 }
 
 void GraphExecutor::recordCommands(const RenderGraph& graph, VkCommandBuffer cmd, gpu::GpuTimer& timer,
@@ -288,6 +293,7 @@ const CompiledGraph& GraphExecutor::record(const RenderGraph& graph, VkCommandBu
                                            const ExecuteOptions& options) {
     const auto slotIndex = static_cast<uint32_t>(frame_ % slots_.size());
     FrameSlot& slot = slots_[slotIndex];
+    releaseRetired(); // every frame older than framesInFlight has completed (the contract)
     // The slot's previous frame has completed (the caller's contract): keep its times
     // before the queries are reset for this frame.
     readTimings(slot, false);
@@ -302,6 +308,7 @@ const CompiledGraph& GraphExecutor::record(const RenderGraph& graph, VkCommandBu
 }
 
 const CompiledGraph& GraphExecutor::execute(const RenderGraph& graph, const ExecuteOptions& options) {
+    retired_.clear(); // execute() runs with nothing in flight
     prepare(graph, options, 0);
     FrameSlot& slot = slots_[0];
     const auto regionsNeeded = static_cast<uint32_t>(plan_.passes.size() + 1); // + the whole frame

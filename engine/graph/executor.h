@@ -89,12 +89,20 @@ private:
     void recordCommands(const RenderGraph& graph, VkCommandBuffer cmd, gpu::GpuTimer& timer,
                         UploadRing& uploads);
     bool readTimings(FrameSlot& slot, bool wait);
+    void retireHistory(HistoryPair& pair);
+    void releaseRetired();
 
     gpu::Context& context_;
     CompiledGraph plan_;
     std::vector<FrameSlot> slots_;
     uint32_t lastSlot_ = 0;
     std::map<std::string, HistoryPair> histories_;
+    // History images replaced while frames that used them may still be in flight.
+    struct Retired {
+        uint64_t releaseAtFrame;
+        std::unique_ptr<gpu::Image> image;
+    };
+    std::vector<Retired> retired_;
     std::vector<PhysicalResource> physical_;
     std::vector<PassTiming> timings_;
     double frameMilliseconds_ = 0.0;

@@ -9,6 +9,7 @@
 #include "graph/executor.h"
 
 #include <array>
+#include <set>
 
 using glint::testing::GpuTest;
 using namespace glint;
@@ -161,6 +162,7 @@ TEST_F(GpuTest, ThreeFramesRecordedBackToBackWithoutHostWaitAreCleanAndCorrect) 
             ctx, gpu::ImageDesc{"counter-out", VK_FORMAT_R32_UINT, kW, kH, 1, 1,
                                 VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT}));
     }
+    std::set<VkImage> transientHandles;
     // Record and submit all frames; the only host wait is after the last submission.
     for (uint32_t f = 0; f < kFrames; ++f) {
         RenderGraph g = buildFrame(ctx, pipelines, seeds[f], *outputs[f], *counters[f]);
@@ -168,6 +170,9 @@ TEST_F(GpuTest, ThreeFramesRecordedBackToBackWithoutHostWaitAreCleanAndCorrect) 
         begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
         gpu::check(vkBeginCommandBuffer(host.cmds[f], &begin), "vkBeginCommandBuffer");
         executor.record(g, host.cmds[f]);
+        // Lavapipe runs submissions one after another, so images shared between frames in
+        // flight would still read back right: check that each frame got transients of its own.
+        transientHandles.insert(executor.physicalImage(0)->handle());
         gpu::check(vkEndCommandBuffer(host.cmds[f]), "vkEndCommandBuffer");
         VkCommandBufferSubmitInfo cmdInfo{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
         cmdInfo.commandBuffer = host.cmds[f];
@@ -178,6 +183,7 @@ TEST_F(GpuTest, ThreeFramesRecordedBackToBackWithoutHostWaitAreCleanAndCorrect) 
                    "vkQueueSubmit2");
     }
     EXPECT_EQ(executor.frameIndex(), kFrames);
+    EXPECT_EQ(transientHandles.size(), kFrames) << "a frame in flight reused another's transient image";
     EXPECT_EQ(executor.allocationCount(), kFrames) << "each frame in flight has transients of its own";
     gpu::check(vkWaitForFences(ctx.device(), 1, &host.fence, VK_TRUE, UINT64_MAX), "vkWaitForFences");
     gpu::check(vkQueueWaitIdle(ctx.queue()), "vkQueueWaitIdle");
