@@ -281,7 +281,7 @@ TEST_F(GpuTest, HistoryTextureCarriesLastFramesValue) {
 // the fix both images were recreated and zeroed, so the counter restarted at 1.
 TEST_F(GpuTest, HistorySurvivesChangedAccessesAndUntouchedFrames) {
     auto& ctx = context();
-    gpu::ComputePipeline step(ctx, "test_history.comp",
+    gpu::ComputePipeline step(ctx, glint::testing::testShader("test_history.comp"),
                               {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}, {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}},
                               0);
     GraphExecutor executor(ctx);

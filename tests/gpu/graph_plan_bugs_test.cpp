@@ -102,12 +102,13 @@ TEST_F(GpuTest, ReaderOfAnOldVersionRunsBeforeTheNextSurvivingWriter) {
 TEST_F(GpuTest, ReadAfterATransitionForAnotherStageWaitsForIt) {
     auto& ctx = context();
     gpu::ComputePipeline invert(
-        ctx, "test_invert.comp",
+        ctx, glint::testing::testShader("test_invert.comp"),
         {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}}, 0);
     gpu::GraphicsPipeline copy(ctx, [] {
         gpu::GraphicsPipelineDesc d;
         d.vertexShader = "fullscreen.vert";
         d.fragmentShader = "test_copy.frag";
+        d.fragmentSpirv = glint::testing::testShader("test_copy.frag");
         d.bindings = {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}};
         d.colorFormats = {VK_FORMAT_R8G8B8A8_UNORM};
         return d;
