@@ -49,7 +49,8 @@ std::size_t wrongPatternTexels(const gpu::HostImage& img) {
 
 TEST_F(GpuTest, MergedSlotTakeoverWaitsForEveryEarlierReaderOfItsBytes) {
     auto& ctx = context();
-    gpu::ComputePipeline pattern(ctx, "test_pattern.comp", {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}}, 12);
+    gpu::ComputePipeline pattern(ctx, glint::testing::testShader("test_pattern.comp"),
+                                 {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}}, 12);
     gpu::Image sinkImage(ctx, {"sink", VK_FORMAT_R8G8B8A8_UNORM, 2 * kW, kH, 1, 1,
                                VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT});
     gpu::Image outImage(ctx, {"out", VK_FORMAT_R8G8B8A8_UNORM, kW, 2 * kH, 1, 1,
