@@ -5,10 +5,10 @@
 source "$(dirname "$0")/device-env.sh"
 bench=bundle/glint-bench
 nvidia-smi --query-gpu=name,driver_version,clocks.sm,clocks.max.sm --format=csv > "$out/gpu.txt" 2>&1 || true
-# 1. The seed's first table: the three linear loop versions at the seed's cap.
+# 1. The article's first table: the three linear loop versions at the article's cap.
 $bench --sizes 1920x1080,3840x2160 --tracers linear-v0,linear-v1,linear-v2 --iterations 2000 --frames "$frames" \
   --json "$out/linear_versions.json" --markdown "$out/linear_versions.md"
-# 2. The seed's second table: linear vs Hi-Z by iteration cap (4000 reaches any screen edge at 4K).
+# 2. The article's second table: linear vs Hi-Z by iteration cap (4000 reaches any screen edge at 4K).
 $bench --sizes 1280x720,1920x1080,3840x2160 --tracers linear-v2,hiz --iterations 25,100,300,1000,4000 \
   --frames "$frames" --json "$out/hiz_vs_linear.json" --markdown "$out/hiz_vs_linear.md"
 # 3. Forward pipeline: what the normal/mask pre-pass costs.

@@ -6,7 +6,7 @@
 // W (the split-sum specular weight: Schlick Fresnel with F0 from metallic and base
 // colour, and the roughness) comes from shading's specular target, so a reflection
 // never adds more light than the environment term it replaces. Misses (confidence 0)
-// keep the environment. Mode 1 is the seed's composite, scene + reflection at full
+// keep the environment. Mode 1 is the article's composite, scene + reflection at full
 // strength, kept for comparison.
 #include "environment.glsl"
 

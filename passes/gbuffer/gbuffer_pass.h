@@ -1,6 +1,6 @@
 #pragma once
 // G-buffer pass: albedo, material (metallic, roughness), world normal + reflection mask
-// in one RGBA target (as the seed packs it), and D32 depth.
+// in one RGBA target (as the article packs it), and D32 depth.
 #include "common/scene_geometry.h"
 
 namespace glint::passes {

@@ -250,7 +250,7 @@ SsrOutputs SsrPass::addTo(RenderGraph& graph, const SsrInputs& inputs, const Ssr
                 .sampledImage(1, ctx.view(in.sceneColor), nearest, ro)
                 .sampledImage(2, ctx.view(in.depth), nearest, ro)
                 .sampledImage(3, ctx.view(in.normalMask), nearest, ro)
-                // The seed's composite never reads the specular weight; scene colour stands in.
+                // The article's composite never reads the specular weight; scene colour stands in.
                 .sampledImage(4, ctx.view(fresnel ? in.specular : in.sceneColor), nearest, ro)
                 .storageImage(5, ctx.view(out.reflection))
                 .storageImage(6, ctx.view(out.color))

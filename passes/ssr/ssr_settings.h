@@ -26,27 +26,27 @@ enum class SsrView {
 
 // How far behind a surface the ray may be and still hit it.
 enum class SsrThickness {
-    ClipSpace, // the seed's window in clip-space depth (MAX_THICKNESS = 0.001)
+    ClipSpace, // the article's window in clip-space depth (MAX_THICKNESS = 0.001)
     ViewSpace, // maxThickness view-space units up to 1 unit away, growing linearly with distance beyond
 };
 
 enum class SsrComposite {
     Fresnel,    // replace the environment specular by the reflection, weighted by confidence and the BRDF
-    ArticleAdd, // the seed's colour + reflection at full strength (for comparison)
+    ArticleAdd, // the article's colour + reflection at full strength (for comparison)
 };
 
 struct SsrSettings {
     SsrTracer tracer = SsrTracer::LinearV2;
-    int maxIterations = 2000; // the seed's MAX_ITERATION
+    int maxIterations = 2000; // the article's MAX_ITERATION
     SsrThickness thicknessMode = SsrThickness::ViewSpace;
-    float maxThickness = 0.03f; // in the units of thicknessMode (the seed: 0.001 clip-space)
+    float maxThickness = 0.03f; // in the units of thicknessMode (the article: 0.001 clip-space)
     // Pixels; hits nearer the ray's start are self-hits and rejected. 1 keeps the linear
     // tracer's first sample (one pixel out) and rejects Hi-Z hits inside the start pixel;
     // 2 lost the floor's contact lines (measured in docs/QUALITY.md).
     float minAdvance = 1.0f;
     bool rejectBackFaces = true;   // a hit whose normal faces the way the ray goes is behind an object
-    bool traceTowardCamera = true; // off: such rays are not traced (the seed)
-    bool refineHits = true;        // linear tracers: bisect the last step for the crossing (the seed: off)
+    bool traceTowardCamera = true; // off: such rays are not traced (the article)
+    bool refineHits = true;        // linear tracers: bisect the last step for the crossing (the article: off)
     float maxRoughness = 0.6f;     // rougher surfaces are not traced (their environment term stays)
     // Fades of the confidence (0: off).
     float edgeFade = 0.05f;        // fraction of the screen at its border
@@ -69,7 +69,7 @@ struct SsrSettings {
     uint32_t workgroupWidth = 8;
     uint32_t workgroupHeight = 16;
 
-    // The seed's tracer and composite: clip-space thickness 0.001, no guards, rays
+    // The article's tracer and composite: clip-space thickness 0.001, no guards, rays
     // toward the camera not traced, no fades, colour + reflection.
     static SsrSettings article();
 };

@@ -1,7 +1,7 @@
-// SSR: the per-pixel set-up of Sugu Lee's linear tracer (the seed), in glint's Vulkan
+// SSR: the per-pixel set-up of Sugu Lee's linear tracer (the article), in glint's Vulkan
 // conventions. Texture space is [0,1]^2 x [0,1] depth. glint's projection already flips
 // y (Vulkan NDC y points down, like pixel rows), so pixel -> clip space needs no y flip
-// and clip -> texture space is xy * 0.5 + 0.5 (the seed's Metal code flips y twice).
+// and clip -> texture space is xy * 0.5 + 0.5 (the article's Metal code flips y twice).
 #ifndef GLINT_SSR_COMMON_GLSL
 #define GLINT_SSR_COMMON_GLSL
 
@@ -9,7 +9,7 @@
 
 layout(set = 0, binding = 2) uniform sampler2D depthTexture;
 
-// Point sampling, as the seed's pointSampler: the texel containing uv (clamped).
+// Point sampling, as the article's pointSampler: the texel containing uv (clamped).
 ivec2 texelOf(vec2 uv) {
     return clamp(ivec2(uv * frame.viewport.xy), ivec2(0), ivec2(frame.viewport.xy) - 1);
 }
@@ -17,7 +17,7 @@ float depthAt(vec2 uv) {
     return texelFetch(depthTexture, texelOf(uv), 0).r;
 }
 
-// Thickness models (specialization constant 6, SsrThickness): 0 = the seed's window in
+// Thickness models (specialization constant 6, SsrThickness): 0 = the article's window in
 // clip-space depth; 1 = a window in view-space units that grows linearly with distance
 // beyond one unit (a pixel's footprint grows that way, and the ray advances about a
 // pixel per step, so a fixed world-space window would let far rays step through
@@ -77,7 +77,7 @@ SsrRay computePositionAndReflection(ivec2 pixel, vec3 normalVS) {
         endVS = positionVS + reflectionVS * max(toNear, 0.0);
     } else {
         // An end point behind the camera (z > 0 in glint's right-handed view space) would
-        // project wrongly: move it in front, as the seed does (it divides by its z; only
+        // project wrongly: move it in front, as the article does (it divides by its z; only
         // rays away from the camera are traced then, whose end is never behind it).
         endVS /= (endVS.z > 0.0 ? -endVS.z : 1.0);
     }
@@ -93,7 +93,7 @@ SsrRay computePositionAndReflection(ivec2 pixel, vec3 normalVS) {
     vec3 p = ray.positionTS, d = ray.directionTS;
     float dist = d.x >= 0.0 ? (1.0 - p.x) / d.x : -p.x / d.x;
     dist = min(dist, d.y < 0.0 ? -p.y / d.y : (1.0 - p.y) / d.y);
-    // Depth exit: the far plane for rays away from the camera (the seed's case), the near
+    // Depth exit: the far plane for rays away from the camera (the article's case), the near
     // plane for rays toward it (traced only by the Hi-Z tracer, on request).
     dist = min(dist, d.z > 0.0 ? (1.0 - p.z) / d.z : d.z < 0.0 ? -p.z / d.z : 1e30);
     ray.maxDistance = dist;

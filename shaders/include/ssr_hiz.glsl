@@ -1,5 +1,5 @@
 // Hi-Z tracing (Uludag, GPU Pro 5) with the fixes Sugu Lee describes in Part 2 of the
-// seed's series: the cross offset is 1/128 of a pixel (64x for the first push out of the
+// article's series: the cross offset is 1/128 of a pixel (64x for the first push out of the
 // start cell); the ray runs from o (start) to o + d (where it leaves the screen), so
 // every component stays <= 1; the minimum depth is read at the cell centre; the
 // thickness test applies at level 0 only; rays toward the camera can be traced

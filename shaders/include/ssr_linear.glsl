@@ -1,6 +1,6 @@
-// The seed's linear tracer, in its three loop versions. All three take the same samples
+// The article's linear tracer, in its three loop versions. All three take the same samples
 // in the same order and stop at the same limit, so they return the same hit: v1 and v2
-// mask the up-to-three samples of the last batch that lie past the limit (the seed's
+// mask the up-to-three samples of the last batch that lie past the limit (the article's
 // listing lets them through, which would make the versions differ).
 #ifndef GLINT_SSR_LINEAR_GLSL
 #define GLINT_SSR_LINEAR_GLSL
@@ -13,7 +13,7 @@ struct LinearTrace {
     int limit;  // samples to take: to the screen border, at most maxIterations
 };
 
-// `skip`: samples not taken at the start (the minimum advance, beyond the seed's one step).
+// `skip`: samples not taken at the start (the minimum advance, beyond the article's one step).
 LinearTrace setUpLinearTrace(SsrRay ray, int maxIterations, int skip) {
     vec3 end = ray.positionTS + ray.directionTS * ray.maxDistance;
     vec3 dp = end - ray.positionTS;
@@ -29,7 +29,7 @@ LinearTrace setUpLinearTrace(SsrRay ray, int maxIterations, int skip) {
     return t;
 }
 
-// The k-th sample of the ray. Every version computes positions this way (the seed's v0
+// The k-th sample of the ray. Every version computes positions this way (the article's v0
 // accumulates `ray += dp` instead), and `precise` rules out contraction differences, so
 // v0, v1 and v2 sample exactly the same texels.
 vec3 rayAt(LinearTrace t, int k) {
@@ -38,7 +38,7 @@ vec3 rayAt(LinearTrace t, int k) {
 }
 
 // Background pixels (depth 1: nothing was drawn) are never hit: a ray that reaches the
-// far plane there is a miss and gets the fallback (sky) colour. The seed's listing lets
+// far plane there is a miss and gets the fallback (sky) colour. The article's listing lets
 // such rays "hit" the far plane; excluding them makes sky reflections the same in every
 // tracer instead of depending on rounding at z = 1.
 bool isHit(vec3 rayTS, float depth, HitWindow window) {
@@ -84,7 +84,7 @@ struct Batch {
     float d0, d1, d2, d3;
 };
 
-// Four positions, then four fetches issued back to back (the seed fetches 3, 2, 1, 0).
+// Four positions, then four fetches issued back to back (the article fetches 3, 2, 1, 0).
 Batch fetchBatch(LinearTrace t, int i) {
     Batch b;
     b.r0 = rayAt(t, i);

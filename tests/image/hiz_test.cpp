@@ -20,7 +20,7 @@ glint::testing::RenderOptions hizOptions(uint32_t w, uint32_t h) {
     glint::testing::RenderOptions o;
     o.width = w;
     o.height = h;
-    // The seed's settings: these tests check the published algorithm and its CPU reference.
+    // The article's settings: these tests check the published algorithm and its CPU reference.
     passes::SsrSettings s = passes::SsrSettings::article();
     s.tracer = passes::SsrTracer::HiZ;
     o.ssr = s;

@@ -126,7 +126,7 @@ gpu::HostImage traceWith(gpu::Context& ctx, VkFormat depthFormat, passes::DepthC
         in.camera.projection = flip * in.camera.projection;
     }
     passes::SsrPass ssr(ctx);
-    passes::SsrSettings settings; // glint's tracer; the seed's additive composite needs no specular input
+    passes::SsrSettings settings; // glint's tracer; the article's additive composite needs no specular input
     settings.composite = passes::SsrComposite::ArticleAdd;
     const TextureHandle traced = ssr.addTo(g, in, settings).color;
     auto out = g.importTexture("ssr-result", result, ImportedState::leftForTransferRead());

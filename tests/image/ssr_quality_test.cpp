@@ -142,7 +142,7 @@ TEST_F(GpuTest, SsrQualityReport) {
         bool sweep; // every tracer and three thicknesses; otherwise linear-v2 and hiz at x1
     };
     std::vector<Configuration> configurations;
-    configurations.push_back({"seed", passes::SsrSettings::article(), true});
+    configurations.push_back({"article", passes::SsrSettings::article(), true});
     configurations.push_back({"glint", passes::SsrSettings{}, true});
     auto ablation = [&](const std::string& name, auto change) {
         passes::SsrSettings s;
@@ -154,7 +154,7 @@ TEST_F(GpuTest, SsrQualityReport) {
     ablation("glint, minAdvance 2", [](passes::SsrSettings& s) { s.minAdvance = 2.0f; });
     ablation("glint, rays toward the camera not traced",
              [](passes::SsrSettings& s) { s.traceTowardCamera = false; });
-    ablation("glint guards, seed's clip-space thickness", [](passes::SsrSettings& s) {
+    ablation("glint guards, article's clip-space thickness", [](passes::SsrSettings& s) {
         s.thicknessMode = passes::SsrThickness::ClipSpace;
         s.maxThickness = 0.001f;
     });

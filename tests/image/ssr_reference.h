@@ -1,5 +1,5 @@
 #pragma once
-// A CPU reference of the seed's linear tracer: plain C++ and GLM, the same algorithm as
+// A CPU reference of the article's linear tracer: plain C++ and GLM, the same algorithm as
 // shaders/include/ssr_*.glsl, run on read-back depth and normal+mask images.
 #include "gpu/readback.h"
 #include "scene/frame_uniforms.h"

@@ -182,7 +182,7 @@ TEST_F(GpuTest, SsrRoughnessCutOffDecidesWhatIsTraced) {
     EXPECT_GT(traced, 1000u);
 }
 
-// The seed's clip-space window swallows silhouettes far away: on the ground truth it
+// The article's clip-space window swallows silhouettes far away: on the ground truth it
 // reports more false hits than the view-space default (docs/QUALITY.md).
 TEST_F(GpuTest, SsrViewSpaceThicknessHasFewerFalseHitsThanClipSpace) {
     const scene::Scene temple = scene::makeTempleScene();

@@ -1,8 +1,8 @@
-// SSR on lavapipe: agreement with the CPU reference (the seed's tracer), identical loop
+// SSR on lavapipe: agreement with the CPU reference (the article's tracer), identical loop
 // versions, deferred vs forward, only pixels with a confident hit change, goldens, debug
 // views and statistics against the hit buffer. Each image check is also run on what a
 // tracer that never hits (the SSR-off image: every ray falls back to the environment)
-// and the seed's full-strength add would produce, and must fail there.
+// and the article's full-strength add would produce, and must fail there.
 #include "golden_image.h"
 #include "gpu_test.h"
 #include "io/image_convert.h"
@@ -88,7 +88,7 @@ std::vector<std::string> onlyConfidentHitsChange(const RenderResult& r, const gp
 TEST_F(GpuTest, SsrAgreesWithCpuReference) {
     for (Pipeline pipeline : {Pipeline::Deferred, Pipeline::Forward}) {
         SCOPED_TRACE(pipeline == Pipeline::Deferred ? "deferred" : "forward");
-        // The CPU reference is of the seed's tracer, so it runs with the seed's settings.
+        // The CPU reference is of the article's tracer, so it runs with the article's settings.
         const auto options = withSsr(pipeline, SsrTracer::LinearV2, true, passes::SsrSettings::article());
         const auto r = glint::testing::renderScene(context(), scene::makeTempleScene(), options);
         const auto reference =
@@ -135,7 +135,7 @@ TEST_F(GpuTest, SsrChangesOnlyPixelsWithAConfidentHit) {
             glint::testing::renderScene(context(), temple, withSsr(Pipeline::Deferred, tracer, true));
         const auto failures = onlyConfidentHitsChange(r, r.ssrColor, r.sceneColor);
         EXPECT_TRUE(failures.empty()) << failures.front();
-        // A tracer that never hits leaves the scene colour as it is; the seed's add
+        // A tracer that never hits leaves the scene colour as it is; the article's add
         // changes every traced pixel, hit or not.
         EXPECT_FALSE(onlyConfidentHitsChange(r, r.sceneColor, r.sceneColor).empty());
         auto added = withSsr(Pipeline::Deferred, tracer, true);
@@ -205,7 +205,7 @@ TEST_F(GpuTest, SsrMatchesGoldens) {
             EXPECT_FALSE(
                 io::compareImages(glint::testing::renderScene(context(), temple, sabotaged).image, golden, {})
                     .matches({}))
-                << "the golden must tell SSR from no reflections and from the seed's add";
+                << "the golden must tell SSR from no reflections and from the article's add";
     }
 }
 
