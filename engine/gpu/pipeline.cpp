@@ -6,6 +6,8 @@
 #include "gpu/shader_library.h"
 #include "gpu/vk_check.h"
 
+#include <string>
+
 namespace glint::gpu {
 namespace {
 
@@ -56,7 +58,7 @@ PipelineLayout::PipelineLayout(Context& context, const std::vector<DescriptorBin
     : device_(context.device()), stages_(stages) {
     std::vector<VkDescriptorSetLayoutBinding> vkBindings;
     for (const auto& b : bindings)
-        vkBindings.push_back({b.binding, b.type, 1, stages, nullptr});
+        vkBindings.push_back({b.binding, b.type, b.count, stages, nullptr});
     VkDescriptorSetLayoutCreateInfo setInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
     setInfo.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
     setInfo.bindingCount = static_cast<uint32_t>(vkBindings.size());
@@ -199,7 +201,7 @@ GraphicsPipeline::~GraphicsPipeline() {
 
 DescriptorWriter& DescriptorWriter::add(uint32_t binding, VkDescriptorType type) {
     if (count_ == kMaxWrites)
-        throw Error("DescriptorWriter holds at most 16 bindings");
+        throw Error("DescriptorWriter holds at most " + std::to_string(kMaxWrites) + " descriptor writes");
     VkWriteDescriptorSet& w = writes_[count_];
     w = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
     w.dstBinding = binding;
@@ -221,6 +223,22 @@ DescriptorWriter& DescriptorWriter::storageImage(uint32_t binding, VkImageView v
     add(binding, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE);
     images_[count_ - 1] = {VK_NULL_HANDLE, view, layout};
     writes_[count_ - 1].pImageInfo = &images_[count_ - 1];
+    return *this;
+}
+
+DescriptorWriter& DescriptorWriter::storageImageArray(uint32_t binding, const VkImageView* views,
+                                                      uint32_t count, VkImageLayout layout) {
+    if (arrayImageCount_ + count > kMaxArrayImages)
+        throw Error("DescriptorWriter holds at most " + std::to_string(kMaxArrayImages) + " arrayed images");
+    add(binding, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE);
+    VkDescriptorImageInfo* infos = arrayImages_ + arrayImageCount_;
+    for (uint32_t i = 0; i < count; ++i)
+        infos[i] = {VK_NULL_HANDLE, views[i], layout};
+    arrayImageCount_ += count;
+    // One write from element 0: with one push-descriptor write per element, stores through
+    // element 0 never reached its image on lavapipe (Mesa 22.3).
+    writes_[count_ - 1].descriptorCount = count;
+    writes_[count_ - 1].pImageInfo = infos;
     return *this;
 }
 

@@ -15,6 +15,7 @@ class Context;
 struct DescriptorBinding {
     uint32_t binding;
     VkDescriptorType type;
+    uint32_t count = 1; // array size (e.g. one storage image per mip level)
 };
 
 // Specialization constants: id -> 32-bit value (int, uint, bool or float bits).
@@ -113,6 +114,9 @@ public:
                                    VkImageLayout layout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
     DescriptorWriter& storageImage(uint32_t binding, VkImageView view,
                                    VkImageLayout layout = VK_IMAGE_LAYOUT_GENERAL);
+    // Every element of an arrayed binding, in one write (element i = views[i]).
+    DescriptorWriter& storageImageArray(uint32_t binding, const VkImageView* views, uint32_t count,
+                                        VkImageLayout layout = VK_IMAGE_LAYOUT_GENERAL);
     DescriptorWriter& uniformBuffer(uint32_t binding, VkBuffer buffer, VkDeviceSize offset,
                                     VkDeviceSize range);
     DescriptorWriter& storageBuffer(uint32_t binding, VkBuffer buffer, VkDeviceSize offset,
@@ -127,6 +131,9 @@ private:
     VkDescriptorImageInfo images_[kMaxWrites]{};
     VkDescriptorBufferInfo buffers_[kMaxWrites]{};
     std::size_t count_ = 0;
+    static constexpr std::size_t kMaxArrayImages = 32;
+    VkDescriptorImageInfo arrayImages_[kMaxArrayImages]{};
+    std::size_t arrayImageCount_ = 0;
 };
 
 } // namespace glint::gpu

@@ -28,7 +28,7 @@ SceneFrameTargets SceneFrame::addTo(graph::RenderGraph& graph, const SceneInputs
     t.shown = t.sceneColor;
     if (request.ssr) {
         if (request.ssr->tracer == SsrTracer::HiZ)
-            t.hiz = hiz_.addTo(graph, t.depth);
+            t.hiz = hiz_.addTo(graph, t.depth, request.camera.depth, request.hizBuild);
         t.ssr = ssr_.addTo(graph,
                            {t.sceneColor, t.depth, t.normalMask, request.camera,
                             request.ssrStatisticsReadback, t.hiz, t.specular},

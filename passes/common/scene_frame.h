@@ -26,6 +26,7 @@ struct SceneFrameRequest {
     graph::BufferHandle ssrStatisticsReadback; // optional, instrumented SSR only
     bool needNormals = false;                  // make normal+mask even without SSR (forward)
     SsrCamera camera;                          // for SSR: ssrCamera(the frame's uniforms)
+    HiZBuild hizBuild = HiZBuild::SingleDispatch;
 };
 
 // SSR's camera from glint's scene frame uniforms (standard depth, the uniforms' viewport).

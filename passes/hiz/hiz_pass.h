@@ -1,7 +1,8 @@
 #pragma once
 // Hi-Z pyramid: an R32F min-depth pyramid with the full mip chain, built from the depth
-// buffer by one compute pass per level. Each level's read (mip N-1) and write (mip N) are
-// declared to the graph per mip, so the graph places the barriers between levels.
+// buffer. By default all levels come from one dispatch (hiz_single_pass.comp); the
+// per-level build (one dispatch per level, each level's read and write declared to the
+// graph per mip) stays for comparison and as the reference the single pass must match.
 #include "common/depth_input.h"
 #include "gpu/pipeline.h"
 #include "graph/render_graph.h"
@@ -9,6 +10,10 @@
 namespace glint::passes {
 
 constexpr VkFormat kHiZFormat = VK_FORMAT_R32_SFLOAT;
+
+enum class HiZBuild { SingleDispatch, PerLevel };
+
+const char* hiZBuildName(HiZBuild build);
 
 class HiZPass {
 public:
@@ -18,9 +23,16 @@ public:
     // tracers expect. `depth` is D32, D24S8 or D16 (or R32F), sampled through a
     // depth-only view.
     graph::TextureHandle addTo(graph::RenderGraph& graph, graph::TextureHandle depth,
-                               DepthConvention convention = DepthConvention::Standard) const;
+                               DepthConvention convention = DepthConvention::Standard,
+                               HiZBuild build = HiZBuild::SingleDispatch) const;
 
 private:
+    graph::TextureHandle addSingleDispatch(graph::RenderGraph& graph, graph::TextureHandle depth,
+                                           graph::TextureHandle hiz, uint32_t levels, bool reversed) const;
+    graph::TextureHandle addPerLevel(graph::RenderGraph& graph, graph::TextureHandle depth,
+                                     graph::TextureHandle hiz, uint32_t levels, bool reversed) const;
+    gpu::ComputePipeline singlePass_;
+    gpu::ComputePipeline singlePassReversed_;
     gpu::ComputePipeline copy_;
     gpu::ComputePipeline copyReversed_;
     gpu::ComputePipeline reduce_;

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <tuple>
 
 using namespace glint;
 using glint::testing::GpuTest;
@@ -30,17 +31,36 @@ glint::testing::RenderOptions hizOptions(uint32_t w, uint32_t h) {
 
 } // namespace
 
+// Both builds against the CPU reduction, bit for bit: even sizes, odd sizes, sizes whose
+// odd levels come late (2160 -> 135 at level 4) and sizes small enough that the single
+// dispatch has no levels beyond its shared-memory ones.
 TEST_F(GpuTest, HiZPyramidMatchesCpuMinReduction) {
-    for (auto [w, h] : {std::pair{1280u, 720u}, std::pair{1279u, 719u}}) {
-        SCOPED_TRACE(std::to_string(w) + "x" + std::to_string(h));
-        const auto r = glint::testing::renderScene(context(), scene::makeTempleScene(), hizOptions(w, h));
+    for (auto [w, h, build] : {std::tuple{1280u, 720u, passes::HiZBuild::SingleDispatch},
+                               std::tuple{1279u, 719u, passes::HiZBuild::SingleDispatch},
+                               std::tuple{1280u, 540u, passes::HiZBuild::SingleDispatch},
+                               std::tuple{97u, 61u, passes::HiZBuild::SingleDispatch},
+                               std::tuple{1279u, 719u, passes::HiZBuild::PerLevel}}) {
+        SCOPED_TRACE(std::to_string(w) + "x" + std::to_string(h) + " " + passes::hiZBuildName(build));
+        auto options = hizOptions(w, h);
+        options.hizBuild = build;
+        const auto r = glint::testing::renderScene(context(), scene::makeTempleScene(), options);
         const auto expected = glint::testing::buildPyramid(glint::testing::fromHost(r.depth));
         ASSERT_EQ(r.hizLevels.size(), expected.size());
         for (std::size_t level = 0; level < expected.size(); ++level) {
             const auto gpuLevel = glint::testing::fromHost(r.hizLevels[level]);
             ASSERT_EQ(gpuLevel.width, expected[level].width) << "level " << level;
             ASSERT_EQ(gpuLevel.height, expected[level].height) << "level " << level;
-            EXPECT_EQ(gpuLevel.texels, expected[level].texels) << "level " << level << " differs";
+            std::size_t wrong = 0, first = SIZE_MAX;
+            for (std::size_t i = 0; i < gpuLevel.texels.size(); ++i)
+                if (gpuLevel.texels[i] != expected[level].texels[i]) {
+                    ++wrong;
+                    first = std::min(first, i);
+                }
+            EXPECT_EQ(wrong, 0u) << "level " << level << ": " << wrong << " texels differ, the first at ("
+                                 << (wrong ? first % gpuLevel.width : 0) << ", "
+                                 << (wrong ? first / gpuLevel.width : 0)
+                                 << "): " << (wrong ? gpuLevel.texels[first] : 0.0f) << " instead of "
+                                 << (wrong ? expected[level].texels[first] : 0.0f);
         }
         // The property tracing relies on: no level is ever farther than a level-0 texel
         // whose centre lies inside its cell (nothing leaks at odd sizes).

@@ -84,6 +84,7 @@ RenderResult renderScene(gpu::Context& ctx, const scene::Scene& scene, const Ren
     request.needNormals = options.capture;
     request.ssr = options.ssr;
     request.camera = passes::ssrCamera(result.uniforms);
+    request.hizBuild = options.hizBuild;
     if (request.ssr) {
         request.ssr->instrument = request.ssr->instrument || options.capture;
         if (request.ssr->instrumented())

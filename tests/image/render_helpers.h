@@ -22,6 +22,7 @@ struct RenderOptions {
     uint32_t height = 180;
     std::optional<passes::SsrSettings> ssr; // nullopt: SSR off
     bool capture = false;                   // read back depth, normal+mask, scene color, SSR color and hits
+    passes::HiZBuild hizBuild = passes::HiZBuild::SingleDispatch;
 };
 
 struct RenderResult {

@@ -91,7 +91,7 @@ ConfigResult BenchRunner::run(const BenchRunner::Config& config, uint32_t warmup
         double hiz = 0.0, ssr = 0.0;
         for (const graph::PassTiming& t : executor.timings()) {
             perPass[t.name].push_back(t.milliseconds);
-            if (t.name.rfind("hiz-mip", 0) == 0)
+            if (t.name.rfind("hiz", 0) == 0)
                 hiz += t.milliseconds;
             if (t.name == "ssr")
                 ssr = t.milliseconds;
