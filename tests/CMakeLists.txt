@@ -36,6 +36,10 @@ gtest_discover_tests(glint_graph_tests DISCOVERY_TIMEOUT 60)
 file(GLOB glint_gpu_tests CONFIGURE_DEPENDS gpu/*.cpp)
 add_executable(glint_gpu_tests ${glint_gpu_tests})
 target_link_libraries(glint_gpu_tests PRIVATE glint_test_support GTest::gtest_main glint_warnings)
+if(TARGET glint_ceiling_probe) # tools/ceiling, built with GLINT_BUILD_TOOLS
+  target_sources(glint_gpu_tests PRIVATE tools/ceiling_probe_test.cpp)
+  target_link_libraries(glint_gpu_tests PRIVATE glint_ceiling_probe)
+endif()
 gtest_discover_tests(glint_gpu_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${GLINT_TEST_ENV}" TIMEOUT 300)
 
 # Image tests: both pipelines and glTF loading, on lavapipe with validation.

@@ -6,9 +6,17 @@ add_executable(glint-graph-bench bench/graph_compile_bench.cpp bench/synthetic_g
 target_include_directories(glint-graph-bench PRIVATE bench)
 target_link_libraries(glint-graph-bench PRIVATE glint::engine benchmark::benchmark glint_warnings)
 
+# The device's ceiling for SSR-like work (peak ray-fetch rate, bandwidth); glint-bench
+# reports against it with --ceiling.
+add_library(glint_ceiling_probe STATIC ceiling/ceiling_probe.cpp)
+target_include_directories(glint_ceiling_probe PUBLIC ceiling)
+target_link_libraries(glint_ceiling_probe PUBLIC glint::engine PRIVATE nlohmann_json::nlohmann_json glint_warnings)
+add_executable(glint-ceiling ceiling/glint_ceiling.cpp)
+target_link_libraries(glint-ceiling PRIVATE glint_ceiling_probe glint_cli glint_warnings)
+
 # GPU timing of SSR configurations: JSON + Markdown.
 add_executable(glint-bench bench/glint_bench.cpp bench/bench_config.cpp bench/bench_runner.cpp bench/bench_report.cpp)
-target_link_libraries(glint-bench PRIVATE glint::engine glint::passes glint_cli nlohmann_json::nlohmann_json
+target_link_libraries(glint-bench PRIVATE glint::engine glint::passes glint_cli glint_ceiling_probe nlohmann_json::nlohmann_json
                                           glint_warnings)
 
 # Image comparison, as the image tests do it.

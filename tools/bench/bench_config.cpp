@@ -10,7 +10,7 @@ namespace {
 
 struct RawOptions {
     std::string sizes = "1920x1080", tracers = "linear-v2", iterations = "2000", pipeline = "deferred";
-    std::string workgroups = "8x16", hizStarts = "2", warmup, frames;
+    std::string workgroups = "8x16", hizStarts = "2", hizBuilds = "single", warmup, frames;
 };
 
 constexpr uint64_t kMaxFrames = 100000;
@@ -33,6 +33,13 @@ void convert(const RawOptions& raw, BenchOptions& options) {
     options.hizStartLevels.clear();
     for (const std::string& l : cli::splitList("--hiz-start", raw.hizStarts))
         options.hizStartLevels.push_back(static_cast<int>(cli::parseInteger("--hiz-start", l, 0, 15)));
+    options.hizBuilds.clear();
+    for (const std::string& b : cli::splitList("--hiz-build", raw.hizBuilds)) {
+        if (b != "single" && b != "per-level")
+            throw UsageError("--hiz-build", "unknown build '" + b + "' (single, per-level)");
+        options.hizBuilds.push_back(b == "single" ? passes::HiZBuild::SingleDispatch
+                                                  : passes::HiZBuild::PerLevel);
+    }
     options.tracers.clear();
     for (const std::string& t : cli::splitList("--tracers", raw.tracers)) {
         if (t == "off")
@@ -82,6 +89,11 @@ std::optional<int> parseBenchOptions(int argc, char** argv, BenchOptions& option
         ->capture_default_str();
     app.add_option("--hiz-start", raw.hizStarts, "comma-separated Hi-Z start levels (0..15)")
         ->capture_default_str();
+    app.add_option("--hiz-build", raw.hizBuilds, "comma-separated Hi-Z pyramid builds: single, per-level")
+        ->capture_default_str();
+    app.add_flag("--ceiling", options.ceiling,
+                 "measure the device's peak ray-fetch rate and bandwidth first and report tracers and the "
+                 "pyramid as fractions of them");
     app.add_option("--scene", options.scene, "'temple' or a .gltf/.glb file")->capture_default_str();
     app.add_option("--warmup", raw.warmup, "frames rendered before measuring (0..100000)")
         ->capture_default_str();

@@ -16,8 +16,10 @@ struct BenchOptions {
     std::vector<std::pair<uint32_t, uint32_t>> sizes{{1920, 1080}};
     std::vector<std::optional<passes::SsrTracer>> tracers{passes::SsrTracer::LinearV2}; // nullopt: SSR off
     std::vector<int> iterations{2000};
-    std::vector<std::pair<uint32_t, uint32_t>> workgroups{{8, 16}}; // SSR tracing workgroup shapes
-    std::vector<int> hizStartLevels{2};                             // Hi-Z tracer only
+    std::vector<std::pair<uint32_t, uint32_t>> workgroups{{8, 16}};            // SSR tracing workgroup shapes
+    std::vector<int> hizStartLevels{2};                                        // Hi-Z tracer only
+    std::vector<passes::HiZBuild> hizBuilds{passes::HiZBuild::SingleDispatch}; // Hi-Z tracer only
+    bool ceiling = false; // measure the device's ceiling (glint-ceiling) and report against it
     PipelineKind pipeline = PipelineKind::Deferred;
     std::string scene = "temple";
     uint32_t warmup = 5;

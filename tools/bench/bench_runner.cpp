@@ -35,10 +35,11 @@ struct BenchRunner::Impl {
     Impl(gpu::Context& c, const scene::Scene& s, PipelineKind p) : ctx(c), sceneGpu(c, s), pipeline(p) {}
 
     void frame(graph::GraphExecutor& executor, gpu::Image& output,
-               std::optional<passes::SsrSettings> settings) {
+               std::optional<passes::SsrSettings> settings, passes::HiZBuild hizBuild) {
         graph::RenderGraph graph({output.desc().width, output.desc().height});
         passes::SceneFrameRequest request;
         request.pipeline = pipeline;
+        request.hizBuild = hizBuild;
         request.ssr = settings;
         request.camera = passes::ssrCamera(
             scene::makeFrameUniforms(sceneGpu.scene(), output.desc().width, output.desc().height));
@@ -68,6 +69,7 @@ ConfigResult BenchRunner::run(const BenchRunner::Config& config, uint32_t warmup
     result.workgroupWidth = config.workgroup.first;
     result.workgroupHeight = config.workgroup.second;
     result.hizStartLevel = config.hizStartLevel;
+    result.hizBuildKind = config.hizBuild;
     const scene::FrameUniforms u = scene::makeFrameUniforms(impl_->sceneGpu.scene(), width, height);
     impl_->uniforms.upload(&u, sizeof(u));
     gpu::Image output(impl_->ctx, {"output", passes::kOutputFormat, width, height, 1, 1,
@@ -85,7 +87,7 @@ ConfigResult BenchRunner::run(const BenchRunner::Config& config, uint32_t warmup
     std::map<std::string, std::vector<double>> perPass;
     std::vector<double> hizTimes, ssrTimes, both, frameTimes;
     for (uint32_t f = 0; f < warmup + frames; ++f) {
-        impl_->frame(executor, output, settings);
+        impl_->frame(executor, output, settings, config.hizBuild);
         if (f < warmup)
             continue;
         double hiz = 0.0, ssr = 0.0;
@@ -110,7 +112,7 @@ ConfigResult BenchRunner::run(const BenchRunner::Config& config, uint32_t warmup
     if (settings && countSteps) {
         // Counting in a separate frame, so the atomics never distort the timings above.
         settings->instrument = true;
-        impl_->frame(executor, output, settings);
+        impl_->frame(executor, output, settings, config.hizBuild);
         std::memcpy(&result.steps, impl_->statistics.mapped(), sizeof(result.steps));
         result.stepsCounted = true;
     }

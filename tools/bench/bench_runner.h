@@ -21,6 +21,7 @@ struct ConfigResult {
     int maxIterations = 0;
     uint32_t workgroupWidth = 8, workgroupHeight = 16;
     int hizStartLevel = 2;
+    passes::HiZBuild hizBuildKind = passes::HiZBuild::SingleDispatch;
     std::map<std::string, Spread> passes; // by pass name
     Spread hizBuild;                      // all hiz-mip passes
     Spread ssr;                           // the ssr pass
@@ -40,6 +41,7 @@ public:
         int maxIterations = 2000;
         std::pair<uint32_t, uint32_t> workgroup{8, 16};
         int hizStartLevel = 2;
+        passes::HiZBuild hizBuild = passes::HiZBuild::SingleDispatch;
     };
     ConfigResult run(const Config& config, uint32_t warmup, uint32_t frames, bool countSteps);
 

@@ -10,7 +10,9 @@
 #include "scene/builtin_scenes.h"
 #include "scene/gltf_loader.h"
 
+#include <algorithm>
 #include <cstdio>
+#include <optional>
 
 using namespace glint;
 
@@ -24,29 +26,45 @@ int main(int argc, char** argv) {
         gpu::Context context(contextOptions);
         const scene::Scene scene =
             options.scene == "temple" ? scene::makeTempleScene() : scene::loadGltf(options.scene);
+        std::optional<ceiling::CeilingResult> ceiling;
+        if (options.ceiling) {
+            // At the largest size measured: the rate a tracer can reach there.
+            const auto largest =
+                *std::max_element(options.sizes.begin(), options.sizes.end(), [](auto a, auto b) {
+                    return uint64_t(a.first) * a.second < uint64_t(b.first) * b.second;
+                });
+            ceiling::CeilingOptions probe;
+            probe.width = largest.first;
+            probe.height = largest.second;
+            std::fprintf(stderr, "glint-bench: ceiling at %ux%u\n", probe.width, probe.height);
+            ceiling = ceiling::measureCeiling(context, probe);
+        }
         bench::BenchRunner runner(context, scene, options.pipeline);
         std::vector<bench::ConfigResult> results;
         for (auto [w, h] : options.sizes)
             for (const auto& tracer : options.tracers)
                 for (int iterations : options.iterations)
                     for (auto workgroup : options.workgroups)
-                        for (int hizStart : options.hizStartLevels) {
-                            // SSR off depends on none of these; linear tracers not on the Hi-Z level.
-                            const bool first = iterations == options.iterations.front() &&
-                                               workgroup == options.workgroups.front();
-                            if ((!tracer && !first) ||
-                                (!tracer && hizStart != options.hizStartLevels.front()) ||
-                                (tracer != passes::SsrTracer::HiZ &&
-                                 hizStart != options.hizStartLevels.front()))
-                                continue;
-                            std::fprintf(stderr, "glint-bench: %ux%u %s %d %ux%u %d\n", w, h,
-                                         tracer ? passes::tracerName(*tracer) : "off", iterations,
-                                         workgroup.first, workgroup.second, hizStart);
-                            results.push_back(runner.run({w, h, tracer, iterations, workgroup, hizStart},
-                                                         options.warmup, options.frames, options.countSteps));
-                        }
+                        for (int hizStart : options.hizStartLevels)
+                            for (passes::HiZBuild build : options.hizBuilds) {
+                                // SSR off depends on none of these; linear tracers not on the Hi-Z level.
+                                const bool first = iterations == options.iterations.front() &&
+                                                   workgroup == options.workgroups.front();
+                                if ((!tracer && !first) ||
+                                    (!tracer && hizStart != options.hizStartLevels.front()) ||
+                                    (tracer != passes::SsrTracer::HiZ &&
+                                     (hizStart != options.hizStartLevels.front() ||
+                                      build != options.hizBuilds.front())))
+                                    continue;
+                                std::fprintf(stderr, "glint-bench: %ux%u %s %d %ux%u %d\n", w, h,
+                                             tracer ? passes::tracerName(*tracer) : "off", iterations,
+                                             workgroup.first, workgroup.second, hizStart);
+                                results.push_back(
+                                    runner.run({w, h, tracer, iterations, workgroup, hizStart, build},
+                                               options.warmup, options.frames, options.countSteps));
+                            }
         const bench::BenchContext info{context.deviceName(), context.driverDescription(), scene.name,
-                                       &options};
+                                       &options, ceiling ? &*ceiling : nullptr};
         const std::string table = bench::resultsMarkdown(info, results);
         std::fputs(table.c_str(), stdout);
         if (!options.json.empty())
