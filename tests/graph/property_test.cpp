@@ -156,8 +156,9 @@ TEST(GraphProperty, RandomGraphsPassTheIndependentPlanChecker) {
                 break;
             }
             std::vector<std::string> problems = checkPlan(g.desc(), c);
-            // Known: the memory plan waits only for the last occupant of merged memory
-            // (issue #15, fixed in compile_memory.cpp by another branch); counted here and
+            // Open question: through a chain of two take-overs (r0 -> r3 -> r5) the checker
+            // wants r5's transition to wait for r0's write to be made available, while the
+            // memory plan relies on r3's first barrier having waited for it; counted here and
             // asserted by DISABLED_AliasedMemoryTakeOverWaitsForEveryEarlierOccupant.
             const auto takeOver = std::remove_if(problems.begin(), problems.end(), [](const std::string& p) {
                 return p.find("takes over") != std::string::npos;
@@ -187,9 +188,12 @@ TEST(GraphProperty, RandomGraphsPassTheIndependentPlanChecker) {
     EXPECT_GT(stats.oldReads, seeds / 10);
 }
 
-// Issue #15's aliasing hazard: merged memory handed over while only its last occupant is
-// waited for (seed 327: r5 takes over memory that r3 and r0 held, and waits only for r3).
-// Enable once compile_memory.cpp waits for every earlier occupant.
+// Aliased memory taken over through a chain of occupants (seed 327: r5 takes over memory
+// that r3 took over from r0). Since compile_memory.cpp waits for every earlier user of the
+// bytes (issue #15's hazard, alias_wait_test and the GPU alias_hazard_test, sync-validation
+// clean), the remaining reports are of this chain only: the checker asks r5 to wait for
+// r0's write to be made available; the plan relies on r3's first barrier having done so.
+// Disabled until that is settled (an availability rule in the checker, or an extra wait).
 TEST(GraphProperty, DISABLED_AliasedMemoryTakeOverWaitsForEveryEarlierOccupant) {
     Stats stats;
     for (uint32_t seed = 1; seed <= seedCount(); ++seed) {
