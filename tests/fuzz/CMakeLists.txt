@@ -49,12 +49,14 @@ function(glint_add_fuzzer name)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name}")
     list(APPEND seed_dirs "${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name}")
   endif()
-  # New inputs go to a scratch folder, so the smoke run is the same every time.
+  # New inputs go to a scratch folder, so the smoke run is the same every time. The generated
+  # corpus folder is created if make_seeds.py writes none for this target (libFuzzer stops on
+  # a missing folder).
   set(scratch "${CMAKE_CURRENT_BINARY_DIR}/smoke-${name}")
   list(JOIN args " " args_text)
   list(JOIN seed_dirs " " seeds_text)
   add_test(NAME fuzz_${name}_smoke
-           COMMAND sh -c "rm -rf '${scratch}' && mkdir -p '${scratch}' && exec '$<TARGET_FILE:${name}>' ${args_text} '${scratch}' ${seeds_text}")
+           COMMAND sh -c "rm -rf '${scratch}' && mkdir -p '${scratch}' '${corpus}' && exec '$<TARGET_FILE:${name}>' ${args_text} '${scratch}' ${seeds_text}")
   set_tests_properties(fuzz_${name}_smoke PROPERTIES TIMEOUT 600 LABELS fuzz)
 endfunction()
 
