@@ -7,3 +7,16 @@ target_link_libraries(glint-deferred PRIVATE glint_sample_common glint_warnings)
 
 add_executable(glint-forward forward/main.cpp)
 target_link_libraries(glint-forward PRIVATE glint_sample_common glint_warnings)
+
+# glint-view: the pipelines in a window (GLFW + Dear ImGui), when both are installed.
+find_package(glfw3 3.3 QUIET)
+find_path(GLINT_IMGUI_INCLUDE_DIR imgui.h PATH_SUFFIXES imgui)
+find_library(GLINT_IMGUI_LIBRARY imgui)
+if(glfw3_FOUND AND GLINT_IMGUI_INCLUDE_DIR AND GLINT_IMGUI_LIBRARY)
+  if(GLINT_BUILD_TESTS)
+    enable_testing() # glint-view's CTests live in samples/view; the top level enables testing later
+  endif()
+  add_subdirectory(view)
+else()
+  message(STATUS "glint-view skipped: needs libglfw3-dev and libimgui-dev (scripts/install-deps.sh)")
+endif()

@@ -11,6 +11,8 @@ packages=(
   libgtest-dev libgmock-dev libstb-dev libcli11-dev libbenchmark-dev
   # The asan preset (CI): clang 14, its sanitizer and libFuzzer runtimes, llvm-symbolizer.
   clang-14 libclang-rt-14-dev llvm-14
+  # glint-view: window, panel, and its CTests under a virtual X server
+  libglfw3-dev libimgui-dev xvfb xauth
 )
 
 missing=()

@@ -11,6 +11,8 @@ const FormatInfo& formatInfo(VkFormat format) {
     static const FormatInfo rgba8{"R8G8B8A8_UNORM", 4, 4, false, false, true};
     static const FormatInfo rgba8srgb{"R8G8B8A8_SRGB", 4, 4, false, false, false};
     static const FormatInfo bgra8{"B8G8R8A8_UNORM", 4, 4, false, false, false};
+    // The usual swapchain format (glint-view imports swapchain images).
+    static const FormatInfo bgra8srgb{"B8G8R8A8_SRGB", 4, 4, false, false, false};
     static const FormatInfo r16f{"R16_SFLOAT", 2, 1, false, false, true};
     static const FormatInfo rg16f{"R16G16_SFLOAT", 4, 2, false, false, true};
     static const FormatInfo rgba16f{"R16G16B16A16_SFLOAT", 8, 4, false, false, true};
@@ -31,6 +33,8 @@ const FormatInfo& formatInfo(VkFormat format) {
         return rgba8srgb;
     case VK_FORMAT_B8G8R8A8_UNORM:
         return bgra8;
+    case VK_FORMAT_B8G8R8A8_SRGB:
+        return bgra8srgb;
     case VK_FORMAT_R16_SFLOAT:
         return r16f;
     case VK_FORMAT_R16G16_SFLOAT:
