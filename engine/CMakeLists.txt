@@ -37,6 +37,7 @@ add_library(glint_engine
   graph/render_graph_import.cpp
   graph/vk_names.cpp
   io/image_compare.cpp
+  io/hdr_image.cpp
   io/image_convert.cpp
   io/png.cpp
   scene/builtin_scenes.cpp
@@ -61,7 +62,7 @@ glint_public_headers(glint_engine BASE_DIR ${CMAKE_CURRENT_SOURCE_DIR} HEADERS
   gpu/pipeline.h gpu/readback.h gpu/shader_library.h gpu/validation_log.h
   graph/compiled_graph.h graph/compiler.h graph/executor.h graph/frame_slot.h graph/graph_desc.h
   graph/graph_export.h graph/graph_types.h graph/pass_context.h graph/render_graph.h
-  io/image_convert.h io/png.h
+  io/hdr_image.h io/image_convert.h io/png.h
   scene/builtin_scenes.h scene/frame_uniforms.h scene/gltf_loader.h scene/mesh_builders.h scene/scene.h
   scene/scene_gpu.h)
 set_target_properties(glint_engine PROPERTIES EXPORT_NAME engine)

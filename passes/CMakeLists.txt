@@ -2,6 +2,7 @@
 # passes share (formats, scene drawing) and is not a pass.
 add_library(glint_passes
   common/depth_input.cpp
+  common/environment_map.cpp
   common/scene_frame.cpp
   common/scene_geometry.cpp
   composite/composite_pass.cpp
@@ -17,7 +18,7 @@ add_library(glint_passes
 add_library(glint::passes ALIAS glint_passes)
 target_include_directories(glint_passes PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
 glint_public_headers(glint_passes BASE_DIR ${CMAKE_CURRENT_SOURCE_DIR} HEADERS
-  common/depth_input.h common/formats.h common/scene_frame.h common/scene_geometry.h
+  common/depth_input.h common/environment_map.h common/formats.h common/scene_frame.h common/scene_geometry.h
   composite/composite_pass.h forward/forward_pass.h gbuffer/gbuffer_pass.h hiz/hiz_pass.h
   lighting/lighting_pass.h normal_mask/normal_mask_pass.h
   ssr/ssr_camera.h ssr/ssr_pass.h ssr/ssr_settings.h)

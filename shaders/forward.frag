@@ -2,6 +2,7 @@
 #extension GL_GOOGLE_include_directive : require
 // Forward shading: the same model as deferred lighting, straight from the material.
 // Also writes the environment specular weight and roughness for SSR's composite.
+#define GLINT_ENVIRONMENT_BINDING 2 // 2, 3, 4: the environment map (environment.glsl)
 #include "frame_uniforms.glsl"
 #include "scene_surface.glsl"
 #include "shading.glsl"

@@ -3,6 +3,7 @@
 // Deferred lighting: shades every G-buffer pixel with the shared model; background
 // pixels show the environment. Also writes the environment specular weight and
 // roughness for SSR's composite (0 on background: nothing to replace).
+#define GLINT_ENVIRONMENT_BINDING 5 // 5, 6, 7: the environment map (environment.glsl)
 #include "frame_uniforms.glsl"
 #include "shading.glsl"
 
@@ -18,7 +19,7 @@ void main() {
     ivec2 p = ivec2(gl_FragCoord.xy);
     float depth = texelFetch(depthTexture, p, 0).r;
     if (depth >= 1.0) {
-        outColor = vec4(environment(viewDirectionAt(vec2(p))), 1.0);
+        outColor = vec4(environmentRadiance(viewDirectionAt(vec2(p))), 1.0);
         outSpecular = vec4(0.0);
         return;
     }

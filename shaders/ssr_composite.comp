@@ -2,12 +2,13 @@
 #extension GL_GOOGLE_include_directive : require
 // SSR's composite: replaces the environment's specular term, which lighting/forward
 // shading put into the scene colour, by the SSR reflection, weighted by its confidence:
-//   colour = scene + confidence * W * (reflection - prefilteredEnvironment(R, roughness))
+//   colour = scene + confidence * W * (reflection - environmentSpecular(R, roughness))
 // W (the split-sum specular weight: Schlick Fresnel with F0 from metallic and base
 // colour, and the roughness) comes from shading's specular target, so a reflection
 // never adds more light than the environment term it replaces. Misses (confidence 0)
 // keep the environment. Mode 1 is the article's composite, scene + reflection at full
 // strength, kept for comparison.
+#define GLINT_ENVIRONMENT_BINDING 7 // 7, 8, 9: the environment map (environment.glsl)
 #include "environment.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
@@ -43,7 +44,7 @@ void main() {
     vec3 v = normalize(frame.cameraPosition.xyz - world.xyz / world.w);
     vec3 n = normalize(texelFetch(normalMaskTexture, pixel, 0).xyz);
     float roughness = clamp(specular.a, 0.04, 1.0); // as shadeSurface clamps it
-    vec3 environmentTerm = prefilteredEnvironment(reflect(-v, n), roughness);
+    vec3 environmentTerm = environmentSpecular(reflect(-v, n), roughness);
     vec3 replaced = reflection.a * specular.rgb * (reflection.rgb - environmentTerm);
     imageStore(outputImage, pixel, vec4(color.rgb + replaced, color.a));
 }

@@ -113,6 +113,10 @@ VkImageView SceneGpu::baseColorView(uint32_t material) const {
     return t >= 0 ? textures_.at(static_cast<std::size_t>(t))->view() : textures_.back()->view();
 }
 
+VkImageView SceneGpu::whiteView() const {
+    return textures_.back()->view();
+}
+
 DrawConstants SceneGpu::constants(const DrawItem& draw) const {
     const Material& m = scene_.materials.at(draw.material);
     return {draw.transform, m.baseColor,

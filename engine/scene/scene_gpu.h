@@ -43,6 +43,8 @@ public:
     const std::vector<DrawItem>& draws() const { return draws_; }
     // The material's base color texture, or a 1x1 white one.
     VkImageView baseColorView(uint32_t material) const;
+    // The 1x1 white texture (READ_ONLY_OPTIMAL): a valid view for bindings a shader never reads.
+    VkImageView whiteView() const;
     DrawConstants constants(const DrawItem& draw) const;
 
 private:

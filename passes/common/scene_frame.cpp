@@ -11,14 +11,14 @@ SceneFrameTargets SceneFrame::addTo(graph::RenderGraph& graph, const SceneInputs
     SceneFrameTargets t;
     if (request.pipeline == PipelineKind::Deferred) {
         const auto g = gbuffer_.addTo(graph, inputs);
-        const auto lit =
-            lighting_.addTo(graph, {g.albedo, g.material, g.normalMask, g.depth, inputs.frameUniforms});
+        const auto lit = lighting_.addTo(
+            graph, {g.albedo, g.material, g.normalMask, g.depth, inputs.frameUniforms, request.environment});
         t.sceneColor = lit.color;
         t.specular = lit.specular;
         t.depth = g.depth;
         t.normalMask = g.normalMask;
     } else {
-        const auto f = forward_.addTo(graph, inputs);
+        const auto f = forward_.addTo(graph, inputs, request.environment);
         t.sceneColor = f.color;
         t.specular = f.specular;
         t.depth = f.depth;
@@ -31,7 +31,7 @@ SceneFrameTargets SceneFrame::addTo(graph::RenderGraph& graph, const SceneInputs
             t.hiz = hiz_.addTo(graph, t.depth, request.camera.depth, request.hizBuild);
         t.ssr = ssr_.addTo(graph,
                            {t.sceneColor, t.depth, t.normalMask, request.camera,
-                            request.ssrStatisticsReadback, t.hiz, t.specular},
+                            request.ssrStatisticsReadback, t.hiz, t.specular, request.environment},
                            *request.ssr);
         t.shown = t.ssr.color;
     }

@@ -27,6 +27,7 @@ struct SceneFrameRequest {
     bool needNormals = false;                  // make normal+mask even without SSR (forward)
     SsrCamera camera;                          // for SSR: ssrCamera(the frame's uniforms)
     HiZBuild hizBuild = HiZBuild::SingleDispatch;
+    const EnvironmentMap* environment = nullptr; // nullptr: the procedural sky
 };
 
 // SSR's camera from glint's scene frame uniforms (standard depth, the uniforms' viewport).

@@ -29,7 +29,7 @@ gpu::GraphicsPipelineDesc scenePipelineDesc(const std::string& fragmentShader,
 }
 
 void drawScene(graph::PassContext& ctx, const scene::SceneGpu& scene, const gpu::GraphicsPipeline& pipeline,
-               VkBuffer frameUniforms) {
+               VkBuffer frameUniforms, const ExtraBindings& extraBindings) {
     VkCommandBuffer cmd = ctx.cmd();
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.handle());
     const VkDeviceSize offset = 0;
@@ -40,11 +40,13 @@ void drawScene(graph::PassContext& ctx, const scene::SceneGpu& scene, const gpu:
     uint32_t boundMaterial = UINT32_MAX;
     for (const scene::DrawItem& item : scene.draws()) {
         if (item.material != boundMaterial) {
-            gpu::DescriptorWriter()
-                .uniformBuffer(0, frameUniforms, 0, sizeof(scene::FrameUniforms))
+            gpu::DescriptorWriter w;
+            w.uniformBuffer(0, frameUniforms, 0, sizeof(scene::FrameUniforms))
                 .sampledImage(1, scene.baseColorView(item.material), sampler,
-                              VK_IMAGE_LAYOUT_READ_ONLY_OPTIMAL)
-                .push(ctx.gpu(), cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.layout());
+                              VK_IMAGE_LAYOUT_READ_ONLY_OPTIMAL);
+            if (extraBindings)
+                extraBindings(w);
+            w.push(ctx.gpu(), cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.layout());
             boundMaterial = item.material;
         }
         const scene::DrawConstants constants = scene.constants(item);

@@ -6,6 +6,8 @@
 #include "graph/render_graph.h"
 #include "scene/scene_gpu.h"
 
+#include <functional>
+
 namespace glint::passes {
 
 // What scene passes need from the frame: the uploaded scene and the frame uniforms.
@@ -17,8 +19,11 @@ struct SceneInputs {
 gpu::GraphicsPipelineDesc scenePipelineDesc(const std::string& fragmentShader,
                                             std::vector<VkFormat> colorFormats);
 
+// Adds a pass's own bindings (beyond the uniforms and base colour) to each material's descriptors.
+using ExtraBindings = std::function<void(gpu::DescriptorWriter&)>;
+
 // Binds the pipeline and draws every instance, pushing per-draw constants and textures.
 void drawScene(graph::PassContext& ctx, const scene::SceneGpu& scene, const gpu::GraphicsPipeline& pipeline,
-               VkBuffer frameUniforms);
+               VkBuffer frameUniforms, const ExtraBindings& extraBindings = {});
 
 } // namespace glint::passes

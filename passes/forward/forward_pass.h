@@ -5,7 +5,11 @@
 // pre-pass.
 #include "common/scene_geometry.h"
 
+#include <memory>
+
 namespace glint::passes {
+
+class EnvironmentMap;
 
 class ForwardPass {
 public:
@@ -16,11 +20,21 @@ public:
     };
 
     explicit ForwardPass(gpu::Context& context);
-    Outputs addTo(graph::RenderGraph& graph, const SceneInputs& inputs) const;
+    // `environment`: shaded with and shown as background; nullptr: the procedural sky. It
+    // must outlive the graph's execution.
+    Outputs addTo(graph::RenderGraph& graph, const SceneInputs& inputs,
+                  const EnvironmentMap* environment = nullptr) const;
 
 private:
-    gpu::GraphicsPipeline sky_;
-    gpu::GraphicsPipeline pipeline_;
+    // The sky and the scene pipeline for the procedural sky, or for an environment map.
+    struct Pipelines {
+        gpu::GraphicsPipeline sky;
+        gpu::GraphicsPipeline scene;
+    };
+    const Pipelines& pipelinesFor(const EnvironmentMap* environment) const;
+    gpu::Context& context_;
+    Pipelines procedural_;
+    mutable std::unique_ptr<Pipelines> map_; // made when a map is first given
 };
 
 } // namespace glint::passes

@@ -4,7 +4,11 @@
 #include "gpu/pipeline.h"
 #include "graph/render_graph.h"
 
+#include <memory>
+
 namespace glint::passes {
+
+class EnvironmentMap;
 
 class LightingPass {
 public:
@@ -14,6 +18,9 @@ public:
         graph::TextureHandle normalMask;
         graph::TextureHandle depth;
         graph::BufferHandle frameUniforms;
+        // The environment to shade with and show as background; nullptr: the procedural sky.
+        // Must outlive the graph's execution.
+        const EnvironmentMap* environment = nullptr;
     };
 
     struct Outputs {
@@ -25,7 +32,10 @@ public:
     Outputs addTo(graph::RenderGraph& graph, const Inputs& inputs) const;
 
 private:
-    gpu::GraphicsPipeline pipeline_;
+    const gpu::GraphicsPipeline& pipelineFor(const EnvironmentMap* environment) const;
+    gpu::Context& context_;
+    gpu::GraphicsPipeline pipeline_;                             // the procedural sky
+    mutable std::unique_ptr<gpu::GraphicsPipeline> mapPipeline_; // made when a map is first given
 };
 
 } // namespace glint::passes

@@ -1,6 +1,7 @@
 #include "ssr/ssr_pass.h"
 
 #include "common/depth_input.h"
+#include "common/environment_map.h"
 #include "common/formats.h"
 #include "core/error.h"
 #include "gpu/context.h"
@@ -27,6 +28,7 @@ struct SsrParams {
 };
 
 constexpr VkDeviceSize kStatisticsBytes = sizeof(SsrStatistics);
+constexpr uint32_t kCompositeEnvironmentBinding = 7; // ssr_composite.comp's GLINT_ENVIRONMENT_BINDING
 
 void dispatchFor(VkCommandBuffer cmd, Extent e, uint32_t groupWidth = 8, uint32_t groupHeight = 8) {
     vkCmdDispatch(cmd, (e.width + groupWidth - 1) / groupWidth, (e.height + groupHeight - 1) / groupHeight,
@@ -97,19 +99,21 @@ const gpu::ComputePipeline& SsrPass::tracePipeline(const SsrSettings& settings, 
     return *slot;
 }
 
-const gpu::ComputePipeline& SsrPass::compositePipeline(SsrComposite mode) {
-    auto& slot = pipelines_[(1ull << 63) | static_cast<uint64_t>(mode)];
-    if (!slot)
+const gpu::ComputePipeline& SsrPass::compositePipeline(SsrComposite mode, const EnvironmentMap* environment) {
+    auto& slot = pipelines_[(1ull << 63) | (environment ? 1ull << 32 : 0) | static_cast<uint64_t>(mode)];
+    if (!slot) {
+        std::vector<gpu::DescriptorBinding> bindings{
+            {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER},         {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
+            {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
+            {4, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, {5, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},
+            {6, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}};
+        for (const gpu::DescriptorBinding& b : environmentBindings(kCompositeEnvironmentBinding))
+            bindings.push_back(b);
         slot = std::make_unique<gpu::ComputePipeline>(
-            context_, "ssr_composite.comp",
-            std::vector<gpu::DescriptorBinding>{{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER},
-                                                {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
-                                                {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
-                                                {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
-                                                {4, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
-                                                {5, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},
-                                                {6, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}},
-            0, std::vector<gpu::SpecializationConstant>{{0, mode == SsrComposite::ArticleAdd ? 1u : 0u}});
+            context_, "ssr_composite.comp", bindings, 0,
+            std::vector<gpu::SpecializationConstant>{{0, mode == SsrComposite::ArticleAdd ? 1u : 0u},
+                                                     environmentConstant(environment)});
+    }
     return *slot;
 }
 
@@ -227,7 +231,7 @@ SsrOutputs SsrPass::addTo(RenderGraph& graph, const SsrInputs& inputs, const Ssr
             dispatchFor(ctx.cmd(), ctx.extent(out.reflection), groupW, groupH);
         });
 
-    const gpu::ComputePipeline& composite = compositePipeline(settings.composite);
+    const gpu::ComputePipeline& composite = compositePipeline(settings.composite, in.environment);
     out.color = graph.createTexture("ssr-color", {kSceneColorFormat});
     graph.addPass(
         "ssr-composite", PassKind::Compute,
@@ -245,16 +249,19 @@ SsrOutputs SsrPass::addTo(RenderGraph& graph, const SsrInputs& inputs, const Ssr
             const VkSampler nearest = ctx.gpu().sampler(gpu::SamplerKind::NearestClamp);
             const VkImageLayout ro = VK_IMAGE_LAYOUT_READ_ONLY_OPTIMAL;
             vkCmdBindPipeline(ctx.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, composite.handle());
-            gpu::DescriptorWriter()
-                .uniformBuffer(0, cameraData.buffer, cameraData.offset, cameraData.size)
+            gpu::DescriptorWriter w;
+            w.uniformBuffer(0, cameraData.buffer, cameraData.offset, cameraData.size)
                 .sampledImage(1, ctx.view(in.sceneColor), nearest, ro)
                 .sampledImage(2, ctx.view(in.depth), nearest, ro)
                 .sampledImage(3, ctx.view(in.normalMask), nearest, ro)
                 // The article's composite never reads the specular weight; scene colour stands in.
                 .sampledImage(4, ctx.view(fresnel ? in.specular : in.sceneColor), nearest, ro)
                 .storageImage(5, ctx.view(out.reflection))
-                .storageImage(6, ctx.view(out.color))
-                .push(ctx.gpu(), ctx.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, composite.layout());
+                .storageImage(6, ctx.view(out.color));
+            // Without a map the composite never reads these bindings; scene colour stands in.
+            bindEnvironment(w, kCompositeEnvironmentBinding, in.environment, ctx.view(in.sceneColor),
+                            nearest);
+            w.push(ctx.gpu(), ctx.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, composite.layout());
             dispatchFor(ctx.cmd(), ctx.extent(out.color));
         });
 

@@ -14,6 +14,8 @@
 
 namespace glint::passes {
 
+class EnvironmentMap;
+
 struct SsrInputs {
     graph::TextureHandle sceneColor; // linear HDR (kSceneColorFormat)
     graph::TextureHandle depth;      // D32, D24S8 or D16 (depth-only view), convention in camera.depth
@@ -26,6 +28,9 @@ struct SsrInputs {
     // Shading's environment specular weight (rgb) and roughness (a); needed by the
     // Fresnel composite (LightingPass / ForwardPass outputs).
     graph::TextureHandle specular;
+    // The environment lighting/forward shaded with (the term the composite replaces);
+    // nullptr: the procedural sky. Must outlive the graph's execution.
+    const EnvironmentMap* environment = nullptr;
 };
 
 struct SsrOutputs {
@@ -57,7 +62,7 @@ public:
 
 private:
     const gpu::ComputePipeline& tracePipeline(const SsrSettings& settings, bool instrumented);
-    const gpu::ComputePipeline& compositePipeline(SsrComposite mode);
+    const gpu::ComputePipeline& compositePipeline(SsrComposite mode, const EnvironmentMap* environment);
     const gpu::ComputePipeline& debugViewPipeline(SsrView view);
     const gpu::ComputePipeline& depthConversionPipeline();
 

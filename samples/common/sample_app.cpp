@@ -29,6 +29,8 @@ SampleApp::SampleApp(const SampleOptions& options) : options_(options) {
     if (options.camera)
         placeCamera(scene, *options.camera);
     scene_ = std::make_unique<scene::SceneGpu>(*context_, scene);
+    if (!options.environment.empty())
+        environment_ = passes::EnvironmentMap::load(*context_, options.environment);
     uniforms_ = std::make_unique<gpu::Buffer>(*context_, sizeof(scene::FrameUniforms),
                                               VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, gpu::MemoryUsage::Upload);
     output_ = std::make_unique<gpu::Image>(
@@ -89,6 +91,11 @@ void SampleApp::run(const std::function<void(graph::RenderGraph&, const FrameInp
     std::printf("device: %s (%s)\n", context_->deviceName().c_str(), context_->driverDescription().c_str());
     std::printf("scene: %s, %ux%u, %u frame(s)\n", scene_->scene().name.c_str(), options_.width,
                 options_.height, options_.frames);
+    if (environment_)
+        std::printf("environment: %s (%ux%u)\n", environment_->name().c_str(),
+                    environment_->radiance().desc().width, environment_->radiance().desc().height);
+    else
+        std::printf("environment: procedural sky\n");
     if (options_.ssr)
         std::printf("ssr: %s, view %s, maxIterations %d, maxThickness %g\n",
                     passes::tracerName(options_.ssr->tracer), passes::viewName(options_.ssr->view),

@@ -2,6 +2,7 @@
 // What both samples share around their graph: device, scene loading and upload, the
 // frame uniforms and output image imported into each frame's graph, running frames,
 // writing the PNG and graph exports, and the report (device, per-pass GPU time, memory).
+#include "common/environment_map.h"
 #include "gpu/buffer.h"
 #include "gpu/context.h"
 #include "gpu/image.h"
@@ -30,6 +31,8 @@ public:
 
     gpu::Context& context() { return *context_; }
     const scene::SceneGpu& scene() const { return *scene_; }
+    // The --environment map, or nullptr (the procedural sky).
+    const passes::EnvironmentMap* environment() const { return environment_.get(); }
 
     // Renders options.frames frames, each graph built by `buildFrame` (which must write
     // FrameInputs::output), then writes the PNG and exports and prints the report.
@@ -43,6 +46,7 @@ private:
     SampleOptions options_;
     std::unique_ptr<gpu::Context> context_;
     std::unique_ptr<scene::SceneGpu> scene_;
+    std::unique_ptr<passes::EnvironmentMap> environment_;
     std::unique_ptr<gpu::Buffer> uniforms_;
     std::unique_ptr<gpu::Image> output_;
     std::unique_ptr<gpu::Image> comparison_;

@@ -61,11 +61,14 @@ void convert(const RawOptions& raw, SampleOptions& options) {
     if (!raw.camera.empty()) {
         options.camera = parseCameraPlacement(raw.camera);
         if (!options.camera)
-            throw UsageError("--camera", "must be x,y,z:tx,ty,tz (six finite numbers, position != target), got '" +
-                                             raw.camera + "'");
+            throw UsageError("--camera",
+                             "must be x,y,z:tx,ty,tz (six finite numbers, position != target), got '" +
+                                 raw.camera + "'");
     }
     if (options.scene != "temple")
         cli::requireInputFile("--scene", options.scene);
+    if (!options.environment.empty())
+        cli::requireInputFile("--environment", options.environment);
     cli::requireWritableOutput("--out", options.out);
     cli::requireWritableOutput("--dot", options.dot);
     cli::requireWritableOutput("--json", options.json);
@@ -106,6 +109,8 @@ std::optional<int> parseOptions(int argc, char** argv, const std::string& progra
                    "glTF: materials at most this rough (0..1) are reflective (mask 1)")
         ->capture_default_str();
     app.add_option("--camera", raw.camera, "camera position and target: x,y,z:tx,ty,tz");
+    app.add_option("--environment", options.environment,
+                   "a Radiance .hdr equirect environment map (default: the procedural sky)");
     app.add_option("--ssr", raw.ssr, "off | linear-v0 | linear-v1 | linear-v2 | hiz")->capture_default_str();
     app.add_option("--view", raw.view, "final | reflection | hitmask | steps")->capture_default_str();
     app.add_flag("--compare", options.compare, "write SSR on (left) and off (right) side by side");

@@ -29,6 +29,7 @@ struct SampleOptions {
     float reflectiveMetallic = 0.5f;
     float reflectiveRoughness = 0.35f;
     std::optional<CameraPlacement> camera; // --camera; nullopt: the scene's own camera
+    std::string environment;               // --environment: a Radiance .hdr equirect; "" = procedural sky
 };
 
 // Parses and checks argv (values, input file, output folders) before any work starts;

@@ -27,15 +27,15 @@ int main(int argc, char** argv) {
             passes::ssrCamera(scene::makeFrameUniforms(app.scene().scene(), options.width, options.height));
         app.run([&](graph::RenderGraph& graph, const samples::FrameInputs& frame) {
             const auto g = gbuffer.addTo(graph, {app.scene(), frame.frameUniforms});
-            const auto lit =
-                lighting.addTo(graph, {g.albedo, g.material, g.normalMask, g.depth, frame.frameUniforms});
+            const auto lit = lighting.addTo(
+                graph, {g.albedo, g.material, g.normalMask, g.depth, frame.frameUniforms, app.environment()});
             auto shown = lit.color;
             if (options.ssr) { // SSR is one call (two with the Hi-Z tracer's pyramid)
                 const auto pyramid = options.ssr->tracer == passes::SsrTracer::HiZ ? hiz.addTo(graph, g.depth)
                                                                                    : graph::TextureHandle{};
                 shown = ssr.addTo(graph,
                                   {lit.color, g.depth, g.normalMask, camera, frame.ssrStatistics, pyramid,
-                                   lit.specular},
+                                   lit.specular, app.environment()},
                                   *options.ssr)
                             .color;
             }

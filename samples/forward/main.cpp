@@ -27,17 +27,17 @@ int main(int argc, char** argv) {
             passes::ssrCamera(scene::makeFrameUniforms(app.scene().scene(), options.width, options.height));
         app.run([&](graph::RenderGraph& graph, const samples::FrameInputs& frame) {
             const passes::SceneInputs sceneInputs{app.scene(), frame.frameUniforms};
-            const auto f = forward.addTo(graph, sceneInputs);
+            const auto f = forward.addTo(graph, sceneInputs, app.environment());
             auto shown = f.color;
             if (options.ssr) { // forward pays for SSR with the normal/mask pre-pass
                 const auto normals = normalMask.addTo(graph, sceneInputs, f.depth);
                 const auto pyramid = options.ssr->tracer == passes::SsrTracer::HiZ ? hiz.addTo(graph, f.depth)
                                                                                    : graph::TextureHandle{};
-                shown =
-                    ssr.addTo(graph,
-                              {f.color, f.depth, normals, camera, frame.ssrStatistics, pyramid, f.specular},
-                              *options.ssr)
-                        .color;
+                shown = ssr.addTo(graph,
+                                  {f.color, f.depth, normals, camera, frame.ssrStatistics, pyramid,
+                                   f.specular, app.environment()},
+                                  *options.ssr)
+                            .color;
             }
             composite.addTo(graph, shown, frame.output);
             if (frame.comparison.valid())

@@ -1,15 +1,31 @@
-// glint's environment: a procedural sky (ground, horizon, zenith and a glow around the
-// sun) used as the background, for image-based lighting and as the SSR fallback. The
-// pre-filtered version for rough specular is an analytic blur: the sky only varies with
+// glint's environment: used as the background, for image-based lighting and as the SSR
+// fallback. Either an HDR environment map (an equirect file, passes/environment) or, by
+// default, a procedural sky (ground, horizon, zenith and a glow around the sun).
+//
+// A shader that can shade with a map defines GLINT_ENVIRONMENT_BINDING (first of three
+// bindings: radiance, GGX pre-filtered specular, diffuse irradiance) before including this
+// file; the pass then sets specialization constant 64 (kEnvironmentMap) when a map is
+// bound. Everything else calls environmentRadiance / environmentSpecular /
+// environmentIrradiance and gets whichever environment the frame has.
+//
+// The procedural sky's pre-filtered version for rough specular is an analytic blur: the sky only varies with
 // elevation and the angle to the sun, so convolving it with a lobe of width ~alpha
 // widens its transitions and pulls it toward its hemisphere average, which is what
-// prefilteredEnvironment does (alpha = roughness^2, GGX's lobe width). Diffuse
+// environmentSpecular does (alpha = roughness^2, GGX's lobe width). Diffuse
 // irradiance is the same blur at full width. Every pass that shades with the
 // environment includes this file, so background, IBL and SSR fallback agree.
 #ifndef GLINT_ENVIRONMENT_GLSL
 #define GLINT_ENVIRONMENT_GLSL
 
+#include "equirect.glsl"
 #include "frame_uniforms.glsl"
+
+#ifdef GLINT_ENVIRONMENT_BINDING
+layout(constant_id = 64) const bool kEnvironmentMap = false;
+layout(set = 0, binding = GLINT_ENVIRONMENT_BINDING) uniform sampler2D environmentRadianceMap;
+layout(set = 0, binding = GLINT_ENVIRONMENT_BINDING + 1) uniform sampler2D environmentSpecularMap;
+layout(set = 0, binding = GLINT_ENVIRONMENT_BINDING + 2) uniform sampler2D environmentIrradianceMap;
+#endif
 
 const vec3 kSkyZenith = vec3(0.16, 0.30, 0.65);
 const vec3 kSkyHorizon = vec3(0.60, 0.66, 0.75);
@@ -28,14 +44,37 @@ vec3 blurredSky(vec3 direction, float blur) {
     return mix(mix(kGroundColor, sky + glow, above), average, blur * blur);
 }
 
-vec3 environment(vec3 direction) {
+// Radiance arriving from `direction` (the background).
+vec3 environmentRadiance(vec3 direction) {
+#ifdef GLINT_ENVIRONMENT_BINDING
+    if (kEnvironmentMap)
+        return textureLod(environmentRadianceMap, equirectUv(direction), 0.0).rgb;
+#endif
     return blurredSky(direction, 0.0);
 }
-vec3 prefilteredEnvironment(vec3 direction, float roughness) {
+
+// The environment pre-filtered by a GGX lobe of this roughness around `direction` (the
+// reflection vector): the split-sum's first factor. The map's mip m holds roughness
+// m / (levels - 1); between two mips the sampler interpolates.
+vec3 environmentSpecular(vec3 direction, float roughness) {
+#ifdef GLINT_ENVIRONMENT_BINDING
+    if (kEnvironmentMap) {
+        float lastLevel = float(textureQueryLevels(environmentSpecularMap) - 1);
+        return textureLod(environmentSpecularMap, equirectUv(direction), clamp(roughness, 0.0, 1.0) * lastLevel)
+            .rgb;
+    }
+#endif
     float alpha = roughness * roughness;
     return blurredSky(direction, clamp(alpha * 1.5, 0.0, 1.0));
 }
+
+// Cosine-weighted average of the radiance around `normal` (irradiance / pi): a white
+// Lambertian surface under a constant environment L reflects L.
 vec3 environmentIrradiance(vec3 normal) {
+#ifdef GLINT_ENVIRONMENT_BINDING
+    if (kEnvironmentMap)
+        return textureLod(environmentIrradianceMap, equirectUv(normal), 0.0).rgb;
+#endif
     return blurredSky(normal, 1.0);
 }
 

@@ -62,7 +62,7 @@ Shaded shadeSurface(Surface s, vec3 cameraPosition, vec3 lightDirection, vec3 li
     Shaded out_;
     out_.specularWeight = environmentBrdf(f0, roughness, nDotV);
     vec3 diffuseIbl = (1.0 - out_.specularWeight) * (1.0 - s.metallic) * s.albedo * environmentIrradiance(n);
-    vec3 specularIbl = out_.specularWeight * prefilteredEnvironment(reflect(-v, n), roughness);
+    vec3 specularIbl = out_.specularWeight * environmentSpecular(reflect(-v, n), roughness);
     out_.color = direct + diffuseIbl + specularIbl;
     return out_;
 }

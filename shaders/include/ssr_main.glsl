@@ -120,7 +120,7 @@ void main() {
     SsrRay ray = computePositionAndReflection(pixel, normalVS);
     vec3 directionWS = (transpose(frame.view) * vec4(ray.directionVS, 0.0)).xyz;
 
-    vec3 reflection = prefilteredEnvironment(directionWS, clamp(roughness, 0.04, 1.0));
+    vec3 reflection = environmentSpecular(directionWS, clamp(roughness, 0.04, 1.0));
     float confidence = 0.0;
     float status = kStatusNotTraced;
     vec2 hitUv = vec2(0.0);
