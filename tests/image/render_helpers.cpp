@@ -85,6 +85,7 @@ RenderResult renderScene(gpu::Context& ctx, const scene::Scene& scene, const Ren
     request.ssr = options.ssr;
     request.camera = passes::ssrCamera(result.uniforms);
     request.hizBuild = options.hizBuild;
+    request.environment = options.environment;
     if (request.ssr) {
         request.ssr->instrument = request.ssr->instrument || options.capture;
         if (request.ssr->instrumented())
