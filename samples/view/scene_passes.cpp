@@ -10,18 +10,19 @@ ScenePasses::ScenePasses(gpu::Context& context)
 
 graph::TextureHandle ScenePasses::addTo(graph::RenderGraph& graph, const passes::SceneInputs& inputs,
                                         PipelineKind pipeline, const std::optional<passes::SsrSettings>& ssr,
-                                        const passes::SsrCamera& camera, graph::TextureHandle output) {
+                                        const passes::SsrCamera& camera, graph::TextureHandle output,
+                                        const passes::EnvironmentMap* environment) {
     graph::TextureHandle color, specular, depth, normalMask;
     if (pipeline == PipelineKind::Deferred) {
         const auto g = gbuffer_.addTo(graph, inputs);
-        const auto lit =
-            lighting_.addTo(graph, {g.albedo, g.material, g.normalMask, g.depth, inputs.frameUniforms});
+        const auto lit = lighting_.addTo(
+            graph, {g.albedo, g.material, g.normalMask, g.depth, inputs.frameUniforms, environment});
         color = lit.color;
         specular = lit.specular;
         depth = g.depth;
         normalMask = g.normalMask;
     } else {
-        const auto f = forward_.addTo(graph, inputs);
+        const auto f = forward_.addTo(graph, inputs, environment);
         color = f.color;
         specular = f.specular;
         depth = f.depth;
@@ -31,7 +32,9 @@ graph::TextureHandle ScenePasses::addTo(graph::RenderGraph& graph, const passes:
     if (ssr) {
         const auto pyramid =
             ssr->tracer == passes::SsrTracer::HiZ ? hiz_.addTo(graph, depth) : graph::TextureHandle{};
-        color = ssr_.addTo(graph, {color, depth, normalMask, camera, {}, pyramid, specular}, *ssr).color;
+        color =
+            ssr_.addTo(graph, {color, depth, normalMask, camera, {}, pyramid, specular, environment}, *ssr)
+                .color;
     }
     return composite_.addTo(graph, color, output);
 }

@@ -3,6 +3,7 @@
 // glint-deferred and glint-forward do it: deferred (G-buffer -> lighting) or forward
 // (forward -> normal/mask pre-pass for SSR), then SSR (with the Hi-Z pyramid for the hiz
 // tracer), then Composite into the frame's sRGB output.
+#include "common/environment_map.h"
 #include "common/scene_frame.h"
 
 #include <optional>
@@ -15,7 +16,8 @@ public:
     // Writes `output` (R8G8B8A8_SRGB) and returns its new version.
     graph::TextureHandle addTo(graph::RenderGraph& graph, const passes::SceneInputs& inputs,
                                passes::PipelineKind pipeline, const std::optional<passes::SsrSettings>& ssr,
-                               const passes::SsrCamera& camera, graph::TextureHandle output);
+                               const passes::SsrCamera& camera, graph::TextureHandle output,
+                               const passes::EnvironmentMap* environment = nullptr);
 
 private:
     passes::GBufferPass gbuffer_;

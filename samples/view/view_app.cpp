@@ -49,6 +49,8 @@ ViewApp::ViewApp(const ViewOptions& options)
       device_(window_, options.device), camera_(sceneData_.camera) {
     gpu::Context& context = device_.context();
     scene_ = std::make_unique<scene::SceneGpu>(context, sceneData_);
+    if (!options.environment.empty())
+        environment_ = passes::EnvironmentMap::load(context, options.environment);
     window_.waitWhileMinimised();
     swapchain_ = std::make_unique<Swapchain>(device_, window_.framebufferSize(), options.presentMode);
     sync_ = std::make_unique<FrameSync>(device_.device(), device_.queueFamily(), kFramesInFlight);
@@ -223,7 +225,7 @@ ViewApp::FrameResult ViewApp::frame(bool last) {
         ssr.reset();
     }
     const auto shown = scenePasses_->addTo(graph, {*scene_, uniformHandle}, panel_.pipeline, ssr,
-                                           passes::ssrCamera(uniforms), output);
+                                           passes::ssrCamera(uniforms), output, environment_.get());
     target = addPresentBlit(graph, shown, target);
     // Saved frames show the rendering without the panel (copied before the ImGui pass),
     // except the --screenshot-panel picture.

@@ -53,6 +53,7 @@ private:
     Window window_;
     VulkanDevice device_;
     std::unique_ptr<scene::SceneGpu> scene_;
+    std::unique_ptr<passes::EnvironmentMap> environment_; // --environment, else nullptr
     std::unique_ptr<Swapchain> swapchain_;
     std::unique_ptr<FrameSync> sync_;
     std::unique_ptr<graph::GraphExecutor> executor_;

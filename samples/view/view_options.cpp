@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <filesystem>
 #include <regex>
 
 namespace glint::view {
@@ -45,6 +46,8 @@ bool parseSize(const std::string& text, uint32_t& width, uint32_t& height) {
 std::optional<int> parseViewOptions(int argc, char** argv, ViewOptions& options) {
     CLI::App app{"glint-view: the deferred and forward pipelines with SSR in a window"};
     std::string size = "1280x720", pipeline = "deferred", ssr = "linear-v2", view = "final", present = "fifo";
+    app.add_option("--environment", options.environment,
+                   "a Radiance .hdr equirect environment map (default: the procedural sky)");
     app.add_option("--scene", options.scene, "'temple' (built in) or a .gltf/.glb file")
         ->capture_default_str();
     app.add_option("--size", size, "window size WxH")->capture_default_str();
@@ -135,6 +138,9 @@ std::optional<int> parseViewOptions(int argc, char** argv, ViewOptions& options)
         return usageError("--screenshot-panel needs --screenshot");
     if (options.cameraFixed && options.frames == 0)
         return usageError("--camera-fixed needs --frames N (it fixes the last frame's camera)");
+    std::error_code error;
+    if (!options.environment.empty() && !std::filesystem::is_regular_file(options.environment, error))
+        return usageError("--environment: '" + options.environment + "' is not an existing regular file");
     return std::nullopt;
 }
 

@@ -15,7 +15,8 @@ const char* pipelineName(passes::PipelineKind pipeline);
 
 struct ViewOptions {
     std::string scene = "temple";
-    uint32_t width = 1280; // initial window (framebuffer) size
+    std::string environment; // a Radiance .hdr equirect; "" = the procedural sky
+    uint32_t width = 1280;   // initial window (framebuffer) size
     uint32_t height = 720;
     passes::PipelineKind pipeline = passes::PipelineKind::Deferred;
     bool ssrOn = true;

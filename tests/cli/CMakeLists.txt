@@ -33,6 +33,13 @@ function(glint_cli_usage_test)
   set_tests_properties(cli_${T_NAME} PROPERTIES ENVIRONMENT "${glint_cli_env}" TIMEOUT 60)
 endfunction()
 
+if(GLINT_BUILD_SAMPLES OR GLINT_BUILD_TOOLS)
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  add_test(NAME cli_make_sunset_hdr
+           COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/make-environment.py ${glint_cli_out}/sunset.hdr 128)
+  set_tests_properties(cli_make_sunset_hdr PROPERTIES FIXTURES_SETUP glint_sunset_hdr)
+endif()
+
 if(GLINT_BUILD_SAMPLES)
   add_test(NAME cli_loader_marker_control
            COMMAND ${CMAKE_COMMAND} -DEXPECT_EXIT=0 "-DEXPECT_REGEX=Found manifest file.*Insert instance layer.*device: " -P
@@ -95,6 +102,20 @@ if(GLINT_BUILD_SAMPLES)
                          NO_FILE ${png} ARGS --dot /nonexistent/g.dot --out ${png})
     glint_cli_usage_test(NAME ${sample}_json_folder_missing TARGET ${p}
                          EXPECT "--json: cannot write '/nonexistent/g.json'" ARGS --json /nonexistent/g.json)
+    glint_cli_usage_test(NAME ${sample}_missing_environment TARGET ${p}
+                         EXPECT "--environment: no such file '/nonexistent/sky.hdr'" ARGS --environment /nonexistent/sky.hdr)
+    # A file that exists but is not a Radiance .hdr: a runtime error (exit 1) naming the file.
+    add_test(NAME cli_${sample}_bad_environment_file
+             COMMAND ${CMAKE_COMMAND} -DEXPECT_EXIT=1
+                     "-DEXPECT_REGEX=${p}: error: environment '.*temple_deferred.png': is not a Radiance .hdr file" -P
+                     ${CMAKE_CURRENT_SOURCE_DIR}/expect_usage_error.cmake -- $<TARGET_FILE:${p}> --environment
+                     ${PROJECT_SOURCE_DIR}/tests/golden/temple_deferred.png --size 32x18 --out ${png})
+    set_tests_properties(cli_${sample}_bad_environment_file PROPERTIES ENVIRONMENT "${GLINT_TEST_ENV}" TIMEOUT 120)
+    # scripts/make-environment.py's sunset renders (validation on: a layer message is exit 3).
+    add_test(NAME cli_${sample}_renders_with_environment
+             COMMAND ${p} --environment ${glint_cli_out}/sunset.hdr --size 64x36 --out ${glint_cli_out}/${sample}-sunset.png)
+    set_tests_properties(cli_${sample}_renders_with_environment PROPERTIES ENVIRONMENT "${GLINT_TEST_ENV}" TIMEOUT 120
+      FIXTURES_REQUIRED glint_sunset_hdr PASS_REGULAR_EXPRESSION "environment: .*sunset.hdr \\(128x64\\).*wrote ")
     add_test(NAME cli_${sample}_help_lists_exit_codes COMMAND ${p} --help)
     set_tests_properties(cli_${sample}_help_lists_exit_codes PROPERTIES
       PASS_REGULAR_EXPRESSION "Exit codes:.*0  ok.*1  runtime or scene error.*2  usage error.*3  the Vulkan validation")
@@ -127,6 +148,12 @@ if(GLINT_BUILD_TOOLS)
                        ARGS --pipeline sideways)
   glint_cli_usage_test(NAME bench_missing_scene TARGET glint-bench EXPECT "--scene: no such file '/nonexistent/s.glb'"
                        ARGS --scene /nonexistent/s.glb)
+  glint_cli_usage_test(NAME bench_missing_environment TARGET glint-bench
+                       EXPECT "--environment: no such file '/nonexistent/sky.hdr'" ARGS --environment /nonexistent/sky.hdr)
+  add_test(NAME cli_bench_runs_with_environment
+           COMMAND glint-bench --environment ${glint_cli_out}/sunset.hdr --sizes 32x18 --warmup 0 --frames 1)
+  set_tests_properties(cli_bench_runs_with_environment PROPERTIES ENVIRONMENT "${GLINT_TEST_ENV}" TIMEOUT 120
+    FIXTURES_REQUIRED glint_sunset_hdr PASS_REGULAR_EXPRESSION "scene: temple, environment .*sunset.hdr")
   glint_cli_usage_test(NAME bench_json_folder_missing TARGET glint-bench
                        EXPECT "--json: cannot write '/nonexistent/r.json'" ARGS --json /nonexistent/r.json)
   glint_cli_usage_test(NAME bench_markdown_folder_missing TARGET glint-bench

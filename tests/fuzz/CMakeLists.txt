@@ -63,3 +63,4 @@ endfunction()
 glint_add_fuzzer(fuzz_gltf_text fuzz_gltf_text.cpp fuzz_gltf_common.cpp)
 glint_add_fuzzer(fuzz_gltf_binary fuzz_gltf_binary.cpp fuzz_gltf_common.cpp)
 glint_add_fuzzer(fuzz_graph graph_fuzzer.cpp) # render-graph declaration + compile (issue 15); byte format: README.md
+glint_add_fuzzer(fuzz_hdr fuzz_hdr.cpp) # the .hdr environment decoder behind --environment

@@ -61,6 +61,8 @@ void convert(const RawOptions& raw, BenchOptions& options) {
     options.frames = static_cast<uint32_t>(cli::parseUnsigned("--frames", raw.frames, 1, kMaxFrames));
     if (options.scene != "temple")
         cli::requireInputFile("--scene", options.scene);
+    if (!options.environment.empty())
+        cli::requireInputFile("--environment", options.environment);
     cli::requireWritableOutput("--json", options.json);
     cli::requireWritableOutput("--markdown", options.markdown);
 }
@@ -95,6 +97,8 @@ std::optional<int> parseBenchOptions(int argc, char** argv, BenchOptions& option
                  "measure the device's peak ray-fetch rate and bandwidth first and report tracers and the "
                  "pyramid as fractions of them");
     app.add_option("--scene", options.scene, "'temple' or a .gltf/.glb file")->capture_default_str();
+    app.add_option("--environment", options.environment,
+                   "a Radiance .hdr equirect environment map (default: the procedural sky)");
     app.add_option("--warmup", raw.warmup, "frames rendered before measuring (0..100000)")
         ->capture_default_str();
     app.add_option("--frames", raw.frames, "measured frames per configuration (1..100000)")

@@ -22,6 +22,7 @@ struct BenchOptions {
     bool ceiling = false; // measure the device's ceiling (glint-ceiling) and report against it
     PipelineKind pipeline = PipelineKind::Deferred;
     std::string scene = "temple";
+    std::string environment; // a Radiance .hdr equirect; "" = the procedural sky
     uint32_t warmup = 5;
     uint32_t frames = 30;
     std::string json;

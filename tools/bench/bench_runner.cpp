@@ -26,13 +26,15 @@ struct BenchRunner::Impl {
     gpu::Context& ctx;
     scene::SceneGpu sceneGpu;
     PipelineKind pipeline;
+    const passes::EnvironmentMap* environment;
     passes::SceneFrame sceneFrame{ctx};
     gpu::Buffer uniforms{ctx, sizeof(scene::FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                          gpu::MemoryUsage::Upload};
     gpu::Buffer statistics{ctx, sizeof(passes::SsrStatistics), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                            gpu::MemoryUsage::Readback};
 
-    Impl(gpu::Context& c, const scene::Scene& s, PipelineKind p) : ctx(c), sceneGpu(c, s), pipeline(p) {}
+    Impl(gpu::Context& c, const scene::Scene& s, PipelineKind p, const passes::EnvironmentMap* e)
+        : ctx(c), sceneGpu(c, s), pipeline(p), environment(e) {}
 
     void frame(graph::GraphExecutor& executor, gpu::Image& output,
                std::optional<passes::SsrSettings> settings, passes::HiZBuild hizBuild) {
@@ -40,6 +42,7 @@ struct BenchRunner::Impl {
         passes::SceneFrameRequest request;
         request.pipeline = pipeline;
         request.hizBuild = hizBuild;
+        request.environment = environment;
         request.ssr = settings;
         request.camera = passes::ssrCamera(
             scene::makeFrameUniforms(sceneGpu.scene(), output.desc().width, output.desc().height));
@@ -54,8 +57,9 @@ struct BenchRunner::Impl {
     }
 };
 
-BenchRunner::BenchRunner(gpu::Context& context, const scene::Scene& scene, PipelineKind pipeline)
-    : impl_(std::make_unique<Impl>(context, scene, pipeline)) {}
+BenchRunner::BenchRunner(gpu::Context& context, const scene::Scene& scene, PipelineKind pipeline,
+                         const passes::EnvironmentMap* environment)
+    : impl_(std::make_unique<Impl>(context, scene, pipeline, environment)) {}
 BenchRunner::~BenchRunner() = default;
 
 ConfigResult BenchRunner::run(const BenchRunner::Config& config, uint32_t warmup, uint32_t frames,

@@ -33,7 +33,9 @@ struct ConfigResult {
 
 class BenchRunner {
 public:
-    BenchRunner(gpu::Context& context, const scene::Scene& scene, PipelineKind pipeline);
+    // `environment`: nullptr for the procedural sky; it must outlive the runner.
+    BenchRunner(gpu::Context& context, const scene::Scene& scene, PipelineKind pipeline,
+                const passes::EnvironmentMap* environment = nullptr);
     ~BenchRunner();
     struct Config {
         uint32_t width = 0, height = 0;

@@ -4,6 +4,7 @@
 #include "bench_config.h"
 #include "bench_report.h"
 #include "bench_runner.h"
+#include "common/environment_map.h"
 #include "exit_codes.h"
 #include "graph/graph_export.h"
 #include "run_outcome.h"
@@ -39,7 +40,10 @@ int main(int argc, char** argv) {
             std::fprintf(stderr, "glint-bench: ceiling at %ux%u\n", probe.width, probe.height);
             ceiling = ceiling::measureCeiling(context, probe);
         }
-        bench::BenchRunner runner(context, scene, options.pipeline);
+        std::unique_ptr<passes::EnvironmentMap> environment;
+        if (!options.environment.empty())
+            environment = passes::EnvironmentMap::load(context, options.environment);
+        bench::BenchRunner runner(context, scene, options.pipeline, environment.get());
         std::vector<bench::ConfigResult> results;
         for (auto [w, h] : options.sizes)
             for (const auto& tracer : options.tracers)
@@ -63,7 +67,9 @@ int main(int argc, char** argv) {
                                     runner.run({w, h, tracer, iterations, workgroup, hizStart, build},
                                                options.warmup, options.frames, options.countSteps));
                             }
-        const bench::BenchContext info{context.deviceName(), context.driverDescription(), scene.name,
+        const std::string sceneLabel =
+            environment ? scene.name + ", environment " + environment->name() : scene.name;
+        const bench::BenchContext info{context.deviceName(), context.driverDescription(), sceneLabel,
                                        &options, ceiling ? &*ceiling : nullptr};
         const std::string table = bench::resultsMarkdown(info, results);
         std::fputs(table.c_str(), stdout);
