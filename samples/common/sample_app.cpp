@@ -12,6 +12,7 @@
 #include "scene/gltf_loader.h"
 #include "ssr/ssr_pass.h"
 
+#include <chrono>
 #include <cstdio>
 #include <cstring>
 
@@ -29,8 +30,12 @@ SampleApp::SampleApp(const SampleOptions& options) : options_(options) {
     if (options.camera)
         placeCamera(scene, *options.camera);
     scene_ = std::make_unique<scene::SceneGpu>(*context_, scene);
-    if (!options.environment.empty())
+    if (!options.environment.empty()) {
+        const auto start = std::chrono::steady_clock::now();
         environment_ = passes::EnvironmentMap::load(*context_, options.environment);
+        environmentMilliseconds_ =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    }
     uniforms_ = std::make_unique<gpu::Buffer>(*context_, sizeof(scene::FrameUniforms),
                                               VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, gpu::MemoryUsage::Upload);
     output_ = std::make_unique<gpu::Image>(
@@ -92,8 +97,9 @@ void SampleApp::run(const std::function<void(graph::RenderGraph&, const FrameInp
     std::printf("scene: %s, %ux%u, %u frame(s)\n", scene_->scene().name.c_str(), options_.width,
                 options_.height, options_.frames);
     if (environment_)
-        std::printf("environment: %s (%ux%u)\n", environment_->name().c_str(),
-                    environment_->radiance().desc().width, environment_->radiance().desc().height);
+        std::printf("environment: %s (%ux%u), read, uploaded and pre-filtered in %.0f ms (wall clock)\n",
+                    environment_->name().c_str(), environment_->radiance().desc().width,
+                    environment_->radiance().desc().height, environmentMilliseconds_);
     else
         std::printf("environment: procedural sky\n");
     if (options_.ssr)

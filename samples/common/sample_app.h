@@ -47,6 +47,7 @@ private:
     std::unique_ptr<gpu::Context> context_;
     std::unique_ptr<scene::SceneGpu> scene_;
     std::unique_ptr<passes::EnvironmentMap> environment_;
+    double environmentMilliseconds_ = 0.0;
     std::unique_ptr<gpu::Buffer> uniforms_;
     std::unique_ptr<gpu::Image> output_;
     std::unique_ptr<gpu::Image> comparison_;

@@ -79,6 +79,7 @@ TEST_F(EnvironmentTest, IrradianceOfTwoHemispheresFollowsTheCosineLaw) {
         for (uint32_t x = 0; x < irradiance.width; ++x)
             worst = std::max(worst, maxDifference(texel(irradiance, x, y), expected));
     }
+    std::printf("irradiance vs the cosine law: worst %.4f (sky - ground up to 2)\n", worst);
     EXPECT_LE(worst, 0.04f) << "of a sky-ground difference of 2"; // sampling noise, the equator's filtering
     // The sharpest specular level keeps the hemispheres apart; the roughest blends them.
     const gpu::HostImage sharp = readBaked(context(), map.specular(), 0);
@@ -132,6 +133,8 @@ TEST_F(EnvironmentTest, ConstantEnvironmentGivesTheKnownLitColour) {
             }
         EXPECT_GT(floor, 1000u) << name;
         EXPECT_GT(sky, 1000u) << name;
+        std::printf("%s: worst relative error %.4f over %u floor and %u sky pixels\n", name, worst, floor,
+                    sky);
         // The G-buffer stores albedo as 8-bit sRGB: 0.5 comes back as 0.498..0.503.
         EXPECT_LE(worst, 6e-3f) << name;
     }
@@ -187,6 +190,8 @@ TEST_F(EnvironmentTest, SsrCompositeReplacesTheMapsSpecularTerm) {
                 confidence * texel(r.specular, x, y) * (texel(r.ssrReflection, x, y) - radiance);
             worst = std::max(worst, maxDifference(texel(r.ssrColor, x, y), expected));
         }
+    std::printf("composite vs scene + c W (reflection - L): worst %.4f over %zu confident pixels\n", worst,
+                confident);
     EXPECT_GT(confident, 1000u);
     EXPECT_LE(worst, 0.01f);
 }
