@@ -99,6 +99,12 @@ TEST(HdrHostile, FilesThatAreNotHdrAreRejectedByName) {
         endless += "COMMENT=aaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaa\n";
     EXPECT_NE(decodeError(bytesOf(endless)).find("header is longer than"), std::string::npos);
     try {
+        io::readHdr(std::filesystem::temp_directory_path().string());
+        ADD_FAILURE() << "a directory was read";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("is a directory"), std::string::npos) << e.what();
+    }
+    try {
         io::readHdr("/nonexistent/sky.hdr");
         ADD_FAILURE() << "a missing file was read";
     } catch (const Error& e) {
