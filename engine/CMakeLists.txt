@@ -36,6 +36,8 @@ add_library(glint_engine
   graph/render_graph.cpp
   graph/render_graph_import.cpp
   graph/vk_names.cpp
+  io/flip.cpp
+  io/float_image.cpp
   io/image_compare.cpp
   io/hdr_image.cpp
   io/image_convert.cpp

@@ -13,6 +13,8 @@ packages=(
   clang-14 libclang-rt-14-dev llvm-14
   # glint-view: window, panel, and its CTests under a virtual X server
   libglfw3-dev libimgui-dev xvfb xauth
+  # glint-reference: the ray-traced reference (Embree 3)
+  libembree-dev
 )
 
 missing=()

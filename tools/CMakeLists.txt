@@ -22,3 +22,14 @@ target_link_libraries(glint-bench PRIVATE glint::engine glint::passes glint_cli 
 # Image comparison, as the image tests do it.
 add_executable(glint-imgdiff imgdiff/image_diff.cpp)
 target_link_libraries(glint-imgdiff PRIVATE glint::engine glint_cli glint_warnings)
+
+# The ray-traced reference for SSR (Embree 3, CPU): library for the comparison tests,
+# and the glint-reference tool.
+find_package(embree 3 REQUIRED)
+add_library(glint_reference STATIC reference/shading_model.cpp reference/ray_scene.cpp reference/ggx_sampling.cpp
+                                   reference/reflection_reference.cpp reference/reference_output.cpp)
+target_include_directories(glint_reference PUBLIC reference)
+target_link_libraries(glint_reference PUBLIC glint::engine embree PRIVATE glint_warnings)
+add_executable(glint-reference reference/glint_reference.cpp ${PROJECT_SOURCE_DIR}/samples/common/camera_option.cpp)
+target_include_directories(glint-reference PRIVATE ${PROJECT_SOURCE_DIR}/samples/common)
+target_link_libraries(glint-reference PRIVATE glint_reference glint_cli glint_warnings)
