@@ -44,11 +44,18 @@ gtest_discover_tests(glint_gpu_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT
 
 # Image tests: both pipelines and glTF loading, on lavapipe with validation.
 file(GLOB glint_image_tests CONFIGURE_DEPENDS image/*.cpp)
+if(NOT TARGET glint_reference) # tools/reference (GLINT_BUILD_TOOLS): the ray-traced reference and its tests
+  list(REMOVE_ITEM glint_image_tests ${CMAKE_CURRENT_SOURCE_DIR}/image/reference_test.cpp
+       ${CMAKE_CURRENT_SOURCE_DIR}/image/reference_comparison.cpp)
+endif()
 add_executable(glint_image_tests ${glint_image_tests})
 target_compile_definitions(glint_image_tests PRIVATE
   GLINT_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
   GLINT_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/test-output")
 target_link_libraries(glint_image_tests PRIVATE glint_test_support glint::passes GTest::gtest_main glint_warnings)
+if(TARGET glint_reference)
+  target_link_libraries(glint_image_tests PRIVATE glint_reference)
+endif()
 gtest_discover_tests(glint_image_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${GLINT_TEST_ENV}" TIMEOUT 300)
 
 # Command-line tests of the samples and tools (exit codes, usage errors before any work).

@@ -160,21 +160,4 @@ RayHit RayScene::intersect(glm::vec3 origin, glm::vec3 direction, float tNear, f
     return out;
 }
 
-bool RayScene::occluded(glm::vec3 origin, glm::vec3 direction, float tNear, float tFar) const {
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
-    RTCRay ray{};
-    ray.org_x = origin.x;
-    ray.org_y = origin.y;
-    ray.org_z = origin.z;
-    ray.dir_x = direction.x;
-    ray.dir_y = direction.y;
-    ray.dir_z = direction.z;
-    ray.tnear = tNear;
-    ray.tfar = tFar;
-    ray.mask = 0xffffffffu;
-    rtcOccluded1(rtcScene_, &context, &ray);
-    return ray.tfar < 0.0f; // Embree sets tfar to -inf on a hit
-}
-
 } // namespace glint::reference

@@ -30,8 +30,6 @@ public:
 
     // Closest hit along origin + t * direction, t in (tNear, tFar). Thread-safe.
     RayHit intersect(glm::vec3 origin, glm::vec3 direction, float tNear, float tFar) const;
-    // Whether anything lies on origin + t * direction, t in (tNear, tFar). Thread-safe.
-    bool occluded(glm::vec3 origin, glm::vec3 direction, float tNear, float tFar) const;
 
     const scene::Scene& scene() const { return scene_; }
 

@@ -97,11 +97,21 @@ private:
         if (clip.w <= 0.0f || std::abs(clip.x) > clip.w || std::abs(clip.y) > clip.w || clip.z < 0.0f ||
             clip.z > clip.w)
             return ReflectionTruth::OffScreen;
-        // The main view sees q's other side: its colour there is not this one.
-        if (glm::dot(hit.geometricNormal, camera_ - q) <= 0.0f)
-            return ReflectionTruth::Occluded;
-        const glm::vec3 from = q + hit.geometricNormal * offsetFor(q);
-        if (scene_.occluded(from, glm::normalize(camera_ - from), 0.0f, glm::length(camera_ - from)))
+        // Visible means the main view shows q in its pixels: the camera ray through the
+        // pixel q projects into hits the same surface there (within a few pixel
+        // footprints, same side facing), as a screen-space tracer needs it. Points hidden
+        // behind others, seen from their other side, or thinner than a pixel (a roof's
+        // underside at a grazing angle, a contact edge) are occluded.
+        const glm::vec2 pixel = (glm::vec2(clip) / clip.w * 0.5f + 0.5f) * glm::vec2(u_.viewport);
+        const uint32_t px = std::min(uint32_t(pixel.x), uint32_t(u_.viewport.x) - 1);
+        const uint32_t py = std::min(uint32_t(pixel.y), uint32_t(u_.viewport.y) - 1);
+        const glm::vec3 direction = viewDirection(px, py);
+        const RayHit seen = scene_.intersect(camera_, direction, 0.0f, kFar);
+        const float footprint =
+            2.0f / (std::abs(u_.projection[1][1]) * u_.viewport.y); // a pixel at distance 1
+        const float tolerance = 3.0f * footprint * glm::length(q - camera_) + 1e-3f;
+        if (!seen.hit || glm::length(seen.surface.position - q) > tolerance ||
+            glm::dot(seen.surface.normal, hit.surface.normal) <= 0.8f)
             return ReflectionTruth::Occluded;
         return ReflectionTruth::Visible;
     }

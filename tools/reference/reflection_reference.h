@@ -27,10 +27,11 @@ enum class ReflectionModel : uint8_t {
 // ray: its true hit seen in the main view, the sky, or neither.
 enum class ReflectionTruth : uint8_t {
     Background, // the camera ray misses the scene: no reflection
-    Visible,    // the reflected ray hits a point the main view sees (same side facing)
+    Visible,    // the reflected ray hits a point the main view shows in its pixels (same side facing)
     Sky,        // the reflected ray leaves the scene
     OffScreen,  // the hit point projects outside the view or behind the camera
-    Occluded,   // on screen, but hidden in the main view (or its other side faces the camera)
+    Occluded,   // on screen, but the main view's pixel there shows another surface (hidden, other side,
+                // sub-pixel)
 };
 
 const char* truthName(ReflectionTruth t);

@@ -1,0 +1,68 @@
+#pragma once
+// glint's SSR reflection term against the ray-traced reference (tools/reference):
+// per pixel that SSR handles, the radiance its composite puts in place of the
+// environment's specular term, confidence x reflection + (1 - confidence) x
+// pre-filtered environment, next to the reference's true term. Pixels are kept apart
+// by what a screen-space tracer can know (the reference's mirror ray: its true hit
+// visible in the main view, or sky) and what it cannot (off-screen, occluded), so
+// tracer errors are not mixed with the limits of screen space.
+#include "io/flip.h"
+#include "io/png.h"
+#include "reflection_reference.h"
+#include "render_helpers.h"
+#include "ssr/ssr_settings.h"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace glint::testing {
+
+// One reflection configuration of the comparison: the reference's model and the
+// roughness given to every reflective material (nullopt: the scene's own). A glossy SSR
+// row is this with ReflectionModel::Ggx and SSR settings that trace GGX rays.
+struct ReflectionCase {
+    std::string name;
+    reference::ReflectionModel model = reference::ReflectionModel::Mirror;
+    std::optional<float> roughness;
+    uint32_t samples = 1;
+    passes::SsrSettings ssr{}; // the tracer is set per row
+};
+
+struct GroupFigures {
+    std::size_t pixels = 0, hits = 0;
+    double meanError = 0.0; // largest per-channel difference, display-encoded 8-bit units
+    double flipMean = 0.0;
+};
+
+// Visible splits into what the tracer hit and what it missed (its own failures).
+enum class ComparisonGroup : uint8_t {
+    Visible,
+    VisibleHit,
+    VisibleMissed,
+    Sky,
+    OffScreen,
+    Occluded,
+    CanKnow,
+    CannotKnow,
+    Count
+};
+const char* groupName(ComparisonGroup g);
+
+struct ReferenceComparison {
+    GroupFigures groups[std::size_t(ComparisonGroup::Count)];
+    std::size_t mismatched = 0; // camera ray hits a different surface than the raster view (silhouettes)
+    io::FlipMap flip;           // per compared pixel; -1 for pixels not compared
+    io::FloatImage ssrTerm;     // linear, per pixel (the reference's term where SSR does nothing)
+    const GroupFigures& operator[](ComparisonGroup g) const { return groups[std::size_t(g)]; }
+};
+
+// `ssr` is a capture (RenderOptions::capture) with SSR on, of the same scene, camera and
+// size as `frame`.
+ReferenceComparison compareWithReference(const RenderResult& ssr, const reference::ReferenceFrame& frame);
+
+// FLIP heat map (black -> red -> yellow -> white) of the compared pixels next to the
+// truth classes (reference_output.h's colours); other pixels grey.
+io::Rgba8Image comparisonHeatMap(const ReferenceComparison& c, const reference::ReferenceFrame& frame);
+
+} // namespace glint::testing

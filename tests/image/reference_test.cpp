@@ -1,0 +1,225 @@
+// The ray-traced reference (tools/reference) against the mirror-camera ground truth of
+// the floor (ssr_ground_truth.h), and glint's SSR against the reference, with the pixels
+// SSR cannot know (off-screen, occluded) kept apart from those where it can.
+#include "gpu_test.h"
+#include "reference_comparison.h"
+#include "reference_output.h"
+#include "reflection_reference.h"
+#include "render_helpers.h"
+#include "scene/builtin_scenes.h"
+#include "ssr_ground_truth.h"
+
+#include <cstdio>
+#include <cstdlib>
+
+using namespace glint;
+using glint::testing::ComparisonGroup;
+using glint::testing::GpuTest;
+using glint::testing::RenderOptions;
+using glint::testing::RenderResult;
+using glint::testing::TruthKind;
+using reference::ReflectionTruth;
+
+namespace {
+
+RenderOptions captureOptions(uint32_t width, uint32_t height, std::optional<passes::SsrSettings> ssr) {
+    RenderOptions o;
+    o.width = width;
+    o.height = height;
+    o.capture = true;
+    o.ssr = ssr;
+    return o;
+}
+
+reference::ReferenceFrame traceReference(const scene::Scene& s, uint32_t width, uint32_t height,
+                                         reference::ReflectionModel model, uint32_t samples = 1) {
+    const reference::RayScene rays(s);
+    reference::ReferenceSettings settings;
+    settings.model = model;
+    settings.samples = samples;
+    return reference::renderReference(rays, scene::makeFrameUniforms(s, width, height), settings);
+}
+
+struct FloorAgreement {
+    std::size_t compared = 0, within = 0, sameTruth = 0;
+    std::size_t confusion[5][5] = {}; // [fixture TruthKind][reference ReflectionTruth]
+    double meanError = 0.0, maxError = 0.0;
+    double withinShare() const { return compared ? double(within) / double(compared) : 0.0; }
+    double truthShare() const { return compared ? double(sameTruth) / double(compared) : 0.0; }
+};
+
+bool sameTruth(TruthKind fixture, ReflectionTruth traced) {
+    switch (fixture) {
+    case TruthKind::Visible:
+        return traced == ReflectionTruth::Visible;
+    case TruthKind::Sky:
+        return traced == ReflectionTruth::Sky;
+    case TruthKind::OffScreen:
+        return traced == ReflectionTruth::OffScreen;
+    case TruthKind::Occluded:
+        return traced == ReflectionTruth::Occluded;
+    case TruthKind::NotFloor:
+        break;
+    }
+    return false;
+}
+
+// Floor pixels of the fixture whose camera ray also hits the floor in the reference
+// (silhouette pixels may differ by rasterization): the reference's reflection term
+// against the mirror camera's colour, display-encoded 8-bit units.
+FloorAgreement floorAgreement(const glint::testing::MirrorTruth& truth,
+                              const reference::ReferenceFrame& frame, float tolerance) {
+    FloorAgreement a;
+    for (uint32_t y = 0; y < truth.height; ++y)
+        for (uint32_t x = 0; x < truth.width; ++x) {
+            const auto& t = truth.at(x, y);
+            const std::size_t i = frame.index(x, y);
+            if (t.kind == TruthKind::NotFloor || frame.truth[i] == ReflectionTruth::Background ||
+                std::abs(frame.position[i].y) > 1e-3f)
+                continue;
+            const glm::vec3 d = glm::abs(glint::testing::displayValue(frame.reflection.pixels[i]) -
+                                         glint::testing::displayValue(t.mirrorColor));
+            const double e = std::max(d.x, std::max(d.y, d.z));
+            ++a.compared;
+            a.meanError += e;
+            a.maxError = std::max(a.maxError, e);
+            a.within += e <= tolerance;
+            a.sameTruth += sameTruth(t.kind, frame.truth[i]);
+            ++a.confusion[std::size_t(t.kind)][std::size_t(frame.truth[i])];
+        }
+    if (a.compared)
+        a.meanError /= double(a.compared);
+    return a;
+}
+
+// The stated tolerance: 2/255 per channel (display-encoded) on at least 97 % of the floor.
+// What differs between the two: the G-buffer's 8-bit albedo, rasterized vs traced
+// silhouettes of the reflected objects, float order of the projection.
+constexpr float kFloorTolerance = 2.0f;
+constexpr double kFloorWithinShare = 0.97;
+
+} // namespace
+
+TEST_F(GpuTest, ReferenceMirrorAgreesWithTheMirrorCameraGroundTruthOnTheFloor) {
+    const scene::Scene temple = scene::makeTempleScene();
+    const RenderOptions options = captureOptions(320, 180, std::nullopt);
+    const RenderResult main = glint::testing::renderScene(context(), temple, options);
+    const auto truth = glint::testing::buildMirrorTruth(context(), temple, main, options);
+
+    const auto mirror = traceReference(temple, 320, 180, reference::ReflectionModel::Mirror);
+    const FloorAgreement a = floorAgreement(truth, mirror, kFloorTolerance);
+    std::printf("[ reference ] floor: %zu pixels, mean error %.3f, max %.1f, within %.0f/255 %.2f %%, same "
+                "truth class %.2f %%\n",
+                a.compared, a.meanError, a.maxError, double(kFloorTolerance), a.withinShare() * 100.0,
+                a.truthShare() * 100.0);
+    for (int k = 1; k < 5; ++k)
+        std::printf(
+            "[ reference ] fixture %d: background %zu, visible %zu, sky %zu, off-screen %zu, occluded %zu\n",
+            k, a.confusion[k][0], a.confusion[k][1], a.confusion[k][2], a.confusion[k][3], a.confusion[k][4]);
+    EXPECT_GT(a.compared, 10000u);
+    EXPECT_GE(a.withinShare(), kFloorWithinShare);
+    EXPECT_LT(a.meanError, 1.0);
+    EXPECT_GE(a.truthShare(), 0.97) << "visible/sky/off-screen/occluded as the fixture decides them";
+
+    // The check means something: a slightly glossy floor (GGX, roughness 0.15) is not a mirror.
+    const auto glossy = traceReference(reference::withReflectiveRoughness(temple, 0.15f), 320, 180,
+                                       reference::ReflectionModel::Ggx, 16);
+    const FloorAgreement g = floorAgreement(truth, glossy, kFloorTolerance);
+    std::printf("[ reference ] glossy 0.15 as a mirror: within %.2f %%, mean error %.2f\n",
+                g.withinShare() * 100.0, g.meanError);
+    EXPECT_LT(g.withinShare(), kFloorWithinShare);
+}
+
+TEST_F(GpuTest, ReferenceComparisonKeepsWhatSsrCannotKnowApart) {
+    const scene::Scene temple = scene::makeTempleScene();
+    const auto frame = traceReference(temple, 320, 180, reference::ReflectionModel::Mirror);
+    for (passes::SsrTracer tracer : {passes::SsrTracer::LinearV2, passes::SsrTracer::HiZ}) {
+        SCOPED_TRACE(passes::tracerName(tracer));
+        passes::SsrSettings settings;
+        settings.tracer = tracer;
+        const RenderResult r =
+            glint::testing::renderScene(context(), temple, captureOptions(320, 180, settings));
+        const auto c = glint::testing::compareWithReference(r, frame);
+        for (ComparisonGroup g :
+             {ComparisonGroup::VisibleHit, ComparisonGroup::VisibleMissed, ComparisonGroup::Sky,
+              ComparisonGroup::OffScreen, ComparisonGroup::Occluded})
+            std::printf("[ reference ] %s %s: %zu pixels, %zu hits, mean error %.2f, FLIP %.4f\n",
+                        passes::tracerName(tracer), glint::testing::groupName(g), c[g].pixels, c[g].hits,
+                        c[g].meanError, c[g].flipMean);
+        const auto& can = c[ComparisonGroup::CanKnow];
+        const auto& cannot = c[ComparisonGroup::CannotKnow];
+        EXPECT_GT(c[ComparisonGroup::Visible].pixels, 5000u);
+        EXPECT_GT(cannot.pixels, 500u);
+        EXPECT_LT(c.mismatched, (can.pixels + cannot.pixels) / 20) << "camera rays and raster disagree";
+        // On what it can know SSR is close to the truth; where it cannot, it is not.
+        EXPECT_GT(double(c[ComparisonGroup::Visible].hits), 0.9 * double(c[ComparisonGroup::Visible].pixels));
+        EXPECT_LT(can.flipMean, 0.5 * cannot.flipMean);
+    }
+}
+
+// Report mode (not a CI check): GLINT_REFERENCE_REPORT=DIR writes the comparison table
+// (reference.md) and heat maps at 1280x720 (GLINT_REFERENCE_SIZE=WxH to change) into
+// DIR; docs/QUALITY.md's "Ray-traced reference" section and docs/quality/ come from it.
+TEST_F(GpuTest, ReferenceComparisonReport) {
+    const char* dir = std::getenv("GLINT_REFERENCE_REPORT");
+    if (!dir)
+        GTEST_SKIP() << "set GLINT_REFERENCE_REPORT=DIR to write the ray-traced reference comparison";
+    uint32_t width = 1280, height = 720;
+    if (const char* size = std::getenv("GLINT_REFERENCE_SIZE")) {
+
+        ASSERT_EQ(std::sscanf(size, "%ux%u", &width, &height), 2) << "GLINT_REFERENCE_SIZE must be WxH";
+    }
+    const std::string out(dir);
+    const scene::Scene temple = scene::makeTempleScene();
+    // Glossy SSR rows: add a case with model Ggx, the roughness and the SSR settings
+    // that trace GGX rays (issue 11 items 1-3) once they exist.
+    std::vector<glint::testing::ReflectionCase> cases;
+    cases.push_back({"mirror", reference::ReflectionModel::Mirror, std::nullopt, 1, {}});
+    cases.push_back(
+        {"ggx 256 spp (SSR mirror-only)", reference::ReflectionModel::Ggx, std::nullopt, 256, {}});
+    FILE* table = std::fopen((out + "/reference.md").c_str(), "w");
+    ASSERT_NE(table, nullptr) << "cannot write " << out << "/reference.md";
+    std::fprintf(
+        table,
+        "| tracer | reference | pixels | visible | sky | off-screen | occluded | can know | cannot know |\n"
+        "|---|---|---|---|---|---|---|---|---|\n");
+    for (const auto& rc : cases) {
+        const scene::Scene s =
+            rc.roughness ? reference::withReflectiveRoughness(temple, *rc.roughness) : temple;
+        const auto frame = traceReference(s, width, height, rc.model, rc.samples);
+        reference::writeReferenceFiles(out + "/reference_" + std::to_string(&rc - cases.data()), frame);
+        if (rc.model == reference::ReflectionModel::Ggx) { // convergence: against a quarter of the samples
+            const auto quarter = traceReference(s, width, height, rc.model, std::max(1u, rc.samples / 4));
+            const auto noise = io::computeFlip(reference::displayValues(frame.reflection),
+                                               reference::displayValues(quarter.reflection));
+            std::fprintf(table, "| (reference noise) | %s vs %u spp | | | | | | FLIP %.4f | |\n",
+                         rc.name.c_str(), std::max(1u, rc.samples / 4), noise.mean());
+        }
+        for (passes::SsrTracer tracer : {passes::SsrTracer::LinearV2, passes::SsrTracer::HiZ}) {
+            passes::SsrSettings settings = rc.ssr;
+            settings.tracer = tracer;
+            const RenderResult r =
+                glint::testing::renderScene(context(), s, captureOptions(width, height, settings));
+            const auto c = glint::testing::compareWithReference(r, frame);
+            std::fprintf(
+                table, "| %s | %s | %zu (%zu mismatched) |", passes::tracerName(tracer), rc.name.c_str(),
+                c[ComparisonGroup::CanKnow].pixels + c[ComparisonGroup::CannotKnow].pixels, c.mismatched);
+            for (ComparisonGroup g :
+                 {ComparisonGroup::Visible, ComparisonGroup::Sky, ComparisonGroup::OffScreen,
+                  ComparisonGroup::Occluded, ComparisonGroup::CanKnow, ComparisonGroup::CannotKnow})
+                std::fprintf(table, " %zu: %.2f / %.4f (hits %.0f %%) |", c[g].pixels, c[g].meanError,
+                             c[g].flipMean,
+                             c[g].pixels ? 100.0 * double(c[g].hits) / double(c[g].pixels) : 0.0);
+            std::fprintf(table, "\n");
+            std::fflush(table);
+            char name[160];
+            std::snprintf(name, sizeof name, "/reference_%s_%s.png", passes::tracerName(tracer),
+                          rc.model == reference::ReflectionModel::Mirror ? "mirror" : "ggx");
+            io::writePng(out + name, glint::testing::comparisonHeatMap(c, frame));
+            std::snprintf(name, sizeof name, "/ssr_term_%s_%s.png", passes::tracerName(tracer),
+                          rc.model == reference::ReflectionModel::Mirror ? "mirror" : "ggx");
+            io::writePng(out + name, reference::displayImage(c.ssrTerm));
+        }
+    }
+    std::fclose(table);
+}
