@@ -185,3 +185,38 @@ if(GLINT_BUILD_TOOLS)
     PASS_REGULAR_EXPRESSION "Exit codes:.*1  the images differ.*2  usage error")
   add_test(NAME cli_imgdiff_same_image_matches COMMAND glint-imgdiff ${golden} ${golden})
 endif()
+
+# glint-reference (tools/reference): usage errors exit 2 before any tracing and write nothing.
+if(TARGET glint-reference)
+  set(p glint-reference)
+  set(base "${glint_cli_out}/reference-not-written")
+  glint_cli_usage_test(NAME reference_unknown_option TARGET ${p} EXPECT "usage error: .*--bogus" ARGS --bogus)
+  glint_cli_usage_test(NAME reference_unknown_model TARGET ${p} EXPECT "--model: unknown model 'phong' \\(mirror, ggx\\)"
+                       NO_FILE ${base}-reflection.png ARGS --model phong --out ${base})
+  glint_cli_usage_test(NAME reference_samples_zero TARGET ${p} EXPECT "--samples: '0' is out of range"
+                       NO_FILE ${base}-reflection.pfm ARGS --samples 0 --out ${base})
+  glint_cli_usage_test(NAME reference_size_garbage TARGET ${p} EXPECT "--size: '64x36abc' is not WxH" ARGS --size 64x36abc)
+  glint_cli_usage_test(NAME reference_roughness_nan TARGET ${p} EXPECT "--roughness: 'nan' is not finite"
+                       ARGS --roughness nan)
+  glint_cli_usage_test(NAME reference_camera_malformed TARGET ${p} EXPECT "--camera: must be x,y,z:tx,ty,tz"
+                       ARGS --camera 1,2:3,4,5)
+  glint_cli_usage_test(NAME reference_scene_missing TARGET ${p} EXPECT "--scene: no such file '/nonexistent/s.gltf'"
+                       ARGS --scene /nonexistent/s.gltf)
+  glint_cli_usage_test(NAME reference_out_folder_missing TARGET ${p}
+                       EXPECT "--out: cannot write '/nonexistent/r-reflection.png'" ARGS --out /nonexistent/r)
+  add_test(NAME cli_reference_help_lists_exit_codes COMMAND ${p} --help)
+  set_tests_properties(cli_reference_help_lists_exit_codes PROPERTIES PASS_REGULAR_EXPRESSION "Exit codes:.*2  usage error")
+  # A scene file that is not glTF is a scene error (exit 1) naming the file.
+  add_test(NAME cli_reference_bad_scene_file
+           COMMAND ${CMAKE_COMMAND} -DEXPECT_EXIT=1 "-DEXPECT_REGEX=glint-reference: error: .*temple_deferred.png" -P
+                   ${CMAKE_CURRENT_SOURCE_DIR}/expect_usage_error.cmake -- $<TARGET_FILE:${p}> --scene
+                   ${PROJECT_SOURCE_DIR}/tests/golden/temple_deferred.png --size 16x9 --out ${glint_cli_out}/reference-bad)
+  # A tiny run of each model writes every file.
+  foreach(model mirror ggx)
+    add_test(NAME cli_reference_runs_${model}
+             COMMAND ${p} --size 32x18 --model ${model} --samples 4 --threads 2 --camera 3,1.5,6:0,0.8,0
+                     --out ${glint_cli_out}/reference-${model})
+    set_tests_properties(cli_reference_runs_${model} PROPERTIES
+      PASS_REGULAR_EXPRESSION "wrote .*reference-${model}-reflection.pfm.*wrote .*reference-${model}-truth.png")
+  endforeach()
+endif()

@@ -109,16 +109,30 @@ ReferenceComparison compareWithReference(const RenderResult& ssr, const referenc
             group[i] = g;
             hit[i] = status.z == float(passes::SsrStatus::Hit);
         }
+    // The perfect screen-space tracer: full confidence in the main view's colour at the true point.
+    io::FloatImage bestTerm = c.ssrTerm;
+    for (std::size_t i = 0; i < group.size(); ++i)
+        if (group[i] == ComparisonGroup::Visible) {
+            const glm::vec2 q = frame.truePixel[i];
+            bestTerm.pixels[i] = glm::vec3(
+                texel(ssr.sceneColor, std::min(uint32_t(q.x), w - 1), std::min(uint32_t(q.y), h - 1)));
+        }
     const io::FloatImage reference = reference::displayValues(frame.reflection);
     const io::FloatImage test = reference::displayValues(c.ssrTerm);
+    const io::FloatImage best = reference::displayValues(bestTerm);
     c.flip = io::computeFlip(reference, test);
-    double errorSum[std::size_t(ComparisonGroup::Count)] = {},
-           flipSum[std::size_t(ComparisonGroup::Count)] = {};
+    const io::FlipMap bestFlip = io::computeFlip(reference, best);
+    constexpr std::size_t kGroups = std::size_t(ComparisonGroup::Count);
+    double errorSum[kGroups] = {}, flipSum[kGroups] = {}, bestErrorSum[kGroups] = {}, bestFlipSum[kGroups] = {};
+    auto maxChannel = [](glm::vec3 a, glm::vec3 b) {
+        const glm::vec3 d = glm::abs(a - b) * 255.0f;
+        return double(std::max(d.x, std::max(d.y, d.z)));
+    };
     for (std::size_t i = 0; i < group.size(); ++i) {
         if (!group[i])
             continue;
-        const glm::vec3 d = glm::abs(test.pixels[i] - reference.pixels[i]) * 255.0f;
-        const double error = std::max(d.x, std::max(d.y, d.z));
+        const double error = maxChannel(test.pixels[i], reference.pixels[i]);
+        const double bestError = maxChannel(best.pixels[i], reference.pixels[i]);
         const bool canKnow = *group[i] == ComparisonGroup::Visible || *group[i] == ComparisonGroup::Sky;
         std::vector<ComparisonGroup> groups{*group[i],
                                             canKnow ? ComparisonGroup::CanKnow : ComparisonGroup::CannotKnow};
@@ -130,12 +144,16 @@ ReferenceComparison compareWithReference(const RenderResult& ssr, const referenc
             f.hits += hit[i];
             errorSum[std::size_t(g)] += error;
             flipSum[std::size_t(g)] += c.flip.error[i];
+            bestErrorSum[std::size_t(g)] += bestError;
+            bestFlipSum[std::size_t(g)] += bestFlip.error[i];
         }
     }
-    for (std::size_t g = 0; g < std::size_t(ComparisonGroup::Count); ++g)
+    for (std::size_t g = 0; g < kGroups; ++g)
         if (c.groups[g].pixels) {
             c.groups[g].meanError = errorSum[g] / double(c.groups[g].pixels);
             c.groups[g].flipMean = flipSum[g] / double(c.groups[g].pixels);
+            c.groups[g].bestMeanError = bestErrorSum[g] / double(c.groups[g].pixels);
+            c.groups[g].bestFlipMean = bestFlipSum[g] / double(c.groups[g].pixels);
         }
     // Pixels outside the compared set carry the reference on both sides; FLIP's filters
     // still spread the compared pixels' differences a little into them, so the maps show

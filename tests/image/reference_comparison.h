@@ -33,6 +33,10 @@ struct GroupFigures {
     std::size_t pixels = 0, hits = 0;
     double meanError = 0.0; // largest per-channel difference, display-encoded 8-bit units
     double flipMean = 0.0;
+    // A perfect screen-space tracer on visible truth: the main view's colour at the
+    // pixel of the true point. What remains is view-dependent shading no screen-space
+    // method recovers; the gap to meanError/flipMean is the tracer's.
+    double bestMeanError = 0.0, bestFlipMean = 0.0;
 };
 
 // Visible splits into what the tracer hit and what it missed (its own failures).

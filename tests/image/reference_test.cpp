@@ -143,9 +143,11 @@ TEST_F(GpuTest, ReferenceComparisonKeepsWhatSsrCannotKnowApart) {
         for (ComparisonGroup g :
              {ComparisonGroup::VisibleHit, ComparisonGroup::VisibleMissed, ComparisonGroup::Sky,
               ComparisonGroup::OffScreen, ComparisonGroup::Occluded})
-            std::printf("[ reference ] %s %s: %zu pixels, %zu hits, mean error %.2f, FLIP %.4f\n",
-                        passes::tracerName(tracer), glint::testing::groupName(g), c[g].pixels, c[g].hits,
-                        c[g].meanError, c[g].flipMean);
+            std::printf(
+                "[ reference ] %s %s: %zu pixels, %zu hits, mean error %.2f (best %.2f), FLIP %.4f (best "
+                "%.4f)\n",
+                passes::tracerName(tracer), glint::testing::groupName(g), c[g].pixels, c[g].hits,
+                c[g].meanError, c[g].bestMeanError, c[g].flipMean, c[g].bestFlipMean);
         const auto& can = c[ComparisonGroup::CanKnow];
         const auto& cannot = c[ComparisonGroup::CannotKnow];
         EXPECT_GT(c[ComparisonGroup::Visible].pixels, 5000u);

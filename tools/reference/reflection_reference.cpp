@@ -22,6 +22,7 @@ struct PixelResult {
     float roughness = 0.0f;
     bool reflective = false;
     ReflectionTruth truth = ReflectionTruth::Background;
+    glm::vec2 truePixel{0.0f};
 };
 
 class PixelTracer {
@@ -48,7 +49,7 @@ public:
         const glm::vec3 origin = s.position + primary.geometricNormal * offsetFor(s.position);
         const glm::vec3 mirror = glm::reflect(direction, s.normal);
         const RayHit mirrorHit = scene_.intersect(origin, mirror, 0.0f, kFar);
-        out.truth = classify(mirrorHit);
+        out.truth = classify(mirrorHit, out.truePixel);
         if (settings_.model == ReflectionModel::Mirror) {
             out.reflection = radiance(origin, mirror, mirrorHit);
         } else {
@@ -89,7 +90,7 @@ private:
         return shadeSurface(hit.surface, origin, lighting_).color;
     }
 
-    ReflectionTruth classify(const RayHit& hit) const {
+    ReflectionTruth classify(const RayHit& hit, glm::vec2& truePixel) const {
         if (!hit.hit)
             return ReflectionTruth::Sky;
         const glm::vec3 q = hit.surface.position;
@@ -103,6 +104,7 @@ private:
         // behind others, seen from their other side, or thinner than a pixel (a roof's
         // underside at a grazing angle, a contact edge) are occluded.
         const glm::vec2 pixel = (glm::vec2(clip) / clip.w * 0.5f + 0.5f) * glm::vec2(u_.viewport);
+        truePixel = pixel;
         const uint32_t px = std::min(uint32_t(pixel.x), uint32_t(u_.viewport.x) - 1);
         const uint32_t py = std::min(uint32_t(pixel.y), uint32_t(u_.viewport.y) - 1);
         const glm::vec3 direction = viewDirection(px, py);
@@ -150,6 +152,7 @@ ReferenceFrame renderReference(const RayScene& scene, const scene::FrameUniforms
     const std::size_t n = std::size_t(f.width) * f.height;
     f.truth.assign(n, ReflectionTruth::Background);
     f.position.assign(n, glm::vec3(0.0f));
+    f.truePixel.assign(n, glm::vec2(0.0f));
     f.roughness.assign(n, 0.0f);
     f.reflective.assign(n, 0);
     const PixelTracer tracer(scene, u, settings);
@@ -163,6 +166,7 @@ ReferenceFrame renderReference(const RayScene& scene, const scene::FrameUniforms
                 f.specularWeight.pixels[i] = r.specularWeight;
                 f.shaded.pixels[i] = r.shaded;
                 f.truth[i] = r.truth;
+                f.truePixel[i] = r.truePixel;
                 f.position[i] = r.position;
                 f.roughness[i] = r.roughness;
                 f.reflective[i] = r.reflective;

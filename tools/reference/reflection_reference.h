@@ -46,9 +46,10 @@ struct ReferenceFrame {
     uint32_t width = 0, height = 0;
     io::FloatImage reflection, specularWeight, shaded;
     std::vector<ReflectionTruth> truth;
-    std::vector<glm::vec3> position; // the camera ray's hit (to match a raster view's pixels)
-    std::vector<float> roughness;    // the surface's, as the G-buffer stores it
-    std::vector<uint8_t> reflective; // the material's reflection mask
+    std::vector<glm::vec3> position;  // the camera ray's hit (to match a raster view's pixels)
+    std::vector<glm::vec2> truePixel; // where the mirror ray's hit projects in the main view (pixels)
+    std::vector<float> roughness;     // the surface's, as the G-buffer stores it
+    std::vector<uint8_t> reflective;  // the material's reflection mask
 
     std::size_t index(uint32_t x, uint32_t y) const { return std::size_t(y) * width + x; }
 };
