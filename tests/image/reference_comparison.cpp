@@ -51,6 +51,25 @@ glm::u8vec3 heat(float t) { // black -> red -> yellow -> white
 
 } // namespace
 
+RenderOptions referenceCaptureOptions(uint32_t width, uint32_t height,
+                                      std::optional<passes::SsrSettings> ssr) {
+    RenderOptions o;
+    o.width = width;
+    o.height = height;
+    o.capture = true;
+    o.ssr = ssr;
+    return o;
+}
+
+reference::ReferenceFrame traceReference(const scene::Scene& s, uint32_t width, uint32_t height,
+                                         reference::ReflectionModel model, uint32_t samples) {
+    const reference::RayScene rays(s);
+    reference::ReferenceSettings settings;
+    settings.model = model;
+    settings.samples = samples;
+    return reference::renderReference(rays, scene::makeFrameUniforms(s, width, height), settings);
+}
+
 const char* groupName(ComparisonGroup g) {
     switch (g) {
     case ComparisonGroup::Visible:
@@ -123,7 +142,8 @@ ReferenceComparison compareWithReference(const RenderResult& ssr, const referenc
     c.flip = io::computeFlip(reference, test);
     const io::FlipMap bestFlip = io::computeFlip(reference, best);
     constexpr std::size_t kGroups = std::size_t(ComparisonGroup::Count);
-    double errorSum[kGroups] = {}, flipSum[kGroups] = {}, bestErrorSum[kGroups] = {}, bestFlipSum[kGroups] = {};
+    double errorSum[kGroups] = {}, flipSum[kGroups] = {}, bestErrorSum[kGroups] = {},
+           bestFlipSum[kGroups] = {};
     auto maxChannel = [](glm::vec3 a, glm::vec3 b) {
         const glm::vec3 d = glm::abs(a - b) * 255.0f;
         return double(std::max(d.x, std::max(d.y, d.z)));

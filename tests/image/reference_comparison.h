@@ -61,6 +61,13 @@ struct ReferenceComparison {
     const GroupFigures& operator[](ComparisonGroup g) const { return groups[std::size_t(g)]; }
 };
 
+// A capture of the main view at this size, SSR as given (nullopt: off).
+RenderOptions referenceCaptureOptions(uint32_t width, uint32_t height,
+                                      std::optional<passes::SsrSettings> ssr);
+// The reference for the scene's camera at this size.
+reference::ReferenceFrame traceReference(const scene::Scene& scene, uint32_t width, uint32_t height,
+                                         reference::ReflectionModel model, uint32_t samples = 1);
+
 // `ssr` is a capture (RenderOptions::capture) with SSR on, of the same scene, camera and
 // size as `frame`.
 ReferenceComparison compareWithReference(const RenderResult& ssr, const reference::ReferenceFrame& frame);

@@ -22,24 +22,6 @@ using reference::ReflectionTruth;
 
 namespace {
 
-RenderOptions captureOptions(uint32_t width, uint32_t height, std::optional<passes::SsrSettings> ssr) {
-    RenderOptions o;
-    o.width = width;
-    o.height = height;
-    o.capture = true;
-    o.ssr = ssr;
-    return o;
-}
-
-reference::ReferenceFrame traceReference(const scene::Scene& s, uint32_t width, uint32_t height,
-                                         reference::ReflectionModel model, uint32_t samples = 1) {
-    const reference::RayScene rays(s);
-    reference::ReferenceSettings settings;
-    settings.model = model;
-    settings.samples = samples;
-    return reference::renderReference(rays, scene::makeFrameUniforms(s, width, height), settings);
-}
-
 struct FloorAgreement {
     std::size_t compared = 0, within = 0, sameTruth = 0;
     std::size_t confusion[5][5] = {}; // [fixture TruthKind][reference ReflectionTruth]
@@ -102,11 +84,11 @@ constexpr double kFloorWithinShare = 0.97;
 
 TEST_F(GpuTest, ReferenceMirrorAgreesWithTheMirrorCameraGroundTruthOnTheFloor) {
     const scene::Scene temple = scene::makeTempleScene();
-    const RenderOptions options = captureOptions(320, 180, std::nullopt);
+    const RenderOptions options = glint::testing::referenceCaptureOptions(320, 180, std::nullopt);
     const RenderResult main = glint::testing::renderScene(context(), temple, options);
     const auto truth = glint::testing::buildMirrorTruth(context(), temple, main, options);
 
-    const auto mirror = traceReference(temple, 320, 180, reference::ReflectionModel::Mirror);
+    const auto mirror = glint::testing::traceReference(temple, 320, 180, reference::ReflectionModel::Mirror);
     const FloorAgreement a = floorAgreement(truth, mirror, kFloorTolerance);
     std::printf("[ reference ] floor: %zu pixels, mean error %.3f, max %.1f, within %.0f/255 %.2f %%, same "
                 "truth class %.2f %%\n",
@@ -122,8 +104,8 @@ TEST_F(GpuTest, ReferenceMirrorAgreesWithTheMirrorCameraGroundTruthOnTheFloor) {
     EXPECT_GE(a.truthShare(), 0.97) << "visible/sky/off-screen/occluded as the fixture decides them";
 
     // The check means something: a slightly glossy floor (GGX, roughness 0.15) is not a mirror.
-    const auto glossy = traceReference(reference::withReflectiveRoughness(temple, 0.15f), 320, 180,
-                                       reference::ReflectionModel::Ggx, 16);
+    const auto glossy = glint::testing::traceReference(reference::withReflectiveRoughness(temple, 0.15f), 320,
+                                                       180, reference::ReflectionModel::Ggx, 16);
     const FloorAgreement g = floorAgreement(truth, glossy, kFloorTolerance);
     std::printf("[ reference ] glossy 0.15 as a mirror: within %.2f %%, mean error %.2f\n",
                 g.withinShare() * 100.0, g.meanError);
@@ -132,13 +114,13 @@ TEST_F(GpuTest, ReferenceMirrorAgreesWithTheMirrorCameraGroundTruthOnTheFloor) {
 
 TEST_F(GpuTest, ReferenceComparisonKeepsWhatSsrCannotKnowApart) {
     const scene::Scene temple = scene::makeTempleScene();
-    const auto frame = traceReference(temple, 320, 180, reference::ReflectionModel::Mirror);
+    const auto frame = glint::testing::traceReference(temple, 320, 180, reference::ReflectionModel::Mirror);
     for (passes::SsrTracer tracer : {passes::SsrTracer::LinearV2, passes::SsrTracer::HiZ}) {
         SCOPED_TRACE(passes::tracerName(tracer));
         passes::SsrSettings settings;
         settings.tracer = tracer;
-        const RenderResult r =
-            glint::testing::renderScene(context(), temple, captureOptions(320, 180, settings));
+        const RenderResult r = glint::testing::renderScene(
+            context(), temple, glint::testing::referenceCaptureOptions(320, 180, settings));
         const auto c = glint::testing::compareWithReference(r, frame);
         for (ComparisonGroup g :
              {ComparisonGroup::VisibleHit, ComparisonGroup::VisibleMissed, ComparisonGroup::Sky,
@@ -157,71 +139,4 @@ TEST_F(GpuTest, ReferenceComparisonKeepsWhatSsrCannotKnowApart) {
         EXPECT_GT(double(c[ComparisonGroup::Visible].hits), 0.9 * double(c[ComparisonGroup::Visible].pixels));
         EXPECT_LT(can.flipMean, 0.5 * cannot.flipMean);
     }
-}
-
-// Report mode (not a CI check): GLINT_REFERENCE_REPORT=DIR writes the comparison table
-// (reference.md) and heat maps at 1280x720 (GLINT_REFERENCE_SIZE=WxH to change) into
-// DIR; docs/QUALITY.md's "Ray-traced reference" section and docs/quality/ come from it.
-TEST_F(GpuTest, ReferenceComparisonReport) {
-    const char* dir = std::getenv("GLINT_REFERENCE_REPORT");
-    if (!dir)
-        GTEST_SKIP() << "set GLINT_REFERENCE_REPORT=DIR to write the ray-traced reference comparison";
-    uint32_t width = 1280, height = 720;
-    if (const char* size = std::getenv("GLINT_REFERENCE_SIZE")) {
-
-        ASSERT_EQ(std::sscanf(size, "%ux%u", &width, &height), 2) << "GLINT_REFERENCE_SIZE must be WxH";
-    }
-    const std::string out(dir);
-    const scene::Scene temple = scene::makeTempleScene();
-    // Glossy SSR rows: add a case with model Ggx, the roughness and the SSR settings
-    // that trace GGX rays (issue 11 items 1-3) once they exist.
-    std::vector<glint::testing::ReflectionCase> cases;
-    cases.push_back({"mirror", reference::ReflectionModel::Mirror, std::nullopt, 1, {}});
-    cases.push_back(
-        {"ggx 256 spp (SSR mirror-only)", reference::ReflectionModel::Ggx, std::nullopt, 256, {}});
-    FILE* table = std::fopen((out + "/reference.md").c_str(), "w");
-    ASSERT_NE(table, nullptr) << "cannot write " << out << "/reference.md";
-    std::fprintf(
-        table,
-        "| tracer | reference | pixels | visible | sky | off-screen | occluded | can know | cannot know |\n"
-        "|---|---|---|---|---|---|---|---|---|\n");
-    for (const auto& rc : cases) {
-        const scene::Scene s =
-            rc.roughness ? reference::withReflectiveRoughness(temple, *rc.roughness) : temple;
-        const auto frame = traceReference(s, width, height, rc.model, rc.samples);
-        reference::writeReferenceFiles(out + "/reference_" + std::to_string(&rc - cases.data()), frame);
-        if (rc.model == reference::ReflectionModel::Ggx) { // convergence: against a quarter of the samples
-            const auto quarter = traceReference(s, width, height, rc.model, std::max(1u, rc.samples / 4));
-            const auto noise = io::computeFlip(reference::displayValues(frame.reflection),
-                                               reference::displayValues(quarter.reflection));
-            std::fprintf(table, "| (reference noise) | %s vs %u spp | | | | | | FLIP %.4f | |\n",
-                         rc.name.c_str(), std::max(1u, rc.samples / 4), noise.mean());
-        }
-        for (passes::SsrTracer tracer : {passes::SsrTracer::LinearV2, passes::SsrTracer::HiZ}) {
-            passes::SsrSettings settings = rc.ssr;
-            settings.tracer = tracer;
-            const RenderResult r =
-                glint::testing::renderScene(context(), s, captureOptions(width, height, settings));
-            const auto c = glint::testing::compareWithReference(r, frame);
-            std::fprintf(
-                table, "| %s | %s | %zu (%zu mismatched) |", passes::tracerName(tracer), rc.name.c_str(),
-                c[ComparisonGroup::CanKnow].pixels + c[ComparisonGroup::CannotKnow].pixels, c.mismatched);
-            for (ComparisonGroup g :
-                 {ComparisonGroup::Visible, ComparisonGroup::Sky, ComparisonGroup::OffScreen,
-                  ComparisonGroup::Occluded, ComparisonGroup::CanKnow, ComparisonGroup::CannotKnow})
-                std::fprintf(table, " %zu: %.2f / %.4f (hits %.0f %%) |", c[g].pixels, c[g].meanError,
-                             c[g].flipMean,
-                             c[g].pixels ? 100.0 * double(c[g].hits) / double(c[g].pixels) : 0.0);
-            std::fprintf(table, "\n");
-            std::fflush(table);
-            char name[160];
-            std::snprintf(name, sizeof name, "/reference_%s_%s.png", passes::tracerName(tracer),
-                          rc.model == reference::ReflectionModel::Mirror ? "mirror" : "ggx");
-            io::writePng(out + name, glint::testing::comparisonHeatMap(c, frame));
-            std::snprintf(name, sizeof name, "/ssr_term_%s_%s.png", passes::tracerName(tracer),
-                          rc.model == reference::ReflectionModel::Mirror ? "mirror" : "ggx");
-            io::writePng(out + name, reference::displayImage(c.ssrTerm));
-        }
-    }
-    std::fclose(table);
 }
