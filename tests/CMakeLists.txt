@@ -20,8 +20,14 @@ target_link_libraries(glint_test_support PUBLIC glint::engine GTest::gtest glint
 
 # Unit tests: no GPU, no Vulkan calls.
 file(GLOB glint_unit_tests CONFIGURE_DEPENDS unit/*.cpp)
+if(NOT TARGET glint_reference) # tools/reference (GLINT_BUILD_TOOLS)
+  list(REMOVE_ITEM glint_unit_tests ${CMAKE_CURRENT_SOURCE_DIR}/unit/ggx_sampling_test.cpp)
+endif()
 add_executable(glint_unit_tests ${glint_unit_tests})
 target_link_libraries(glint_unit_tests PRIVATE glint::engine GTest::gtest_main glint_warnings)
+if(TARGET glint_reference)
+  target_link_libraries(glint_unit_tests PRIVATE glint_reference)
+endif()
 gtest_discover_tests(glint_unit_tests DISCOVERY_TIMEOUT 60)
 
 # Graph compiler tests: plain data in, plan out, no GPU.
