@@ -122,7 +122,7 @@ ReferenceComparison compareWithReference(const RenderResult& ssr, const referenc
             const glm::vec4 normalMask = texel(ssr.normalMask, x, y);
             const float roughness = reference::shadingRoughness(texel(ssr.specular, x, y).a);
             const glm::vec3 v = glm::normalize(camera - p);
-            const glm::vec3 environment = reference::prefilteredEnvironment(
+            const glm::vec3 environment = reference::environmentSpecular(
                 lighting, glm::reflect(-v, glm::normalize(glm::vec3(normalMask))), roughness);
             c.ssrTerm.pixels[i] = environment + reflection.a * (glm::vec3(reflection) - environment);
             group[i] = g;

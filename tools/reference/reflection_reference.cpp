@@ -36,7 +36,7 @@ public:
         const glm::vec3 direction = viewDirection(x, y); // viewDirectionAt() of environment.glsl
         const RayHit primary = scene_.intersect(camera_, direction, 0.0f, kFar);
         if (!primary.hit) {
-            out.shaded = environment(lighting_, direction);
+            out.shaded = environmentRadiance(lighting_, direction);
             return out;
         }
         const SurfacePoint& s = primary.surface;
@@ -86,7 +86,7 @@ private:
     // (its own specular is the environment's, as in every raster view), or the sky.
     glm::vec3 radiance(glm::vec3 origin, glm::vec3 direction, const RayHit& hit) const {
         if (!hit.hit)
-            return environment(lighting_, direction);
+            return environmentRadiance(lighting_, direction);
         return shadeSurface(hit.surface, origin, lighting_).color;
     }
 

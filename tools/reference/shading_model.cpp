@@ -55,11 +55,11 @@ glm::vec3 blurredSky(const Lighting& lighting, glm::vec3 direction, float blur) 
     return glm::mix(glm::mix(kGroundColor, sky + glow, above), average, blur * blur);
 }
 
-glm::vec3 environment(const Lighting& lighting, glm::vec3 direction) {
+glm::vec3 environmentRadiance(const Lighting& lighting, glm::vec3 direction) {
     return blurredSky(lighting, direction, 0.0f);
 }
 
-glm::vec3 prefilteredEnvironment(const Lighting& lighting, glm::vec3 direction, float roughness) {
+glm::vec3 environmentSpecular(const Lighting& lighting, glm::vec3 direction, float roughness) {
     const float alpha = roughness * roughness;
     return blurredSky(lighting, direction, std::clamp(alpha * 1.5f, 0.0f, 1.0f));
 }
@@ -98,7 +98,7 @@ ShadedPoint shadeSurface(const SurfacePoint& s, glm::vec3 viewer, const Lighting
     const glm::vec3 diffuseIbl =
         (1.0f - out.specularWeight) * (1.0f - s.metallic) * s.albedo * environmentIrradiance(lighting, n);
     const glm::vec3 specularIbl =
-        out.specularWeight * prefilteredEnvironment(lighting, glm::reflect(-v, n), roughness);
+        out.specularWeight * environmentSpecular(lighting, glm::reflect(-v, n), roughness);
     out.withoutSpecularIbl = direct + diffuseIbl;
     out.color = out.withoutSpecularIbl + specularIbl;
     return out;

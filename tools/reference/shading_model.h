@@ -1,8 +1,10 @@
 #pragma once
 // glint's shading model on the CPU: a line-by-line port of shaders/include/shading.glsl
-// and shaders/include/environment.glsl (procedural sky, its analytic pre-filter, the
+// and shaders/include/environment.glsl's procedural sky (its analytic pre-filter, the
 // split-sum BRDF fit), so the ray-traced reference shades every surface it sees exactly
-// as the lighting pass would. Change those shaders and this file together.
+// as the lighting pass would. Change those shaders and this file together. The HDR
+// environment map (passes/environment, --environment) is not ported: the reference uses
+// the procedural sky, the default.
 #include "scene/frame_uniforms.h"
 
 #include <glm/glm.hpp>
@@ -33,8 +35,8 @@ struct ShadedPoint {
 };
 
 glm::vec3 blurredSky(const Lighting& lighting, glm::vec3 direction, float blur);
-glm::vec3 environment(const Lighting& lighting, glm::vec3 direction);
-glm::vec3 prefilteredEnvironment(const Lighting& lighting, glm::vec3 direction, float roughness);
+glm::vec3 environmentRadiance(const Lighting& lighting, glm::vec3 direction);
+glm::vec3 environmentSpecular(const Lighting& lighting, glm::vec3 direction, float roughness);
 glm::vec3 environmentIrradiance(const Lighting& lighting, glm::vec3 normal);
 glm::vec3 environmentBrdf(glm::vec3 f0, float roughness, float nDotV);
 
