@@ -20,3 +20,5 @@ if(glfw3_FOUND AND GLINT_IMGUI_INCLUDE_DIR AND GLINT_IMGUI_LIBRARY)
 else()
   message(STATUS "glint-view skipped: needs libglfw3-dev and libimgui-dev (scripts/install-deps.sh)")
 endif()
+
+add_subdirectory(host)
