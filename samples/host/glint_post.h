@@ -24,7 +24,7 @@ public:
     void record(VkCommandBuffer cmd, uint32_t slot, const HostTargets& targets,
                 const passes::SsrCamera& camera, const passes::SsrSettings& settings);
 
-    const graph::GraphExecutor& executor() const { return executor_; }
+    graph::GraphExecutor& executor() { return executor_; }
 
 private:
     graph::GraphExecutor executor_;

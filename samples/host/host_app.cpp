@@ -49,8 +49,10 @@ void copyOut(VkCommandBuffer cmd, const HostImage& output, const HostBuffer& rea
     vkCmdPipelineBarrier2(cmd, &dep);
 }
 
-void printTimings(const graph::GraphExecutor& executor) {
-    std::printf("glint passes (GPU time of a completed frame):\n");
+// After the host's wait on every fence, so the last frame's timestamps are ready.
+void printTimings(graph::GraphExecutor& executor) {
+    executor.collectTimings();
+    std::printf("glint passes (GPU time of the last frame; CPU time on a CPU device):\n");
     for (const graph::PassTiming& t : executor.timings())
         std::printf("  %-16s %9.3f ms\n", t.name.c_str(), t.milliseconds);
 }

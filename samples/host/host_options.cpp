@@ -24,7 +24,7 @@ void convert(const RawOptions& raw, HostOptions& options) {
         static_cast<uint32_t>(cli::parseUnsigned("--frames", raw.frames, 1, samples::kMaxSampleFrames));
     const auto tracer = passes::parseTracer(raw.tracer);
     if (!tracer)
-        throw UsageError("--ssr",
+        throw UsageError("--ssr/--tracer",
                          "unknown tracer '" + raw.tracer + "' (linear-v0, linear-v1, linear-v2, hiz)");
     options.tracer = *tracer;
     if (raw.depth == "d32")

@@ -120,6 +120,33 @@ if(GLINT_BUILD_SAMPLES)
     set_tests_properties(cli_${sample}_help_lists_exit_codes PROPERTIES
       PASS_REGULAR_EXPRESSION "Exit codes:.*0  ok.*1  runtime or scene error.*2  usage error.*3  the Vulkan validation")
   endforeach()
+
+  # glint-host (samples/host): its own options, the same exit codes; --validation must not
+  # create an instance before a usage error.
+  set(png "${glint_cli_out}/host-not-written.png")
+  glint_cli_usage_test(NAME host_unknown_option TARGET glint-host EXPECT "usage error: .*--bogus" ARGS --bogus)
+  glint_cli_usage_test(NAME host_missing_value TARGET glint-host EXPECT "usage error: --size" ARGS --size)
+  glint_cli_usage_test(NAME host_size_zero TARGET glint-host EXPECT "--size: '0x10' is out of range"
+                       ARGS --validation --size 0x10)
+  glint_cli_usage_test(NAME host_size_overflow TARGET glint-host EXPECT "--size: '99999999999999999999x10' is out of range"
+                       NO_FILE ${png} ARGS --size 99999999999999999999x10 --out ${png})
+  glint_cli_usage_test(NAME host_frames_zero TARGET glint-host EXPECT "--frames: '0' is out of range" ARGS --frames 0)
+  glint_cli_usage_test(NAME host_frames_not_integer TARGET glint-host EXPECT "--frames: '1e12' is not an integer"
+                       ARGS --frames 1e12)
+  glint_cli_usage_test(NAME host_unknown_tracer TARGET glint-host EXPECT "--ssr/--tracer: unknown tracer 'bogus'"
+                       NO_FILE ${png} ARGS --validation --tracer bogus --out ${png})
+  glint_cli_usage_test(NAME host_unknown_depth TARGET glint-host EXPECT "--depth: unknown depth format 'd16'"
+                       ARGS --validation --depth d16)
+  glint_cli_usage_test(NAME host_camera_garbage TARGET glint-host EXPECT "--camera: must be x,y,z:tx,ty,tz"
+                       ARGS --camera 1,2,3)
+  glint_cli_usage_test(NAME host_camera_on_target TARGET glint-host EXPECT "--camera: must be x,y,z:tx,ty,tz"
+                       ARGS --camera 1,2,3:1,2,3)
+  glint_cli_usage_test(NAME host_out_folder_missing TARGET glint-host
+                       EXPECT "--out: cannot write '/nonexistent/x.png': folder '/nonexistent' does not exist"
+                       ARGS --out /nonexistent/x.png)
+  add_test(NAME cli_host_help_lists_exit_codes COMMAND glint-host --help)
+  set_tests_properties(cli_host_help_lists_exit_codes PROPERTIES
+    PASS_REGULAR_EXPRESSION "Exit codes:.*0  ok.*1  runtime or scene error.*2  usage error.*3  the Vulkan validation")
 endif()
 
 if(GLINT_BUILD_TOOLS)
