@@ -71,8 +71,8 @@ int runHost(const HostOptions& options) {
     HostBuffer readback = createHostBuffer(vulkan.physicalDevice(), vulkan.device(), VkDeviceSize(w) * h * 4,
                                            VK_BUFFER_USAGE_TRANSFER_DST_BIT);
 
-    gpu::Context glint(vulkan.glintDevice()); // non-owning: runs on the host's device and queue
-    GlintPost post(glint, kFramesInFlight);
+    gpu::Context glint(vulkan.glintDevice()); // non-owning; throws naming every missing feature/extension
+    GlintPost post(glint, kFramesInFlight);   // GraphExecutor(glint, 2), HiZPass, SsrPass, CompositePass
     passes::SsrSettings settings;
     settings.tracer = options.tracer;
     const scene::FrameUniforms uniforms = scene::makeFrameUniforms(scene, w, h);
@@ -82,11 +82,11 @@ int runHost(const HostOptions& options) {
         for (uint32_t f = 0; f < options.frames; ++f) {
             const uint32_t slot = f % frames.slots();
             VkCommandBuffer cmd = frames.begin(slot); // waits for the frame that last used the slot
-            forward.record(cmd, slot, targets, hostScene, uniforms);
-            post.record(cmd, slot, targets, camera, settings);
+            forward.record(cmd, slot, targets, hostScene, uniforms); // the host's own barriers and draws
+            post.record(cmd, slot, targets, camera, settings);       // glint's passes (glint_post.cpp)
             if (f + 1 == options.frames)
                 copyOut(cmd, targets.output, readback);
-            frames.submit(slot);
+            frames.submit(slot); // vkQueueSubmit2 with the slot's fence
         }
         frames.waitAll();
     } // HostFrames waits for the device before it frees the command buffers

@@ -227,8 +227,8 @@ gpu::HostDevice HostVulkan::glintDevice() const {
     d.queueFamily = queueFamily_;
     d.queueIndex = 0;
     d.instanceApiVersion = VK_API_VERSION_1_3;
-    d.enabledFeatures = &features13_;
-    d.enabledExtensions.assign(kDeviceExtensions.begin(), kDeviceExtensions.end());
+    d.enabledFeatures = &features13_; // the VkPhysicalDeviceVulkan13Features given to vkCreateDevice
+    d.enabledExtensions.assign(kDeviceExtensions.begin(), kDeviceExtensions.end()); // VK_KHR_push_descriptor
     return d;
 }
 
