@@ -47,8 +47,6 @@ SsrCamera ssrCamera(const scene::FrameUniforms& uniforms) {
     camera.height = static_cast<uint32_t>(uniforms.viewport.y);
     camera.lightDirection = uniforms.lightDirection;
     camera.lightColor = uniforms.lightColor;
-    camera.ambient = uniforms.ambient;
-    camera.background = uniforms.background;
     return camera;
 }
 

@@ -24,8 +24,8 @@ SsrCameraUniforms ssrCameraUniforms(const SsrCamera& camera) {
     u.cameraPosition = glm::inverse(camera.view)[3];
     u.lightDirection = camera.lightDirection;
     u.lightColor = camera.lightColor;
-    u.ambient = camera.ambient;
-    u.background = camera.background;
+    u.ambient = glm::vec4(0.0f);
+    u.background = glm::vec4(0.0f);
     const float w = float(camera.width), h = float(camera.height);
     u.viewport = {w, h, 1.0f / w, 1.0f / h};
     return u;

@@ -16,12 +16,12 @@ struct SsrCamera {
     uint32_t width = 0;         // the viewport SSR traces, in pixels (the depth buffer's size)
     uint32_t height = 0;
     DepthConvention depth = DepthConvention::Standard;
-    // The environment the SSR composite falls back to for rays that leave the screen
-    // (sky with a sun, linear HDR); zero light and black background when not set.
+    // The sun of the procedural environment (environment.glsl), which SSR evaluates twice:
+    // the trace returns it for misses and the composite subtracts the environment term the
+    // shading added. It must be the light the scene was shaded with; zero light when not set.
+    // (Shading's ambient and background colour are no SSR input: no SSR shader reads them.)
     glm::vec4 lightDirection{0.0f, -1.0f, 0.0f, 0.0f}; // xyz: the way light travels
     glm::vec4 lightColor{0.0f};
-    glm::vec4 ambient{0.0f};
-    glm::vec4 background{0.0f};
 };
 
 // The uniform block the SSR shaders read (std140, the layout of
@@ -38,9 +38,9 @@ struct SsrCameraUniforms {
     glm::vec4 cameraPosition;
     glm::vec4 lightDirection;
     glm::vec4 lightColor;
-    glm::vec4 ambient;
-    glm::vec4 background;
-    glm::vec4 viewport; // width, height, 1/width, 1/height
+    glm::vec4 ambient;    // unused by SSR, zero
+    glm::vec4 background; // unused by SSR, zero
+    glm::vec4 viewport;   // width, height, 1/width, 1/height
 };
 
 SsrCameraUniforms ssrCameraUniforms(const SsrCamera& camera);

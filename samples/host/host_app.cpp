@@ -25,8 +25,6 @@ passes::SsrCamera ssrCamera(const scene::FrameUniforms& u, uint32_t width, uint3
     c.depth = passes::DepthConvention::Standard; // the host clears depth to 1 and tests LESS
     c.lightDirection = u.lightDirection;
     c.lightColor = u.lightColor;
-    c.ambient = u.ambient;
-    c.background = u.background;
     return c;
 }
 
