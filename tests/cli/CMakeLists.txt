@@ -144,6 +144,14 @@ if(GLINT_BUILD_SAMPLES)
   glint_cli_usage_test(NAME host_out_folder_missing TARGET glint-host
                        EXPECT "--out: cannot write '/nonexistent/x.png': folder '/nonexistent' does not exist"
                        ARGS --out /nonexistent/x.png)
+  # --validation without the layer is a runtime error (exit 1) naming the layer and its package.
+  add_test(NAME cli_host_validation_without_layer
+           COMMAND ${CMAKE_COMMAND} -DEXPECT_EXIT=1
+                   "-DEXPECT_REGEX=glint-host: error: --validation: VK_LAYER_KHRONOS_validation is not installed"
+                   -DNO_FILE=${png} -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_usage_error.cmake -- $<TARGET_FILE:glint-host>
+                   --validation --size 32x18 --out ${png})
+  set_tests_properties(cli_host_validation_without_layer PROPERTIES
+    ENVIRONMENT "${GLINT_TEST_ENV};VK_LAYER_PATH=${glint_cli_out}/no-layers" TIMEOUT 60)
   add_test(NAME cli_host_help_lists_exit_codes COMMAND glint-host --help)
   set_tests_properties(cli_host_help_lists_exit_codes PROPERTIES
     PASS_REGULAR_EXPRESSION "Exit codes:.*0  ok.*1  runtime or scene error.*2  usage error.*3  the Vulkan validation")
