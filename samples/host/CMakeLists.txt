@@ -19,6 +19,9 @@ target_link_libraries(glint-host PRIVATE glint_sample_common glint_host_shaders 
 # must be bit-identical (0/255, no pixel may differ); with D24S8 depth SSR traces 24-bit
 # quantized depth, which can move a hit by a texel, so the project's image tolerance
 # applies (5/255 per channel on at most 0.1 % of the pixels; measured: 1 pixel off by 1).
+# Reversed-Z renders through a flipped projection, whose float rounding differs (SSR gets
+# the standard depth back from glint's conversion), so it also gets the project's image
+# tolerance (measured with hiz: 105 pixels differ, 1 of them by more than 5/255: 7).
 if(GLINT_BUILD_TESTS AND GLINT_BUILD_TOOLS)
   enable_testing() # the top level enables testing after samples/
   set(GLINT_LAVAPIPE_ICD "/usr/share/vulkan/icd.d/lvp_icd.x86_64.json" CACHE FILEPATH "lavapipe ICD for tests")
@@ -31,8 +34,11 @@ if(GLINT_BUILD_TESTS AND GLINT_BUILD_TOOLS)
   add_test(NAME host_matches_forward_hiz_camera
            COMMAND ${host_compare} ${host_test_dir}/hiz-camera 0 0 --ssr hiz --camera 6,3,9:0,1,0)
   add_test(NAME host_matches_forward_d24s8 COMMAND ${host_compare} ${host_test_dir}/d24s8 5 0.001 --depth d24s8)
+  add_test(NAME host_matches_forward_reversed_z_hiz
+           COMMAND ${host_compare} ${host_test_dir}/reversed-z-hiz 5 0.001 --reversed-z --ssr hiz)
   add_test(NAME host_validation_warnings_exit_3
            COMMAND ${host_test_script} validation-exit $<TARGET_FILE:glint-host> ${host_test_dir}/validation-exit)
   set_tests_properties(host_matches_forward_d32 host_matches_forward_hiz_camera host_matches_forward_d24s8
+                       host_matches_forward_reversed_z_hiz
                        host_validation_warnings_exit_3 PROPERTIES ENVIRONMENT "${host_test_env}" TIMEOUT 120)
 endif()

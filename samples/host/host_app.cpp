@@ -15,14 +15,31 @@
 namespace glint::host {
 namespace {
 
+// The host's frame constants: the scene's camera and light, with the projection flipped
+// (z' = w - z) when it renders reversed-Z.
+scene::FrameUniforms frameUniforms(const scene::Scene& scene, uint32_t width, uint32_t height,
+                                   bool reversedZ) {
+    scene::FrameUniforms u = scene::makeFrameUniforms(scene, width, height);
+    if (reversedZ) {
+        glm::mat4 flip(1.0f);
+        flip[2][2] = -1.0f;
+        flip[3][2] = 1.0f;
+        u.projection = flip * u.projection;
+        u.viewProjection = u.projection * u.view;
+        u.inverseViewProjection = glm::inverse(u.viewProjection);
+        u.inverseProjection = glm::inverse(u.projection);
+    }
+    return u;
+}
+
 // SSR's camera in glint's pass terms, from the host's own frame constants.
-passes::SsrCamera ssrCamera(const scene::FrameUniforms& u, uint32_t width, uint32_t height) {
+passes::SsrCamera ssrCamera(const scene::FrameUniforms& u, uint32_t width, uint32_t height, bool reversedZ) {
     passes::SsrCamera c;
     c.view = u.view;
     c.projection = u.projection;
     c.width = width;
     c.height = height;
-    c.depth = passes::DepthConvention::Standard; // the host clears depth to 1 and tests LESS
+    c.depth = reversedZ ? passes::DepthConvention::Reversed : passes::DepthConvention::Standard;
     c.lightDirection = u.lightDirection;
     c.lightColor = u.lightColor;
     return c;
@@ -64,7 +81,8 @@ int runHost(const HostOptions& options) {
     if (options.camera)
         samples::placeCamera(scene, *options.camera);
     const HostScene hostScene(vulkan.physicalDevice(), vulkan.device(), scene);
-    const HostTargets targets(vulkan.physicalDevice(), vulkan.device(), w, h, options.depthFormat);
+    const HostTargets targets(vulkan.physicalDevice(), vulkan.device(), w, h, options.depthFormat,
+                              options.reversedZ);
     HostForward forward(vulkan, targets, kFramesInFlight);
     HostBuffer readback = createHostBuffer(vulkan.physicalDevice(), vulkan.device(), VkDeviceSize(w) * h * 4,
                                            VK_BUFFER_USAGE_TRANSFER_DST_BIT);
@@ -73,8 +91,8 @@ int runHost(const HostOptions& options) {
     GlintPost post(glint, kFramesInFlight);   // GraphExecutor(glint, 2), HiZPass, SsrPass, CompositePass
     passes::SsrSettings settings;
     settings.tracer = options.tracer;
-    const scene::FrameUniforms uniforms = scene::makeFrameUniforms(scene, w, h);
-    const passes::SsrCamera camera = ssrCamera(uniforms, w, h);
+    const scene::FrameUniforms uniforms = frameUniforms(scene, w, h, options.reversedZ);
+    const passes::SsrCamera camera = ssrCamera(uniforms, w, h, options.reversedZ);
     {
         HostFrames frames(vulkan.device(), vulkan.queue(), vulkan.queueFamily(), kFramesInFlight);
         for (uint32_t f = 0; f < options.frames; ++f) {
@@ -94,9 +112,9 @@ int runHost(const HostOptions& options) {
     io::writePng(options.out, image);
 
     std::printf("device: %s\n", vulkan.deviceName().c_str());
-    std::printf("rendered %u frame(s) at %ux%u, %u in flight, depth %s, ssr %s\n", options.frames, w, h,
+    std::printf("rendered %u frame(s) at %ux%u, %u in flight, depth %s%s, ssr %s\n", options.frames, w, h,
                 kFramesInFlight, options.depthFormat == VK_FORMAT_D32_SFLOAT ? "d32" : "d24s8",
-                passes::tracerName(options.tracer));
+                options.reversedZ ? " reversed-Z" : "", passes::tracerName(options.tracer));
     printTimings(post.executor());
     std::printf("validation: %s, %zu message(s)\n", options.validation ? "on" : "off",
                 vulkan.validationMessages());

@@ -135,7 +135,7 @@ void HostForward::record(VkCommandBuffer cmd, uint32_t slot, const HostTargets& 
     depth.imageLayout = targets.depthLayout();
     depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
     depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-    depth.clearValue.depthStencil = {1.0f, 0};
+    depth.clearValue.depthStencil = {targets.reversedZ ? 0.0f : 1.0f, 0}; // the far plane
     VkRenderingAttachmentInfo stencil = depth; // D24S8: the unused stencil aspect, cleared and dropped
     stencil.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
     VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};

@@ -66,6 +66,8 @@ std::optional<int> parseHostOptions(int argc, char** argv, HostOptions& options)
         ->capture_default_str();
     app.add_option("--camera", raw.camera, "camera position and target: x,y,z:tx,ty,tz");
     app.add_option("--depth", raw.depth, "the host's depth buffer: d32 | d24s8")->capture_default_str();
+    app.add_flag("--reversed-z", options.reversedZ,
+                 "render reversed-Z depth (near 1, far 0, GREATER); SSR is told so");
     app.add_flag("--validation", options.validation,
                  "Khronos validation layer with synchronization validation (also GLINT_VALIDATION=1)");
     return cli::parseCommandLine(app, "glint-host", argc, argv, [&] { convert(raw, options); });

@@ -19,6 +19,7 @@ struct HostOptions {
     passes::SsrTracer tracer = passes::SsrSettings{}.tracer;
     std::optional<samples::CameraPlacement> camera; // nullopt: the temple's own camera
     VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;    // or VK_FORMAT_D24_UNORM_S8_UINT
+    bool reversedZ = false;                         // near at depth 1, far at 0 (many engines' default)
     bool validation = false; // Khronos layer + synchronization validation; exit 3 on any message
 };
 

@@ -99,7 +99,7 @@ VkPipeline HostPipelines::create(const char* vertex, const char* fragment, bool 
     VkPipelineDepthStencilStateCreateInfo depth{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
     depth.depthTestEnable = sceneGeometry;
     depth.depthWriteEnable = sceneGeometry;
-    depth.depthCompareOp = VK_COMPARE_OP_LESS;
+    depth.depthCompareOp = formats.reversedZ ? VK_COMPARE_OP_GREATER : VK_COMPARE_OP_LESS;
     std::vector<VkPipelineColorBlendAttachmentState> blends(formats.color.size());
     for (auto& b : blends)
         b.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT |

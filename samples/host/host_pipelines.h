@@ -1,6 +1,7 @@
 #pragma once
 // glint-host's two graphics pipelines (dynamic rendering): the background (full-screen
-// triangle, no depth) and the scene (depth test LESS, writes depth), both writing the
+// triangle, no depth) and the scene (depth test LESS, or GREATER for reversed-Z; writes
+// depth), both writing the
 // host's three colour targets. Shaders come from the host's own embedded registry.
 #include <vector>
 #include <vulkan/vulkan.h>
@@ -11,6 +12,7 @@ namespace glint::host {
 struct TargetFormats {
     std::vector<VkFormat> color; // scene colour, specular weight + roughness, normal + smoothness
     VkFormat depth = VK_FORMAT_D32_SFLOAT;
+    bool reversedZ = false; // depth cleared to 0, nearer is greater
 };
 
 class HostPipelines {

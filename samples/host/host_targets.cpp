@@ -3,8 +3,8 @@
 namespace glint::host {
 
 HostTargets::HostTargets(VkPhysicalDevice physicalDevice, VkDevice device, uint32_t width, uint32_t height,
-                         VkFormat depthFormat)
-    : device_(device) {
+                         VkFormat depthFormat, bool reversed)
+    : reversedZ(reversed), device_(device) {
     // SAMPLED: glint's SSR and Hi-Z read them; the usage is declared on import and checked.
     const VkImageUsageFlags target = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT;
     color = createImage(physicalDevice, device, VK_FORMAT_R16G16B16A16_SFLOAT, width, height, target);
@@ -22,7 +22,7 @@ HostTargets::~HostTargets() {
 }
 
 TargetFormats HostTargets::formats() const {
-    return {{color.format, specular.format, normalMask.format}, depth.format};
+    return {{color.format, specular.format, normalMask.format}, depth.format, reversedZ};
 }
 
 VkImageLayout HostTargets::depthLayout() const {

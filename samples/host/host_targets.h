@@ -13,9 +13,10 @@ struct HostTargets {
     HostImage normalMask; // R16G16B16A16_SFLOAT: world normal, SSR smoothness (0: not traced)
     HostImage depth;      // D32_SFLOAT or D24_UNORM_S8_UINT
     HostImage output;     // R8G8B8A8_SRGB, tonemapped by glint's composite
+    bool reversedZ;       // the depth convention the host renders with
 
     HostTargets(VkPhysicalDevice physicalDevice, VkDevice device, uint32_t width, uint32_t height,
-                VkFormat depthFormat);
+                VkFormat depthFormat, bool reversedZ);
     ~HostTargets();
     HostTargets(const HostTargets&) = delete;
     HostTargets& operator=(const HostTargets&) = delete;

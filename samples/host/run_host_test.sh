@@ -4,7 +4,7 @@
 #     glint-host renders 5 frames (2 in flight) with --validation (Khronos layer +
 #     synchronization validation; the loader must report inserting the layer), must exit 0
 #     with no validation message, and its PNG must match glint-forward's (same options
-#     less --depth, same frame count) by glint-imgdiff at the given tolerance.
+#     less the host's --depth and --reversed-z, same frame count) by glint-imgdiff at the given tolerance.
 #   run_host_test.sh validation-exit HOST WORK
 #     with best-practices warnings forced on through the layer's VK_LAYER_ENABLES, the
 #     host must exit 3: its validation guard counts every warning.
@@ -34,6 +34,7 @@ matches-forward)
   while [ $# -gt 0 ]; do
     case "$1" in
     --depth) shift 2 ;; # the host's depth format; glint-forward's depth is D32
+    --reversed-z) shift ;; # the host's depth convention; glint-forward's is standard
     *) forwardArgs+=("$1"); shift ;;
     esac
   done
