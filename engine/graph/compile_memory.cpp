@@ -21,10 +21,6 @@
 namespace glint::graph::detail {
 namespace {
 
-constexpr VkAccessFlags2 kWriteBits =
-    VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT |
-    VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_TRANSFER_WRITE_BIT;
-
 struct Slot {
     VkDeviceSize offset = 0;
     VkDeviceSize size = 0;
@@ -225,17 +221,24 @@ void planMemory(const GraphDesc& desc, const CompileOptions& options, const Requ
         for (const AccessDecl& a : pass.accesses) {
             const AccessInfo info = accessInfo(a.access, pass.kind, desc.resources[a.resource].kind);
             uses[a.resource].stages |= info.stage;
-            uses[a.resource].writes |= info.access & kWriteBits;
+            uses[a.resource].writes |= info.access & kWriteAccessBits;
         }
     }
-    auto waitFor = [&](ResourceId r) {
-        StageAccess w;
+    // What a new occupant waits for: its direct predecessors' stages and writes, and what
+    // they in turn had to wait for. Chaining through a predecessor's barrier is not enough:
+    // that barrier's memory dependency covers only the subresources it names, so bytes of
+    // the predecessor's range that it never touched (a mip no pass uses, a buffer's padding
+    // up to its memory size) still hold the older occupant's unflushed writes (the Vulkan
+    // memory model makes writes available per barrier range, not per allocation; seed 327
+    // of the property test: r0 -> r3, r3 touching mip 1 only -> r5). Predecessors come first
+    // in first-use order, so one pass over `transient` computes every closure.
+    std::vector<StageAccess> waits(desc.resources.size());
+    for (ResourceId r : transient)
         for (ResourceId before : graph.resources[r].aliasedAfter) {
-            w.stages |= uses[before].stages;
-            w.writes |= uses[before].writes;
+            waits[r].stages |= uses[before].stages | waits[before].stages;
+            waits[r].writes |= uses[before].writes | waits[before].writes;
         }
-        return w;
-    };
+    auto waitFor = [&](ResourceId r) { return waits[r]; };
     std::vector<bool> bufferBarrierFound(desc.resources.size(), false);
     for (uint32_t i = 0; i < graph.passes.size(); ++i) {
         PassPlan& p = graph.passes[i];

@@ -18,7 +18,6 @@ using glint::testing::noop;
 namespace {
 
 struct Stats {
-    uint32_t takeOver = 0; // plans where aliased memory changes hands without waiting for every occupant
     uint32_t compiled = 0, rejected = 0, culled = 0, aliased = 0, oldReads = 0, history = 0, imports = 0;
 };
 
@@ -155,16 +154,7 @@ TEST(GraphProperty, RandomGraphsPassTheIndependentPlanChecker) {
                 stats.rejected += aliasing; // invalid declarations (cycles, unwritten mips, ...)
                 break;
             }
-            std::vector<std::string> problems = checkPlan(g.desc(), c);
-            // Open question: through a chain of two take-overs (r0 -> r3 -> r5) the checker
-            // wants r5's transition to wait for r0's write to be made available, while the
-            // memory plan relies on r3's first barrier having waited for it; counted here and
-            // asserted by DISABLED_AliasedMemoryTakeOverWaitsForEveryEarlierOccupant.
-            const auto takeOver = std::remove_if(problems.begin(), problems.end(), [](const std::string& p) {
-                return p.find("takes over") != std::string::npos;
-            });
-            stats.takeOver += takeOver != problems.end();
-            problems.erase(takeOver, problems.end());
+            const std::vector<std::string> problems = checkPlan(g.desc(), c);
             ASSERT_TRUE(problems.empty())
                 << "seed " << seed << (aliasing ? " (aliasing)" : "") << ": " << problems.size()
                 << " problem(s), first: " << problems.front() << "\nplan:\n"
@@ -178,9 +168,9 @@ TEST(GraphProperty, RandomGraphsPassTheIndependentPlanChecker) {
     }
     std::printf(
         "property: %u seeds, %u compiled, %u rejected, %u with culling, %u with aliasing, %u old-version "
-        "reads, %u histories, %u imports, %u with an aliasing take-over hazard\n",
+        "reads, %u histories, %u imports\n",
         seeds, stats.compiled, stats.rejected, stats.culled, stats.aliased, stats.oldReads, stats.history,
-        stats.imports, stats.takeOver);
+        stats.imports);
     // The generator must exercise what the checker is about.
     EXPECT_GT(stats.compiled, seeds / 3);
     EXPECT_GT(stats.culled, seeds / 10);
@@ -188,23 +178,15 @@ TEST(GraphProperty, RandomGraphsPassTheIndependentPlanChecker) {
     EXPECT_GT(stats.oldReads, seeds / 10);
 }
 
-// Aliased memory taken over through a chain of occupants (seed 327: r5 takes over memory
-// that r3 took over from r0). Since compile_memory.cpp waits for every earlier user of the
-// bytes (issue #15's hazard, alias_wait_test and the GPU alias_hazard_test, sync-validation
-// clean), the remaining reports are of this chain only: the checker asks r5 to wait for
-// r0's write to be made available; the plan relies on r3's first barrier having done so.
-// Disabled until that is settled (an availability rule in the checker, or an extra wait).
-TEST(GraphProperty, DISABLED_AliasedMemoryTakeOverWaitsForEveryEarlierOccupant) {
+// Aliased memory taken over through a chain of occupants (seed 327: r3 takes over r0's
+// memory but touches only its mip 1, then r5 takes over r3's). r3's barrier makes r0's
+// writes available only in the subresource it names, so r5 must wait for r0's writes
+// itself: compile_memory.cpp's waits are the closure over every earlier occupant. The
+// whole property run checks this too; this test names the case.
+TEST(GraphProperty, AliasedMemoryTakeOverWaitsForEveryEarlierOccupant) {
     Stats stats;
-    for (uint32_t seed = 1; seed <= seedCount(); ++seed) {
-        const RenderGraph g = randomGraph(seed, stats);
-        CompiledGraph c;
-        try {
-            c = glint::testing::compile(g, true);
-        } catch (const GraphError&) {
-            continue;
-        }
-        const std::vector<std::string> problems = checkPlan(g.desc(), c);
-        ASSERT_TRUE(problems.empty()) << "seed " << seed << ": " << problems.front();
-    }
+    const RenderGraph g = randomGraph(327, stats);
+    const CompiledGraph c = glint::testing::compile(g, true);
+    const std::vector<std::string> problems = checkPlan(g.desc(), c);
+    EXPECT_TRUE(problems.empty()) << problems.front() << "\nplan:\n" << planText(g.desc(), c);
 }
