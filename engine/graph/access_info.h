@@ -13,6 +13,14 @@ struct AccessInfo {
     bool write = false;
 };
 
+// Every access bit that writes memory: only writes need to be made available, so barriers
+// carry these in their source access masks. The one definition the barrier and memory
+// plans share (a second, narrower copy once disagreed with this one).
+constexpr VkAccessFlags2 kWriteAccessBits =
+    VK_ACCESS_2_SHADER_WRITE_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT |
+    VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT |
+    VK_ACCESS_2_TRANSFER_WRITE_BIT | VK_ACCESS_2_HOST_WRITE_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT;
+
 AccessInfo accessInfo(Access access, PassKind pass, ResourceKind resource);
 
 // Whether the access can be declared on this kind of resource at all.

@@ -12,11 +12,6 @@
 namespace glint::graph::detail {
 namespace {
 
-constexpr VkAccessFlags2 kWriteBits =
-    VK_ACCESS_2_SHADER_WRITE_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT |
-    VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT |
-    VK_ACCESS_2_TRANSFER_WRITE_BIT | VK_ACCESS_2_HOST_WRITE_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT;
-
 struct SubresourceState {
     VkImageLayout layout = VK_IMAGE_LAYOUT_UNDEFINED;
     VkPipelineStageFlags2 writeStage = VK_PIPELINE_STAGE_2_NONE;
@@ -58,7 +53,7 @@ std::optional<ImageBarrier> transition(SubresourceState& s, const Use& use) {
     s.layout = use.layout;
     if (use.write) {
         s.writeStage = use.stage;
-        s.writeAccess = use.access & kWriteBits;
+        s.writeAccess = use.access & kWriteAccessBits;
         s.readStages = VK_PIPELINE_STAGE_2_NONE;
         s.readAccess = VK_ACCESS_2_NONE;
     } else {
@@ -114,7 +109,7 @@ std::optional<BufferBarrier> bufferTransition(BufferState& s, const Use& use) {
     b.srcStage = s.writeStage | s.readStages;
     b.srcAccess = s.writeAccess;
     s.writeStage = use.stage;
-    s.writeAccess = use.access & kWriteBits;
+    s.writeAccess = use.access & kWriteAccessBits;
     s.readStages = VK_PIPELINE_STAGE_2_NONE;
     s.readAccess = VK_ACCESS_2_NONE;
     if (!hazard)
@@ -162,9 +157,9 @@ void planBarriers(const GraphDesc& desc, const GraphIndex& index, CompiledGraph&
         if (res.imported) {
             initial.layout = res.importedState.initialLayout;
             initial.writeStage = res.importedState.initialStage;
-            initial.writeAccess = res.importedState.initialAccess & kWriteBits;
+            initial.writeAccess = res.importedState.initialAccess & kWriteAccessBits;
             buffers[r].writeStage = res.importedState.initialStage;
-            buffers[r].writeAccess = res.importedState.initialAccess & kWriteBits;
+            buffers[r].writeAccess = res.importedState.initialAccess & kWriteAccessBits;
         } else if (res.historyOf != kInvalidId) {
             initial.layout = desc.resources[res.historyOf].historyLayout; // left so by the last frame
         } else if (res.hasHistory) {

@@ -213,12 +213,23 @@ GraphIndex validate(const GraphDesc& desc) {
             versions.resize(version + 1);
         return versions[version];
     };
+    // Versions count the writes before them, and each version past 0 needs a write of the
+    // one before, so none can exceed the number of accesses; a larger one (a hand-built
+    // desc, 0xFFFFFFFF) would size the version table by it, or wrap version + 1 to 0.
+    std::size_t accessCount = 0;
+    for (const PassDecl& pass : desc.passes)
+        accessCount += pass.accesses.size();
     std::vector<SubresourceUse> scratch;
     for (PassId p = 0; p < desc.passes.size(); ++p) {
         const PassDecl& pass = desc.passes[p];
         for (const AccessDecl& a : pass.accesses) {
             if (a.resource >= desc.resources.size())
                 fail(passLabel(desc, p) + " accesses an unknown resource id " + std::to_string(a.resource));
+            if (a.version > accessCount)
+                fail(passLabel(desc, p) + " " + accessName(a.access) + " of " +
+                     resourceLabel(desc, a.resource) + ": version " + std::to_string(a.version) +
+                     " cannot exist (the graph has " + std::to_string(accessCount) +
+                     " access(es), so no chain of writes reaches it)");
             checkAccessAgainstFormat(desc, index, p, a);
             if (isWrite(a.access)) {
                 VersionUse& next = use(a.resource, a.version + 1);

@@ -69,6 +69,28 @@ TEST(DeclarationMisuse, WriteOfTheMaximumVersionCannotWrap) {
     EXPECT_MENTIONS(e, "pass 'writer'", "resource 't'");
 }
 
+// A hand-built GraphDesc skips RenderGraph's checks: the compiler rejects a version no
+// chain of writes can reach before it sizes its version table by it (0xFFFFFFFF + 1 wraps).
+TEST(DeclarationMisuse, HandBuiltDescWithAnUnreachableVersionIsRejectedByTheCompiler) {
+    for (const Access access : {Access::StorageWrite, Access::SampledRead})
+        for (const uint32_t version : {0xFFFFFFFFu, 0xFFFFFFFEu, 3u}) {
+            GraphDesc desc;
+            desc.outputExtent = {8, 8};
+            ResourceDecl t;
+            t.name = "hand-made";
+            desc.resources.push_back(t);
+            PassDecl p;
+            p.name = "writer";
+            p.accesses.push_back({0, 0, Access::StorageWrite, {}, {}});
+            p.accesses.push_back({0, version, access, {}, {}});
+            desc.passes.push_back(p);
+            const std::string e =
+                errorOf([&] { (void)compileGraph(desc, {}, glint::testing::fakeRequirements); });
+            EXPECT_MENTIONS(e, "pass 'writer'", "resource 'hand-made'", std::to_string(version).c_str(),
+                            "cannot exist");
+        }
+}
+
 TEST(DeclarationMisuse, ForeignAndDefaultHandlesAreRejected) {
     RenderGraph other({8, 8});
     for (int i = 0; i < 5; ++i)
