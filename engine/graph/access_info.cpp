@@ -68,14 +68,17 @@ bool validFor(Access a, ResourceKind r) {
     }
 }
 
-AccessInfo accessInfo(Access a, PassKind pass, ResourceKind resource) {
+namespace {
+
+constexpr AccessInfo computeAccessInfo(Access a, PassKind pass, ResourceKind resource) {
     const VkPipelineStageFlags2 shaderStage =
         pass == PassKind::Compute
             ? VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT
             : (VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT);
     const bool buffer = resource == ResourceKind::Buffer;
     AccessInfo i;
-    i.write = isWrite(a);
+    i.write = a == Access::StorageWrite || a == Access::StorageReadWrite || a == Access::ColorAttachment ||
+              a == Access::DepthAttachment || a == Access::TransferDst; // isWrite(), at compile time
     switch (a) {
     case Access::SampledRead:
         i.stage = shaderStage;
@@ -155,6 +158,20 @@ AccessInfo accessInfo(Access a, PassKind pass, ResourceKind resource) {
         i.layout = VK_IMAGE_LAYOUT_UNDEFINED;
     return i;
 }
+
+constexpr AccessInfoTable buildTable() {
+    AccessInfoTable t{};
+    for (std::size_t a = 0; a < kAccessCount; ++a)
+        for (std::size_t p = 0; p < kPassKindCount; ++p)
+            for (std::size_t r = 0; r < kResourceKindCount; ++r)
+                t.entries[a][p][r] = computeAccessInfo(static_cast<Access>(a), static_cast<PassKind>(p),
+                                                       static_cast<ResourceKind>(r));
+    return t;
+}
+
+} // namespace
+
+constinit const AccessInfoTable kAccessInfoTable = buildTable();
 
 } // namespace glint::graph
 

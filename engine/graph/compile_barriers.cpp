@@ -6,26 +6,13 @@
 #include "graph/compile_phases.h"
 
 #include <algorithm>
-#include <map>
-#include <tuple>
 
 namespace glint::graph::detail {
 namespace {
 
-struct SubresourceState {
-    VkImageLayout layout = VK_IMAGE_LAYOUT_UNDEFINED;
-    VkPipelineStageFlags2 writeStage = VK_PIPELINE_STAGE_2_NONE;
-    VkAccessFlags2 writeAccess = VK_ACCESS_2_NONE;               // not yet made visible to everyone
-    VkPipelineStageFlags2 readStages = VK_PIPELINE_STAGE_2_NONE; // ordered after the last write
-    VkAccessFlags2 readAccess = VK_ACCESS_2_NONE;
-};
-
-struct Use {
-    VkPipelineStageFlags2 stage = 0;
-    VkAccessFlags2 access = 0;
-    VkImageLayout layout = VK_IMAGE_LAYOUT_UNDEFINED;
-    bool write = false;
-};
+using SubresourceState = SyncState;
+using BufferState = SyncState;
+using Use = MergedUse;
 
 // Barrier needed before `use`, or nullopt; updates the state as if the use happened.
 std::optional<ImageBarrier> transition(SubresourceState& s, const Use& use) {
@@ -82,13 +69,6 @@ void appendMerged(std::vector<ImageBarrier>& out, const ImageBarrier& b) {
     out.push_back(b);
 }
 
-struct BufferState {
-    VkPipelineStageFlags2 writeStage = VK_PIPELINE_STAGE_2_NONE;
-    VkAccessFlags2 writeAccess = VK_ACCESS_2_NONE;
-    VkPipelineStageFlags2 readStages = VK_PIPELINE_STAGE_2_NONE;
-    VkAccessFlags2 readAccess = VK_ACCESS_2_NONE;
-};
-
 std::optional<BufferBarrier> bufferTransition(BufferState& s, const Use& use) {
     BufferBarrier b;
     b.dstStage = use.stage;
@@ -119,11 +99,9 @@ std::optional<BufferBarrier> bufferTransition(BufferState& s, const Use& use) {
 
 // (resource, mip, producer) for every mip content that a kept pass reads: a write is
 // stored only if some later reader, of any version, sees it (not only the next version).
-using ContentUse = std::tuple<ResourceId, uint32_t, PassId>;
-
-std::vector<ContentUse> contentRead(const GraphDesc& desc, const GraphIndex& index,
-                                    const CompiledGraph& graph) {
-    std::vector<ContentUse> used;
+void contentRead(const GraphDesc& desc, const GraphIndex& index, const CompiledGraph& graph,
+                 std::vector<ContentUse>& used) {
+    used.clear();
     for (const PassPlan& plan : graph.passes)
         for (const AccessDecl& a : desc.passes[plan.pass].accesses) {
             if (!needsContent(a))
@@ -131,10 +109,9 @@ std::vector<ContentUse> contentRead(const GraphDesc& desc, const GraphIndex& ind
             const VersionUse& use = index.versions[a.resource][a.version];
             for (uint32_t m = a.range.baseMip; m < mipEnd(a, index.mips[a.resource]); ++m)
                 if (use.content[m] != kInvalidId && use.content[m] != plan.pass)
-                    used.emplace_back(a.resource, m, use.content[m]);
+                    used.push_back({a.resource, m, use.content[m]});
         }
     std::sort(used.begin(), used.end());
-    return used;
 }
 
 template <class Key> Use& findOrAdd(std::vector<std::pair<Key, Use>>& uses, const Key& key) {
@@ -147,42 +124,60 @@ template <class Key> Use& findOrAdd(std::vector<std::pair<Key, Use>>& uses, cons
 
 } // namespace
 
-void planBarriers(const GraphDesc& desc, const GraphIndex& index, CompiledGraph& graph) {
-    std::vector<std::vector<SubresourceState>> images(desc.resources.size());
-    std::vector<BufferState> buffers(desc.resources.size());
+void planBarriers(const GraphDesc& desc, Workspace& ws, CompiledGraph& graph) {
+    const GraphIndex& index = ws.index;
+    // One state per buffer and per texture mip, in one flat array: a single-mip texture
+    // (most of them) costs one entry, not a vector of its own.
+    ws.stateOffset.resize(desc.resources.size() + 1);
+    uint32_t stateCount = 0;
+    for (ResourceId r = 0; r < desc.resources.size(); ++r) {
+        ws.stateOffset[r] = stateCount;
+        stateCount += ws.facts[r].kind == ResourceKind::Texture ? graph.resources[r].mipLevels : 1;
+    }
+    ws.stateOffset[desc.resources.size()] = stateCount;
+    ws.states.resize(stateCount);
+    auto stateOf = [&](ResourceId r, uint32_t mip) -> SyncState& {
+        return ws.states[ws.stateOffset[r] + mip];
+    };
     for (ResourceId r = 0; r < desc.resources.size(); ++r) {
         const ResourceDecl& res = desc.resources[r];
-        const ResourcePlan& plan = graph.resources[r];
-        SubresourceState initial;
+        SyncState initial;
         if (res.imported) {
             initial.layout = res.importedState.initialLayout;
             initial.writeStage = res.importedState.initialStage;
             initial.writeAccess = res.importedState.initialAccess & kWriteAccessBits;
-            buffers[r].writeStage = res.importedState.initialStage;
-            buffers[r].writeAccess = res.importedState.initialAccess & kWriteAccessBits;
         } else if (res.historyOf != kInvalidId) {
             initial.layout = desc.resources[res.historyOf].historyLayout; // left so by the last frame
         } else if (res.hasHistory) {
             // Last frame this image was the history and was read; wait for that before reuse.
             initial.readStages = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
         }
-        if (res.kind == ResourceKind::Texture)
-            images[r].assign(plan.mipLevels, initial);
+        if (res.kind == ResourceKind::Buffer) {
+            // A buffer starts with the import's pending write only (no layout, no history).
+            SyncState buffer;
+            if (res.imported) {
+                buffer.writeStage = initial.writeStage;
+                buffer.writeAccess = initial.writeAccess;
+            }
+            initial = buffer;
+        }
+        std::fill(ws.states.begin() + ws.stateOffset[r], ws.states.begin() + ws.stateOffset[r + 1], initial);
     }
 
     // Per pass, accesses merged per subresource (one pass, one state change); vectors,
     // reused across passes, because a pass touches few resources.
-    std::vector<std::pair<std::pair<ResourceId, uint32_t>, Use>> imageUses;
-    std::vector<std::pair<ResourceId, Use>> bufferUses;
-    const std::vector<ContentUse> read = contentRead(desc, index, graph);
+    auto& imageUses = ws.imageUses;
+    auto& bufferUses = ws.bufferUses;
+    contentRead(desc, index, graph, ws.contentRead);
+    const std::vector<ContentUse>& read = ws.contentRead;
     for (PassPlan& passPlan : graph.passes) {
         const PassDecl& pass = desc.passes[passPlan.pass];
         imageUses.clear();
         bufferUses.clear();
         for (const AccessDecl& a : pass.accesses) {
-            const ResourceDecl& res = desc.resources[a.resource];
-            const AccessInfo info = accessInfo(a.access, pass.kind, res.kind);
-            if (res.kind == ResourceKind::Buffer) {
+            const ResourceKind kind = ws.facts[a.resource].kind;
+            const AccessInfo& info = accessInfo(a.access, pass.kind, kind);
+            if (kind == ResourceKind::Buffer) {
                 Use& u = findOrAdd(bufferUses, a.resource);
                 u.stage |= info.stage;
                 u.access |= info.access;
@@ -202,7 +197,7 @@ void planBarriers(const GraphDesc& desc, const GraphIndex& index, CompiledGraph&
         std::sort(imageUses.begin(), imageUses.end(),
                   [](const auto& x, const auto& y) { return x.first < y.first; });
         for (const auto& [key, use] : imageUses) {
-            if (auto b = transition(images[key.first][key.second], use)) {
+            if (auto b = transition(stateOf(key.first, key.second), use)) {
                 b->resource = key.first;
                 b->baseMip = key.second;
                 b->mipCount = 1;
@@ -210,7 +205,7 @@ void planBarriers(const GraphDesc& desc, const GraphIndex& index, CompiledGraph&
             }
         }
         for (const auto& [r, use] : bufferUses)
-            if (auto b = bufferTransition(buffers[r], use)) {
+            if (auto b = bufferTransition(stateOf(r, 0), use)) {
                 b->resource = r;
                 passPlan.barriers.buffers.push_back(*b);
             }
@@ -220,15 +215,15 @@ void planBarriers(const GraphDesc& desc, const GraphIndex& index, CompiledGraph&
         for (const AccessDecl& a : pass.accesses) {
             if (!isAttachment(a.access))
                 continue;
-            const ResourceDecl& res = desc.resources[a.resource];
+            const ResourceFacts& res = ws.facts[a.resource];
             AttachmentPlan att;
             att.resource = a.resource;
             att.mip = a.range.baseMip;
             att.depth = a.access != Access::ColorAttachment;
             att.layout = accessInfo(a.access, pass.kind, res.kind).layout;
             // Per mip: at version > 0 the mip may still hold nothing (only other mips written).
-            const bool hasContent = index.versions[a.resource][a.version].content[att.mip] != kInvalidId ||
-                                    hasInitialContent(res);
+            const bool hasContent =
+                index.versions[a.resource][a.version].content[att.mip] != kInvalidId || res.initialContent;
             if (a.clear) {
                 att.load = VK_ATTACHMENT_LOAD_OP_CLEAR;
                 att.clear = *a.clear;
@@ -238,10 +233,7 @@ void planBarriers(const GraphDesc& desc, const GraphIndex& index, CompiledGraph&
             if (a.access == Access::DepthRead) {
                 att.store = VK_ATTACHMENT_STORE_OP_NONE;
             } else {
-                const bool leaves =
-                    res.imported || res.hasHistory ||
-                    std::any_of(desc.outputs.begin(), desc.outputs.end(),
-                                [&](const OutputDecl& o) { return o.resource == a.resource; });
+                const bool leaves = res.imported || res.hasHistory || res.output;
                 att.store = leaves || std::binary_search(read.begin(), read.end(),
                                                          ContentUse{a.resource, att.mip, passPlan.pass})
                                 ? VK_ATTACHMENT_STORE_OP_STORE
@@ -254,6 +246,8 @@ void planBarriers(const GraphDesc& desc, const GraphIndex& index, CompiledGraph&
     }
 
     // Leave imported resources as declared, and history for the next frame to read.
+    graph.finalBarriers.images.clear();
+    graph.finalBarriers.buffers.clear();
     for (ResourceId r = 0; r < desc.resources.size(); ++r) {
         const ResourceDecl& res = desc.resources[r];
         Use final;
@@ -276,14 +270,14 @@ void planBarriers(const GraphDesc& desc, const GraphIndex& index, CompiledGraph&
             continue;
         }
         if (res.kind == ResourceKind::Buffer) {
-            BufferState& s = buffers[r];
+            BufferState& s = stateOf(r, 0);
             if (s.writeStage != VK_PIPELINE_STAGE_2_NONE && graph.resources[r].used)
                 graph.finalBarriers.buffers.push_back(
                     {r, s.writeStage | s.readStages, s.writeAccess, final.stage, final.access});
             continue;
         }
-        for (uint32_t m = 0; m < images[r].size(); ++m) {
-            SubresourceState& s = images[r][m];
+        for (uint32_t m = 0; m < ws.stateOffset[r + 1] - ws.stateOffset[r]; ++m) {
+            SubresourceState& s = stateOf(r, m);
             const bool pendingWrite = s.writeStage != VK_PIPELINE_STAGE_2_NONE;
             const VkImageLayout target = final.layout == VK_IMAGE_LAYOUT_UNDEFINED ? s.layout : final.layout;
             if (s.layout == target && (!pendingWrite || !graph.resources[r].used))

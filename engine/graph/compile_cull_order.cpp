@@ -4,18 +4,17 @@
 
 #include <algorithm>
 #include <functional>
-#include <queue>
 
 namespace glint::graph::detail {
 
-std::vector<std::vector<PassId>> dependencyEdges(const GraphDesc& desc, const GraphIndex& index,
-                                                 const std::vector<bool>& culled) {
-    std::vector<std::vector<PassId>> edges(desc.passes.size());
+void dependencyEdges(const GraphDesc& desc, const GraphIndex& index, const std::vector<bool>& culled,
+                     Workspace& ws, std::vector<std::vector<PassId>>& edges) {
+    resetRows(edges, desc.passes.size());
     auto add = [&](PassId from, PassId to) {
         if (from != kInvalidId && to != kInvalidId && from != to && !culled[from] && !culled[to])
             edges[from].push_back(to); // duplicates removed at the end: no scan per edge
     };
-    std::vector<PassId> nextWriter; // per version: the first surviving writer of it or later
+    std::vector<PassId>& nextWriter = ws.nextWriter; // per version: the first surviving writer of it or later
     for (const auto& versions : index.versions) {
         // A reader of any version must run before the next writer that survives culling:
         // with a culled writer in between, the edge goes past it (write after read).
@@ -54,7 +53,6 @@ std::vector<std::vector<PassId>> dependencyEdges(const GraphDesc& desc, const Gr
         std::sort(out.begin(), out.end());
         out.erase(std::unique(out.begin(), out.end()), out.end());
     }
-    return edges;
 }
 
 std::size_t edgeCount(const std::vector<std::vector<PassId>>& edges) {
@@ -64,12 +62,15 @@ std::size_t edgeCount(const std::vector<std::vector<PassId>>& edges) {
     return n;
 }
 
-std::vector<bool> cull(const GraphDesc& desc, const GraphIndex& index) {
-    std::vector<bool> kept(desc.passes.size(), false);
-    std::vector<PassId> work;
+void cull(const GraphDesc& desc, Workspace& ws, std::vector<bool>& culled) {
+    const GraphIndex& index = ws.index;
+    std::vector<uint8_t>& kept = ws.kept;
+    kept.assign(desc.passes.size(), 0);
+    std::vector<PassId>& work = ws.work;
+    work.clear();
     auto keep = [&](PassId p) {
         if (p != kInvalidId && !kept[p]) {
-            kept[p] = true;
+            kept[p] = 1;
             work.push_back(p);
         }
     };
@@ -78,7 +79,7 @@ std::vector<bool> cull(const GraphDesc& desc, const GraphIndex& index) {
     for (PassId p = 0; p < desc.passes.size(); ++p) {
         bool root = desc.passes[p].sideEffect;
         for (const AccessDecl& a : desc.passes[p].accesses) {
-            const ResourceDecl& r = desc.resources[a.resource];
+            const ResourceFacts& r = ws.facts[a.resource];
             if (isWrite(a.access) && (r.imported || r.hasHistory))
                 root = true;
         }
@@ -105,38 +106,52 @@ std::vector<bool> cull(const GraphDesc& desc, const GraphIndex& index) {
                 keep(use.content[m]); // per mip: a clear of another mip does not hide its producer
         }
     }
-    std::vector<bool> culled(desc.passes.size());
+    culled.resize(desc.passes.size());
     for (PassId p = 0; p < desc.passes.size(); ++p)
         culled[p] = !kept[p];
-    return culled;
 }
 
-std::vector<PassId> order(const GraphDesc& desc, const GraphIndex& index, const std::vector<bool>& culled) {
+void order(const GraphDesc& desc, Workspace& ws, const std::vector<bool>& culled, CompiledGraph& graph) {
     // Edges again, now that culling is known: a reader's write-after-read edge goes to the
     // next *surviving* writer. validate()'s edges (nothing culled) reach the same passes
     // through chains, so a graph without cycles there has none here.
-    const auto edges = dependencyEdges(desc, index, culled);
-    std::vector<uint32_t> indegree(desc.passes.size(), 0);
+    dependencyEdges(desc, ws.index, culled, ws, ws.orderEdges);
+    const auto& edges = ws.orderEdges;
+    std::vector<uint32_t>& indegree = ws.indegree;
+    indegree.assign(desc.passes.size(), 0);
     for (PassId p = 0; p < desc.passes.size(); ++p)
         if (!culled[p])
             for (PassId to : edges[p])
                 ++indegree[to];
     // Kahn's algorithm; among ready passes the earliest declared goes first, so the same
-    // declarations always give the same order, and it follows the author's intent.
-    std::priority_queue<PassId, std::vector<PassId>, std::greater<>> ready;
+    // declarations always give the same order, and it follows the author's intent. The
+    // ready set is a min-heap in reused storage.
+    std::vector<PassId>& ready = ws.ready;
+    ready.clear();
     for (PassId p = 0; p < desc.passes.size(); ++p)
         if (!culled[p] && indegree[p] == 0)
-            ready.push(p);
-    std::vector<PassId> result;
+            ready.push_back(p); // ascending: already a min-heap
+    std::size_t count = 0;
     while (!ready.empty()) {
-        const PassId p = ready.top();
-        ready.pop();
-        result.push_back(p);
+        std::pop_heap(ready.begin(), ready.end(), std::greater<>{});
+        const PassId p = ready.back();
+        ready.pop_back();
+        if (count == graph.passes.size())
+            graph.passes.emplace_back();
+        PassPlan& plan = graph.passes[count++];
+        plan.pass = p;
+        plan.queue = desc.passes[p].queue;
+        plan.barriers.images.clear();
+        plan.barriers.buffers.clear();
+        plan.attachments.clear();
+        plan.renderExtent = {};
         for (PassId to : edges[p])
-            if (!culled[to] && --indegree[to] == 0)
-                ready.push(to);
+            if (!culled[to] && --indegree[to] == 0) {
+                ready.push_back(to);
+                std::push_heap(ready.begin(), ready.end(), std::greater<>{});
+            }
     }
-    return result;
+    graph.passes.resize(count);
 }
 
 } // namespace glint::graph::detail

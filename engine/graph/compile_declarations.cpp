@@ -3,7 +3,7 @@
 #include "graph/access_info.h"
 #include "graph/compile_phases.h"
 
-#include <unordered_map>
+#include <functional>
 
 namespace glint::graph::detail {
 namespace {
@@ -14,21 +14,41 @@ namespace {
 
 } // namespace
 
-void checkDeclarations(const GraphDesc& desc) {
+void NameTable::reset(std::size_t names) {
+    std::size_t capacity = 16;
+    while (capacity < names * 2)
+        capacity *= 2;
+    slots_.assign(capacity, {std::string_view{}, kInvalidId});
+    mask_ = capacity - 1;
+}
+
+uint32_t NameTable::insert(std::string_view name, uint32_t id) {
+    for (std::size_t i = std::hash<std::string_view>{}(name)&mask_;; i = (i + 1) & mask_) {
+        auto& [key, value] = slots_[i];
+        if (value == kInvalidId) {
+            key = name;
+            value = id;
+            return kInvalidId;
+        }
+        if (key == name)
+            return value;
+    }
+}
+
+void checkDeclarations(const GraphDesc& desc, Workspace& ws) {
     // Pass names label timings, errors and exported plans: two alike make them ambiguous.
-    std::unordered_map<std::string_view, PassId> passNames;
+    ws.names.reset(desc.passes.size());
     for (PassId p = 0; p < desc.passes.size(); ++p)
-        if (auto [it, fresh] = passNames.emplace(desc.passes[p].name, p); !fresh)
-            fail("two passes are named '" + desc.passes[p].name + "' (passes " + std::to_string(it->second) +
+        if (const uint32_t first = ws.names.insert(desc.passes[p].name, p); first != kInvalidId)
+            fail("two passes are named '" + desc.passes[p].name + "' (passes " + std::to_string(first) +
                  " and " + std::to_string(p) + "); pass names must be unique");
     // A history's name is its identity across frames (the executor keeps its images by it).
-    std::unordered_map<std::string_view, ResourceId> historyNames;
+    ws.names.reset(desc.resources.size());
     for (ResourceId r = 0; r < desc.resources.size(); ++r) {
         const ResourceDecl& res = desc.resources[r];
-        if (res.hasHistory)
-            if (auto [it, fresh] = historyNames.emplace(res.name, r); !fresh)
-                fail("two history textures are named '" + res.name +
-                     "'; a history's name identifies its images across frames, so it must be unique");
+        if (res.hasHistory && ws.names.insert(res.name, r) != kInvalidId)
+            fail("two history textures are named '" + res.name +
+                 "'; a history's name identifies its images across frames, so it must be unique");
         if (res.imported && res.kind == ResourceKind::Texture && res.importedState.hasContent &&
             res.importedState.initialLayout == VK_IMAGE_LAYOUT_UNDEFINED)
             fail(resourceLabel(desc, r) +

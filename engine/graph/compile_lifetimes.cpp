@@ -7,11 +7,16 @@
 
 namespace glint::graph::detail {
 
-void planLifetimes(const GraphDesc& desc, const GraphIndex& index, CompiledGraph& graph) {
-    graph.resources.assign(desc.resources.size(), ResourcePlan{});
+void planLifetimes(const GraphDesc& desc, Workspace& ws, CompiledGraph& graph) {
+    const GraphIndex& index = ws.index;
+    graph.resources.resize(desc.resources.size());
     for (ResourceId r = 0; r < desc.resources.size(); ++r) {
         const ResourceDecl& res = desc.resources[r];
         ResourcePlan& plan = graph.resources[r];
+        std::vector<ResourceId> aliasedAfter = std::move(plan.aliasedAfter); // keeps its storage
+        aliasedAfter.clear();
+        plan = ResourcePlan{};
+        plan.aliasedAfter = std::move(aliasedAfter);
         if (res.kind == ResourceKind::Texture) {
             const ResourceDecl& shape = res.historyOf != kInvalidId ? desc.resources[res.historyOf] : res;
             plan.extent = index.extents[r];
@@ -24,7 +29,7 @@ void planLifetimes(const GraphDesc& desc, const GraphIndex& index, CompiledGraph
         const PassDecl& pass = desc.passes[graph.passes[i].pass];
         for (const AccessDecl& a : pass.accesses) {
             ResourcePlan& plan = graph.resources[a.resource];
-            const AccessInfo info = accessInfo(a.access, pass.kind, desc.resources[a.resource].kind);
+            const AccessInfo& info = accessInfo(a.access, pass.kind, ws.facts[a.resource].kind);
             plan.used = true;
             plan.imageUsage |= info.imageUsage;
             plan.bufferUsage |= info.bufferUsage;

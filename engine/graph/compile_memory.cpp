@@ -15,58 +15,43 @@
 #include "graph/declaration_checks.h"
 
 #include <algorithm>
-#include <map>
-#include <queue>
+#include <functional>
+#include <limits>
 
 namespace glint::graph::detail {
 namespace {
 
-struct Slot {
-    VkDeviceSize offset = 0;
-    VkDeviceSize size = 0;
-    bool free = false;
-    bool merged = false; // absorbed into its left neighbour: no longer a slot
-};
-
-struct LastUser {
-    VkDeviceSize end = 0;
-    ResourceId resource = kInvalidId;
-};
-
-struct BlockState {
-    std::vector<Slot> slots;
-    std::vector<std::pair<VkDeviceSize, uint32_t>> freeBySize; // (slot size, slot index), sorted
-    VkDeviceSize end = 0;
-    std::map<VkDeviceSize, LastUser> lastUsers; // disjoint ranges [begin, end) -> their last resident
-};
-
 // Makes `r` the last user of [begin, end) and appends to `waitFor` every earlier resident
-// of any byte of it. O(log n + ranges overlapped).
+// of any byte of it. O(log n + ranges overlapped + the ranges after it, moved in place).
 void occupy(BlockState& block, VkDeviceSize begin, VkDeviceSize end, ResourceId r,
             std::vector<ResourceId>& waitFor) {
     auto& users = block.lastUsers;
-    auto it = users.lower_bound(begin);
-    if (it != users.begin() && std::prev(it)->second.end > begin)
-        --it;
-    while (it != users.end() && it->first < end) {
-        const VkDeviceSize first = it->first;
-        const LastUser user = it->second;
-        waitFor.push_back(user.resource);
-        it = users.erase(it);
-        if (first < begin) // keep the part before the new range
-            users.emplace(first, LastUser{begin, user.resource});
-        if (user.end > end) // and the part after it
-            it = users.emplace(end, LastUser{user.end, user.resource}).first;
-    }
-    users.emplace(begin, LastUser{end, r});
+    auto first = std::lower_bound(users.begin(), users.end(), begin,
+                                  [](const LastUser& u, VkDeviceSize at) { return u.begin < at; });
+    if (first != users.begin() && std::prev(first)->end > begin)
+        --first;
+    auto last = first;
+    while (last != users.end() && last->begin < end)
+        waitFor.push_back((last++)->resource);
+    // The overlapped ranges become: the part before the new range, the new range, the part after.
+    LastUser pieces[3];
+    std::size_t count = 0;
+    if (first != last && first->begin < begin)
+        pieces[count++] = {first->begin, begin, first->resource};
+    pieces[count++] = {begin, end, r};
+    if (first != last && std::prev(last)->end > end)
+        pieces[count++] = {end, std::prev(last)->end, std::prev(last)->resource};
+    const auto at = static_cast<std::size_t>(first - users.begin());
+    const auto replaced = static_cast<std::size_t>(last - first);
+    if (count > replaced)
+        users.insert(users.begin() + static_cast<std::ptrdiff_t>(at), count - replaced, LastUser{});
+    else
+        users.erase(users.begin() + static_cast<std::ptrdiff_t>(at + count),
+                    users.begin() + static_cast<std::ptrdiff_t>(at + replaced));
+    std::copy(pieces, pieces + count, users.begin() + static_cast<std::ptrdiff_t>(at));
     std::sort(waitFor.begin(), waitFor.end());
     waitFor.erase(std::unique(waitFor.begin(), waitFor.end()), waitFor.end());
 }
-
-struct StageAccess {
-    VkPipelineStageFlags2 stages = 0;
-    VkAccessFlags2 writes = 0;
-};
 
 void releaseSlot(BlockState& block, uint32_t slot) {
     block.slots[slot].free = true;
@@ -131,12 +116,30 @@ uint32_t takeMergedRun(BlockState& block, const MemoryRequirements& req) {
 
 } // namespace
 
+// Overflow-checked sums whose message (naming the resource) is built only on failure:
+// this runs for every transient resource of every frame.
+VkDeviceSize addOrFail(VkDeviceSize a, VkDeviceSize b, const GraphDesc& desc, ResourceId r) {
+    if (b > std::numeric_limits<VkDeviceSize>::max() - a)
+        return checkedAdd(a, b, resourceLabel(desc, r) + " memory"); // throws with the message
+    return a + b;
+}
+
+VkDeviceSize alignOrFail(VkDeviceSize value, VkDeviceSize alignment, const GraphDesc& desc, ResourceId r) {
+    if (alignment <= 1)
+        return value;
+    return addOrFail(value, alignment - 1, desc, r) / alignment * alignment;
+}
+
 void planMemory(const GraphDesc& desc, const CompileOptions& options, const RequirementsFn& requirements,
-                CompiledGraph& graph) {
+                Workspace& ws, CompiledGraph& graph) {
     MemoryPlan& memory = graph.memory;
     memory.aliasing = options.aliasing;
-    std::vector<ResourceId> transient;
-    std::vector<MemoryRequirements> reqs(desc.resources.size());
+    memory.bytesWithAliasing = 0;
+    memory.bytesWithoutAliasing = 0;
+    std::vector<ResourceId>& transient = ws.transient;
+    transient.clear();
+    std::vector<MemoryRequirements>& reqs = ws.reqs;
+    reqs.assign(desc.resources.size(), MemoryRequirements{});
     for (ResourceId r = 0; r < desc.resources.size(); ++r) {
         ResourcePlan& plan = graph.resources[r];
         if (!plan.used || !plan.aliasable)
@@ -150,38 +153,48 @@ void planMemory(const GraphDesc& desc, const CompileOptions& options, const Requ
                              std::to_string(reqs[r].size) + " bytes aligned to " +
                              std::to_string(reqs[r].alignment) + ", more than any memory plan can place");
         plan.memorySize = reqs[r].size;
-        memory.bytesWithoutAliasing =
-            checkedAdd(memory.bytesWithoutAliasing, reqs[r].size, resourceLabel(desc, r) + " memory");
+        memory.bytesWithoutAliasing = addOrFail(memory.bytesWithoutAliasing, reqs[r].size, desc, r);
         transient.push_back(r);
     }
     std::stable_sort(transient.begin(), transient.end(), [&](ResourceId a, ResourceId b) {
         return graph.resources[a].firstUse < graph.resources[b].firstUse;
     });
 
-    std::vector<BlockState> blocks;
-    std::map<uint32_t, uint32_t> blockForTypeBits;
-    // Occupied slots by the pass index after which they become free.
-    using Release = std::pair<uint32_t, std::pair<uint32_t, uint32_t>>; // lastUse, (block, slot)
-    std::priority_queue<Release, std::vector<Release>, std::greater<>> busy;
+    // Blocks (and the plan's blocks) are reused in place: `blockCount` of them are live.
+    std::vector<BlockState>& blocks = ws.blocks;
+    uint32_t blockCount = 0;
+    // Occupied slots by the pass index after which they become free: a min-heap.
+    auto& busy = ws.busy;
+    busy.clear();
+    const std::greater<> later;
 
     for (ResourceId r : transient) {
         ResourcePlan& plan = graph.resources[r];
         const MemoryRequirements& req = reqs[r];
-        while (!busy.empty() && busy.top().first < plan.firstUse) {
-            const auto [block, slot] = busy.top().second;
-            busy.pop();
+        while (!busy.empty() && busy.front().first < plan.firstUse) {
+            const auto [block, slot] = busy.front().second;
+            std::pop_heap(busy.begin(), busy.end(), later);
+            busy.pop_back();
             releaseSlot(blocks[block], slot);
         }
         uint32_t blockIndex = kInvalidId;
-        if (options.aliasing)
-            if (auto it = blockForTypeBits.find(req.memoryTypeBits); it != blockForTypeBits.end())
-                blockIndex = it->second;
+        if (options.aliasing) // one block per memory type; a graph uses a handful
+            for (uint32_t b = 0; b < blockCount; ++b)
+                if (blocks[b].typeBits == req.memoryTypeBits) {
+                    blockIndex = b;
+                    break;
+                }
         if (blockIndex == kInvalidId) {
-            blockIndex = static_cast<uint32_t>(blocks.size());
-            blocks.emplace_back();
-            memory.blocks.push_back({0, req.memoryTypeBits, {}});
-            if (options.aliasing)
-                blockForTypeBits[req.memoryTypeBits] = blockIndex;
+            blockIndex = blockCount++;
+            if (blocks.size() < blockCount)
+                blocks.emplace_back();
+            blocks[blockIndex].reset(req.memoryTypeBits);
+            if (memory.blocks.size() < blockCount)
+                memory.blocks.emplace_back();
+            MemoryBlockPlan& planned = memory.blocks[blockIndex];
+            planned.size = 0;
+            planned.memoryTypeBits = req.memoryTypeBits;
+            planned.residents.clear();
         }
         BlockState& block = blocks[blockIndex];
         uint32_t slotIndex = kInvalidId;
@@ -197,10 +210,9 @@ void planMemory(const GraphDesc& desc, const CompileOptions& options, const Requ
         if (slotIndex == kInvalidId)
             slotIndex = takeMergedRun(block, req);
         if (slotIndex == kInvalidId) {
-            const std::string what = resourceLabel(desc, r) + " memory";
-            const VkDeviceSize offset = checkedAlignUp(block.end, req.alignment, what);
+            const VkDeviceSize offset = alignOrFail(block.end, req.alignment, desc, r);
             block.slots.push_back({offset, req.size});
-            block.end = checkedAdd(offset, req.size, what);
+            block.end = addOrFail(offset, req.size, desc, r);
             slotIndex = static_cast<uint32_t>(block.slots.size() - 1);
         }
         const Slot& slot = block.slots[slotIndex];
@@ -209,17 +221,23 @@ void planMemory(const GraphDesc& desc, const CompileOptions& options, const Requ
         plan.memoryOffset = slot.offset;
         memory.blocks[blockIndex].residents.push_back(r);
         memory.blocks[blockIndex].size = std::max(memory.blocks[blockIndex].size, block.end);
-        busy.push({plan.lastUse, {blockIndex, slotIndex}});
+        busy.push_back({plan.lastUse, {blockIndex, slotIndex}});
+        std::push_heap(busy.begin(), busy.end(), later);
     }
-    for (const MemoryBlockPlan& b : memory.blocks)
-        memory.bytesWithAliasing = checkedAdd(memory.bytesWithAliasing, b.size, "memory plan");
+    memory.blocks.resize(blockCount);
+    for (const MemoryBlockPlan& b : memory.blocks) {
+        if (b.size > std::numeric_limits<VkDeviceSize>::max() - memory.bytesWithAliasing)
+            (void)checkedAdd(memory.bytesWithAliasing, b.size, "memory plan"); // throws
+        memory.bytesWithAliasing += b.size;
+    }
 
     // A new occupant's first barriers wait for everything the previous one did.
-    std::vector<StageAccess> uses(desc.resources.size());
+    std::vector<StageAccess>& uses = ws.uses;
+    uses.assign(desc.resources.size(), StageAccess{});
     for (const PassPlan& p : graph.passes) {
         const PassDecl& pass = desc.passes[p.pass];
         for (const AccessDecl& a : pass.accesses) {
-            const AccessInfo info = accessInfo(a.access, pass.kind, desc.resources[a.resource].kind);
+            const AccessInfo& info = accessInfo(a.access, pass.kind, ws.facts[a.resource].kind);
             uses[a.resource].stages |= info.stage;
             uses[a.resource].writes |= info.access & kWriteAccessBits;
         }
@@ -232,14 +250,16 @@ void planMemory(const GraphDesc& desc, const CompileOptions& options, const Requ
     // memory model makes writes available per barrier range, not per allocation; seed 327
     // of the property test: r0 -> r3, r3 touching mip 1 only -> r5). Predecessors come first
     // in first-use order, so one pass over `transient` computes every closure.
-    std::vector<StageAccess> waits(desc.resources.size());
+    std::vector<StageAccess>& waits = ws.waits;
+    waits.assign(desc.resources.size(), StageAccess{});
     for (ResourceId r : transient)
         for (ResourceId before : graph.resources[r].aliasedAfter) {
             waits[r].stages |= uses[before].stages | waits[before].stages;
             waits[r].writes |= uses[before].writes | waits[before].writes;
         }
     auto waitFor = [&](ResourceId r) { return waits[r]; };
-    std::vector<bool> bufferBarrierFound(desc.resources.size(), false);
+    std::vector<uint8_t>& bufferBarrierFound = ws.bufferBarrierFound;
+    bufferBarrierFound.assign(desc.resources.size(), 0);
     for (uint32_t i = 0; i < graph.passes.size(); ++i) {
         PassPlan& p = graph.passes[i];
         for (ImageBarrier& b : p.barriers.images)
@@ -255,13 +275,12 @@ void planMemory(const GraphDesc& desc, const CompileOptions& options, const Requ
                 const StageAccess w = waitFor(b.resource);
                 b.srcStage |= w.stages;
                 b.srcAccess |= w.writes;
-                bufferBarrierFound[b.resource] = true;
+                bufferBarrierFound[b.resource] = 1;
             }
     }
     for (ResourceId r : transient) {
         const ResourcePlan& plan = graph.resources[r];
-        if (desc.resources[r].kind != ResourceKind::Buffer || plan.aliasedAfter.empty() ||
-            bufferBarrierFound[r])
+        if (ws.facts[r].kind != ResourceKind::Buffer || plan.aliasedAfter.empty() || bufferBarrierFound[r])
             continue;
         PassPlan& first = graph.passes[plan.firstUse];
         const PassDecl& pass = desc.passes[first.pass];
@@ -272,7 +291,7 @@ void planMemory(const GraphDesc& desc, const CompileOptions& options, const Requ
         b.srcAccess = w.writes;
         for (const AccessDecl& a : pass.accesses)
             if (a.resource == r) {
-                const AccessInfo info = accessInfo(a.access, pass.kind, ResourceKind::Buffer);
+                const AccessInfo& info = accessInfo(a.access, pass.kind, ResourceKind::Buffer);
                 b.dstStage |= info.stage;
                 b.dstAccess |= info.access;
             }

@@ -1,33 +1,18 @@
 #pragma once
-// Internal interface between the compiler's phases (see compiler.h for the order).
+// Internal interface between the compiler's phases (see compiler.h for the order). Each
+// phase reads the declarations and the Workspace the earlier phases filled, and writes
+// its part of the CompiledGraph in place.
+#include "graph/compile_workspace.h"
 #include "graph/compiler.h"
 
 #include <vector>
 
 namespace glint::graph::detail {
 
-// Who produces, reads and overwrites each version of each resource.
-struct VersionUse {
-    PassId producer = kInvalidId;
-    std::vector<PassId> readers;     // passes that need this version's content
-    std::vector<PassId> overwriters; // passes that write it, making the next version
-    // Per mip (one entry for a buffer): the pass whose write this version holds there;
-    // kInvalidId: the resource's initial content. A write covers only the mips it names,
-    // so the other mips keep an older producer (a clear of mip 1 keeps mip 0's writer).
-    std::vector<PassId> content;
-    std::vector<uint8_t> overwritten; // per mip: whether the write of this version covers it
-};
-
-struct GraphIndex {
-    std::vector<std::vector<VersionUse>> versions; // [resource][version]
-    std::vector<std::vector<PassId>> edges;        // dependencyEdges() of all passes
-    std::vector<Extent> extents;                   // per texture, as created
-    std::vector<uint32_t> mips;                    // per texture, as created
-};
-
-// Dependency edges between passes: producer -> user, and reader -> next writer (WAR).
-std::vector<std::vector<PassId>> dependencyEdges(const GraphDesc& desc, const GraphIndex& index,
-                                                 const std::vector<bool>& culled);
+// Dependency edges between passes into `edges`: producer -> user, and reader -> next
+// writer (WAR), leaving out culled passes.
+void dependencyEdges(const GraphDesc& desc, const GraphIndex& index, const std::vector<bool>& culled,
+                     Workspace& ws, std::vector<std::vector<PassId>>& edges);
 
 // Whether the access needs the content of the version it names (for the mips it names).
 bool needsContent(const AccessDecl& access);
@@ -37,18 +22,21 @@ bool readsContent(const AccessDecl& access);
 // One past the last mip the access names, for a resource of `mips` levels.
 uint32_t mipEnd(const AccessDecl& access, uint32_t mips);
 
+void validate(const GraphDesc& desc, Workspace& ws);
+// A fresh workspace's validate (tests read the index).
 GraphIndex validate(const GraphDesc& desc);
-void checkDeclarations(const GraphDesc& desc);               // compile_declarations.cpp
-void trackContent(const GraphDesc& desc, GraphIndex& index); // compile_content.cpp
+void checkDeclarations(const GraphDesc& desc, Workspace& ws); // compile_declarations.cpp
+void trackContent(const GraphDesc& desc, GraphIndex& index);  // compile_content.cpp
 bool hasInitialContent(const ResourceDecl& resource);
-std::vector<bool> cull(const GraphDesc& desc, const GraphIndex& index);
-std::vector<PassId> order(const GraphDesc& desc, const GraphIndex& index, const std::vector<bool>& culled);
+void cull(const GraphDesc& desc, Workspace& ws, std::vector<bool>& culled);
+// The surviving passes in execution order, into graph.passes (reused in place).
+void order(const GraphDesc& desc, Workspace& ws, const std::vector<bool>& culled, CompiledGraph& graph);
 // Edge count of a dependency graph (tests bound the compiler's work with it).
 std::size_t edgeCount(const std::vector<std::vector<PassId>>& edges);
-void planLifetimes(const GraphDesc& desc, const GraphIndex& index, CompiledGraph& graph);
-void planBarriers(const GraphDesc& desc, const GraphIndex& index, CompiledGraph& graph);
+void planLifetimes(const GraphDesc& desc, Workspace& ws, CompiledGraph& graph);
+void planBarriers(const GraphDesc& desc, Workspace& ws, CompiledGraph& graph);
 void planMemory(const GraphDesc& desc, const CompileOptions& options, const RequirementsFn& requirements,
-                CompiledGraph& graph);
+                Workspace& ws, CompiledGraph& graph);
 
 std::string passLabel(const GraphDesc& desc, PassId pass);
 std::string resourceLabel(const GraphDesc& desc, ResourceId resource);

@@ -93,13 +93,6 @@ void checkAccessAgainstFormat(const GraphDesc& desc, const GraphIndex& index, Pa
         fail(where() + ": an attachment must name exactly one mip");
 }
 
-struct SubresourceUse {
-    ResourceId resource;
-    uint32_t mip;
-    VkImageLayout layout;
-    Access access;
-};
-
 // `layouts` is scratch space reused across passes (compile runs every frame).
 void checkPassConsistency(const GraphDesc& desc, const GraphIndex& index, PassId p,
                           std::vector<SubresourceUse>& layouts) {
@@ -142,7 +135,7 @@ void checkPassConsistency(const GraphDesc& desc, const GraphIndex& index, PassId
 }
 
 std::string describeCycle(const GraphDesc& desc, const std::vector<std::vector<PassId>>& edges,
-                          const std::vector<bool>& remaining) {
+                          const std::vector<uint8_t>& remaining) {
     // After Kahn's algorithm every remaining pass still has a remaining predecessor (else
     // its in-degree would have reached 0), but it may have no remaining successor (a pass
     // downstream of a cycle). So walk predecessors: the walk must close a real cycle.
@@ -175,24 +168,24 @@ std::string describeCycle(const GraphDesc& desc, const std::vector<std::vector<P
 
 } // namespace
 
-GraphIndex validate(const GraphDesc& desc) {
+void validate(const GraphDesc& desc, Workspace& ws) {
     if (desc.outputExtent.width == 0 || desc.outputExtent.height == 0)
         fail("output extent is 0x0");
-    GraphIndex index;
-    index.versions.resize(desc.resources.size());
-    index.extents.resize(desc.resources.size());
-    index.mips.resize(desc.resources.size(), 1);
-    for (ResourceId r = 0; r < desc.resources.size(); ++r) {
+    GraphIndex& index = ws.index;
+    const std::size_t resourceCount = desc.resources.size();
+    index.extents.assign(resourceCount, Extent{});
+    index.mips.assign(resourceCount, 1);
+    ws.facts.assign(resourceCount, ResourceFacts{});
+    for (ResourceId r = 0; r < resourceCount; ++r) {
         const ResourceDecl& res = desc.resources[r];
         if (res.kind == ResourceKind::Texture) {
             // A history pair swaps its two images every frame, so both take the shape of `current`.
-            const ResourceDecl& shape =
-                res.historyOf < desc.resources.size() ? desc.resources[res.historyOf] : res;
+            const ResourceDecl& shape = res.historyOf < resourceCount ? desc.resources[res.historyOf] : res;
             index.extents[r] = textureExtent(desc, shape);
             index.mips[r] = textureMips(desc, shape);
         }
-        if (res.historyOf != kInvalidId && (res.historyOf >= desc.resources.size() ||
-                                            desc.resources[res.historyOf].kind != ResourceKind::Texture))
+        if (res.historyOf != kInvalidId &&
+            (res.historyOf >= resourceCount || desc.resources[res.historyOf].kind != ResourceKind::Texture))
             fail(resourceLabel(desc, r) + ": history of an unknown or non-texture resource");
         if (res.kind == ResourceKind::Buffer && res.buffer.size == 0 && !res.imported)
             fail(resourceLabel(desc, r) + ": buffer of size 0");
@@ -201,29 +194,47 @@ GraphIndex validate(const GraphDesc& desc) {
             if (e.width == 0 || e.height == 0)
                 fail(resourceLabel(desc, r) + ": texture extent is 0");
         }
+        ws.facts[r] = {
+            res.kind, res.imported, res.hasHistory, res.historyOf != kInvalidId, hasInitialContent(res),
+            false};
     }
-    checkDeclarations(desc);
-    for (const OutputDecl& o : desc.outputs)
-        if (o.resource >= desc.resources.size())
+    checkDeclarations(desc, ws);
+    for (const OutputDecl& o : desc.outputs) {
+        if (o.resource >= resourceCount)
             fail("output names an unknown resource id " + std::to_string(o.resource));
+        ws.facts[o.resource].output = true;
+    }
 
-    auto use = [&](ResourceId r, uint32_t version) -> VersionUse& {
-        auto& versions = index.versions[r];
-        if (versions.size() <= version)
-            versions.resize(version + 1);
-        return versions[version];
-    };
     // Versions count the writes before them, and each version past 0 needs a write of the
     // one before, so none can exceed the number of accesses; a larger one (a hand-built
     // desc, 0xFFFFFFFF) would size the version table by it, or wrap version + 1 to 0.
     std::size_t accessCount = 0;
     for (const PassDecl& pass : desc.passes)
         accessCount += pass.accesses.size();
-    std::vector<SubresourceUse> scratch;
+    // Each resource's version table sized once, before it is filled: the sizes repeat from
+    // frame to frame, so the rows (and their readers, writers, content) keep their storage.
+    ws.versionCount.assign(resourceCount, 0);
+    for (const PassDecl& pass : desc.passes)
+        for (const AccessDecl& a : pass.accesses)
+            if (a.resource < resourceCount && a.version <= accessCount)
+                ws.versionCount[a.resource] =
+                    std::max<uint32_t>(ws.versionCount[a.resource], a.version + (isWrite(a.access) ? 2 : 1));
+    if (index.versions.size() > resourceCount)
+        index.versions.resize(resourceCount);
+    index.versions.resize(resourceCount);
+    for (ResourceId r = 0; r < resourceCount; ++r) {
+        auto& versions = index.versions[r];
+        if (versions.size() > ws.versionCount[r])
+            versions.resize(ws.versionCount[r]);
+        for (VersionUse& v : versions)
+            v.reset();
+        versions.resize(ws.versionCount[r]);
+    }
+    auto use = [&](ResourceId r, uint32_t version) -> VersionUse& { return index.versions[r][version]; };
     for (PassId p = 0; p < desc.passes.size(); ++p) {
         const PassDecl& pass = desc.passes[p];
         for (const AccessDecl& a : pass.accesses) {
-            if (a.resource >= desc.resources.size())
+            if (a.resource >= resourceCount)
                 fail(passLabel(desc, p) + " accesses an unknown resource id " + std::to_string(a.resource));
             if (a.version > accessCount)
                 fail(passLabel(desc, p) + " " + accessName(a.access) + " of " +
@@ -254,36 +265,42 @@ GraphIndex validate(const GraphDesc& desc) {
                     readers.push_back(p);
             }
         }
-        checkPassConsistency(desc, index, p, scratch);
+        checkPassConsistency(desc, index, p, ws.layouts);
     }
     trackContent(desc, index);
     // Cycles. Versioned handles do not prevent them: a pass that reads an old version of
     // one resource while its producer reads what that pass writes closes a loop.
-    const std::vector<bool> none(desc.passes.size(), false);
-    index.edges = dependencyEdges(desc, index, none);
+    const std::size_t passCount = desc.passes.size();
+    ws.noneCulled.assign(passCount, false);
+    dependencyEdges(desc, index, ws.noneCulled, ws, index.edges);
     const auto& edges = index.edges;
-    std::vector<uint32_t> indegree(desc.passes.size(), 0);
+    ws.indegree.assign(passCount, 0);
     for (const auto& out : edges)
         for (PassId to : out)
-            ++indegree[to];
-    std::vector<PassId> ready;
-    for (PassId p = 0; p < desc.passes.size(); ++p)
-        if (indegree[p] == 0)
-            ready.push_back(p);
-    std::vector<bool> remaining(desc.passes.size(), true);
+            ++ws.indegree[to];
+    ws.ready.clear();
+    for (PassId p = 0; p < passCount; ++p)
+        if (ws.indegree[p] == 0)
+            ws.ready.push_back(p);
+    ws.remaining.assign(passCount, 1);
     std::size_t done = 0;
-    while (!ready.empty()) {
-        const PassId p = ready.back();
-        ready.pop_back();
-        remaining[p] = false;
+    while (!ws.ready.empty()) {
+        const PassId p = ws.ready.back();
+        ws.ready.pop_back();
+        ws.remaining[p] = 0;
         ++done;
         for (PassId to : edges[p])
-            if (--indegree[to] == 0)
-                ready.push_back(to);
+            if (--ws.indegree[to] == 0)
+                ws.ready.push_back(to);
     }
-    if (done != desc.passes.size())
-        fail("cycle detected: " + describeCycle(desc, edges, remaining));
-    return index;
+    if (done != passCount)
+        fail("cycle detected: " + describeCycle(desc, edges, ws.remaining));
+}
+
+GraphIndex validate(const GraphDesc& desc) {
+    Workspace ws;
+    validate(desc, ws);
+    return std::move(ws.index);
 }
 
 } // namespace glint::graph::detail

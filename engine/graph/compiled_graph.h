@@ -18,6 +18,7 @@ struct ImageBarrier {
     VkAccessFlags2 dstAccess = VK_ACCESS_2_NONE;
     VkImageLayout oldLayout = VK_IMAGE_LAYOUT_UNDEFINED;
     VkImageLayout newLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+    bool operator==(const ImageBarrier&) const = default;
 };
 
 struct BufferBarrier {
@@ -26,12 +27,14 @@ struct BufferBarrier {
     VkAccessFlags2 srcAccess = VK_ACCESS_2_NONE;
     VkPipelineStageFlags2 dstStage = VK_PIPELINE_STAGE_2_NONE;
     VkAccessFlags2 dstAccess = VK_ACCESS_2_NONE;
+    bool operator==(const BufferBarrier&) const = default;
 };
 
 struct BarrierBatch {
     std::vector<ImageBarrier> images;
     std::vector<BufferBarrier> buffers;
     bool empty() const { return images.empty() && buffers.empty(); }
+    bool operator==(const BarrierBatch&) const = default;
 };
 
 struct AttachmentPlan {
@@ -42,6 +45,7 @@ struct AttachmentPlan {
     VkAttachmentLoadOp load = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
     VkAttachmentStoreOp store = VK_ATTACHMENT_STORE_OP_STORE;
     ClearValue clear;
+    bool operator==(const AttachmentPlan&) const = default;
 };
 
 struct PassPlan {
@@ -50,6 +54,7 @@ struct PassPlan {
     std::vector<AttachmentPlan> attachments;
     Extent renderExtent; // for graphics passes with attachments
     uint32_t queue = 0;
+    bool operator==(const PassPlan&) const = default;
 };
 
 struct ResourcePlan {
@@ -67,6 +72,7 @@ struct ResourcePlan {
     VkDeviceSize memoryOffset = 0;
     VkDeviceSize memorySize = 0;
     std::vector<ResourceId> aliasedAfter; // earlier residents of overlapping memory
+    bool operator==(const ResourcePlan&) const = default;
 };
 
 // What the memory plan needs to know about one resource; supplied by the caller (the
@@ -75,12 +81,14 @@ struct MemoryRequirements {
     VkDeviceSize size = 0;
     VkDeviceSize alignment = 1;
     uint32_t memoryTypeBits = ~0u;
+    bool operator==(const MemoryRequirements&) const = default;
 };
 
 struct MemoryBlockPlan {
     VkDeviceSize size = 0;
     uint32_t memoryTypeBits = ~0u;
     std::vector<ResourceId> residents;
+    bool operator==(const MemoryBlockPlan&) const = default;
 };
 
 struct MemoryPlan {
@@ -88,6 +96,7 @@ struct MemoryPlan {
     std::vector<MemoryBlockPlan> blocks;
     VkDeviceSize bytesWithAliasing = 0;    // sum of block sizes
     VkDeviceSize bytesWithoutAliasing = 0; // sum of every transient resource's size
+    bool operator==(const MemoryPlan&) const = default;
 };
 
 struct CompiledGraph {
@@ -99,6 +108,7 @@ struct CompiledGraph {
 
     // Index into `passes` of a pass, or kInvalidId if it was culled.
     uint32_t orderOf(PassId pass) const;
+    bool operator==(const CompiledGraph&) const = default;
 };
 
 } // namespace glint::graph

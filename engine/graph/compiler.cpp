@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <chrono>
 #include <cmath>
 
 namespace glint::graph {
@@ -36,20 +37,57 @@ uint32_t textureMips(const GraphDesc& desc, const ResourceDecl& r) {
     return static_cast<uint32_t>(std::bit_width(std::max(e.width, e.height)));
 }
 
+namespace {
+
+class PhaseClock {
+public:
+    PhaseClock(bool on) : on_(on) {
+        if (on_)
+            last_ = std::chrono::steady_clock::now();
+    }
+    void lap(double& into) {
+        if (!on_)
+            return;
+        const auto now = std::chrono::steady_clock::now();
+        into = std::chrono::duration<double, std::micro>(now - last_).count();
+        last_ = now;
+    }
+
+private:
+    bool on_;
+    std::chrono::steady_clock::time_point last_;
+};
+
+} // namespace
+
+GraphCompiler::GraphCompiler() : workspace_(std::make_unique<detail::Workspace>()) {}
+GraphCompiler::~GraphCompiler() = default;
+GraphCompiler::GraphCompiler(GraphCompiler&&) noexcept = default;
+GraphCompiler& GraphCompiler::operator=(GraphCompiler&&) noexcept = default;
+
+void GraphCompiler::compile(const GraphDesc& desc, const CompileOptions& options,
+                            const RequirementsFn& requirements, CompiledGraph& out) {
+    detail::Workspace& ws = *workspace_;
+    PhaseClock clock(timePhases);
+    detail::validate(desc, ws);
+    clock.lap(times_.validate);
+    detail::cull(desc, ws, out.culled);
+    clock.lap(times_.cull);
+    detail::order(desc, ws, out.culled, out);
+    clock.lap(times_.order);
+    detail::planLifetimes(desc, ws, out);
+    clock.lap(times_.lifetimes);
+    detail::planBarriers(desc, ws, out);
+    clock.lap(times_.barriers);
+    detail::planMemory(desc, options, requirements, ws, out);
+    clock.lap(times_.memory);
+}
+
 CompiledGraph compileGraph(const GraphDesc& desc, const CompileOptions& options,
                            const RequirementsFn& requirements) {
-    const detail::GraphIndex index = detail::validate(desc);
+    GraphCompiler compiler;
     CompiledGraph graph;
-    graph.culled = detail::cull(desc, index);
-    for (PassId p : detail::order(desc, index, graph.culled)) {
-        PassPlan plan;
-        plan.pass = p;
-        plan.queue = desc.passes[p].queue;
-        graph.passes.push_back(std::move(plan));
-    }
-    detail::planLifetimes(desc, index, graph);
-    detail::planBarriers(desc, index, graph);
-    detail::planMemory(desc, options, requirements, graph);
+    compiler.compile(desc, options, requirements, graph);
     return graph;
 }
 

@@ -7,6 +7,7 @@
 #include "graph/graph_desc.h"
 
 #include <functional>
+#include <memory>
 
 namespace glint::graph {
 
@@ -24,6 +25,39 @@ struct CompileOptions {
 using RequirementsFn =
     std::function<MemoryRequirements(ResourceId, const ResourceDecl&, const ResourcePlan&)>;
 
+namespace detail {
+struct Workspace;
+}
+
+// Wall time of each phase of the last compile, in microseconds (GraphCompiler::timePhases).
+struct CompilePhaseTimes {
+    double validate = 0, cull = 0, order = 0, lifetimes = 0, barriers = 0, memory = 0;
+};
+
+// A compiler that keeps its working storage: engines compile their frame graph every frame,
+// and after the first frame a graph of the same shape compiles into the same CompiledGraph
+// without heap allocations (the executor holds one). Not thread-safe; one per thread.
+class GraphCompiler {
+public:
+    GraphCompiler();
+    ~GraphCompiler();
+    GraphCompiler(GraphCompiler&&) noexcept;
+    GraphCompiler& operator=(GraphCompiler&&) noexcept;
+
+    // Compiles into `out`, reusing its storage. Throws GraphError like compileGraph; `out`
+    // is then unspecified (the next compile rebuilds it whole).
+    void compile(const GraphDesc& desc, const CompileOptions& options, const RequirementsFn& requirements,
+                 CompiledGraph& out);
+
+    bool timePhases = false; // measure phaseTimes() (two clock reads per phase)
+    const CompilePhaseTimes& phaseTimes() const { return times_; }
+
+private:
+    std::unique_ptr<detail::Workspace> workspace_;
+    CompilePhaseTimes times_;
+};
+
+// One compile with fresh storage (tests, tools, one-off plans).
 CompiledGraph compileGraph(const GraphDesc& desc, const CompileOptions& options,
                            const RequirementsFn& requirements);
 

@@ -96,6 +96,7 @@ struct ClearValue {
     float depth = 1.0f;
     static ClearValue rgba(float r, float g, float b, float a) { return {{r, g, b, a}, 1.0f}; }
     static ClearValue depthValue(float d) { return {{0, 0, 0, 0}, d}; }
+    bool operator==(const ClearValue&) const = default;
 };
 
 struct Extent {

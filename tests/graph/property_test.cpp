@@ -190,3 +190,40 @@ TEST(GraphProperty, AliasedMemoryTakeOverWaitsForEveryEarlierOccupant) {
     const std::vector<std::string> problems = checkPlan(g.desc(), c);
     EXPECT_TRUE(problems.empty()) << problems.front() << "\nplan:\n" << planText(g.desc(), c);
 }
+
+// One GraphCompiler and one CompiledGraph reused across thousands of different graphs
+// (and across compiles that throw) give exactly the plan a fresh compile gives: the
+// in-place reuse leaves nothing of an earlier graph behind.
+TEST(GraphProperty, ReusedCompilerAndPlanMatchAFreshCompile) {
+    Stats stats;
+    GraphCompiler compiler;
+    CompiledGraph reused;
+    uint32_t compared = 0;
+    for (uint32_t seed = 1; seed <= std::min(seedCount(), 3000u); ++seed) {
+        const RenderGraph g = randomGraph(seed, stats);
+        for (const bool aliasing : {true, false}) {
+            CompileOptions options;
+            options.aliasing = aliasing;
+            CompiledGraph fresh;
+            std::string freshError, reusedError;
+            try {
+                fresh = compileGraph(g.desc(), options, glint::testing::fakeRequirements);
+            } catch (const GraphError& e) {
+                freshError = e.what();
+            }
+            try {
+                compiler.compile(g.desc(), options, glint::testing::fakeRequirements, reused);
+            } catch (const GraphError& e) {
+                reusedError = e.what();
+            }
+            ASSERT_EQ(freshError, reusedError) << "seed " << seed;
+            if (!freshError.empty())
+                continue;
+            ASSERT_TRUE(fresh == reused) << "seed " << seed << (aliasing ? " (aliasing)" : "") << "\nfresh:\n"
+                                         << planText(g.desc(), fresh) << "\nreused:\n"
+                                         << planText(g.desc(), reused);
+            ++compared;
+        }
+    }
+    EXPECT_GT(compared, 1000u);
+}

@@ -1,0 +1,172 @@
+#pragma once
+// Internal: the working storage of one GraphCompiler. Every phase's scratch lives here and
+// keeps its capacity from one compile to the next, so a frame whose graph has the same
+// shape as the last one compiles without touching the heap (issue 13). Each phase resets
+// what it uses at its start: a compile that threw leaves nothing a later one depends on.
+#include "graph/compiler.h"
+
+#include <string_view>
+#include <utility>
+#include <vector>
+
+namespace glint::graph::detail {
+
+// Who produces, reads and overwrites each version of each resource.
+struct VersionUse {
+    PassId producer = kInvalidId;
+    std::vector<PassId> readers;     // passes that need this version's content
+    std::vector<PassId> overwriters; // passes that write it, making the next version
+    // Per mip (one entry for a buffer): the pass whose write this version holds there;
+    // kInvalidId: the resource's initial content. A write covers only the mips it names,
+    // so the other mips keep an older producer (a clear of mip 1 keeps mip 0's writer).
+    std::vector<PassId> content;
+    std::vector<uint8_t> overwritten; // per mip: whether the write of this version covers it
+
+    void reset() {
+        producer = kInvalidId;
+        readers.clear();
+        overwriters.clear();
+        content.clear();
+        overwritten.clear();
+    }
+};
+
+struct GraphIndex {
+    std::vector<std::vector<VersionUse>> versions; // [resource][version]
+    std::vector<std::vector<PassId>> edges;        // dependencyEdges() of all passes
+    std::vector<Extent> extents;                   // per texture, as created
+    std::vector<uint32_t> mips;                    // per texture, as created
+};
+
+// Name -> first id that used it, open addressing over views of the declarations' strings
+// (no node per insert, unlike std::unordered_map). Valid while the declarations live.
+class NameTable {
+public:
+    void reset(std::size_t names);
+    // The id already holding `name`, or kInvalidId after recording `id` for it.
+    uint32_t insert(std::string_view name, uint32_t id);
+
+private:
+    std::vector<std::pair<std::string_view, uint32_t>> slots_;
+    std::size_t mask_ = 0;
+};
+
+// Compact per-resource facts the phases after validation read instead of the 168-byte
+// ResourceDecl (which a random access per access would pull into cache whole).
+struct ResourceFacts {
+    ResourceKind kind = ResourceKind::Texture;
+    bool imported = false;
+    bool hasHistory = false;
+    bool isHistory = false; // historyOf != kInvalidId
+    bool initialContent = false;
+    bool output = false; // named by an OutputDecl
+};
+
+struct SubresourceUse {
+    ResourceId resource;
+    uint32_t mip;
+    VkImageLayout layout;
+    Access access;
+};
+
+// Barrier-phase state (compile_barriers.cpp).
+struct SyncState {
+    VkImageLayout layout = VK_IMAGE_LAYOUT_UNDEFINED; // textures
+    VkPipelineStageFlags2 writeStage = VK_PIPELINE_STAGE_2_NONE;
+    VkAccessFlags2 writeAccess = VK_ACCESS_2_NONE;               // not yet made visible to everyone
+    VkPipelineStageFlags2 readStages = VK_PIPELINE_STAGE_2_NONE; // ordered after the last write
+    VkAccessFlags2 readAccess = VK_ACCESS_2_NONE;
+};
+
+struct MergedUse {
+    VkPipelineStageFlags2 stage = 0;
+    VkAccessFlags2 access = 0;
+    VkImageLayout layout = VK_IMAGE_LAYOUT_UNDEFINED;
+    bool write = false;
+};
+
+struct ContentUse {
+    ResourceId resource;
+    uint32_t mip;
+    PassId producer;
+    auto operator<=>(const ContentUse&) const = default;
+};
+
+// Memory-phase state (compile_memory.cpp).
+struct Slot {
+    VkDeviceSize offset = 0;
+    VkDeviceSize size = 0;
+    bool free = false;
+    bool merged = false; // absorbed into its left neighbour: no longer a slot
+};
+
+struct LastUser {
+    VkDeviceSize begin = 0;
+    VkDeviceSize end = 0;
+    ResourceId resource = kInvalidId;
+};
+
+struct BlockState {
+    std::vector<Slot> slots;
+    std::vector<std::pair<VkDeviceSize, uint32_t>> freeBySize; // (slot size, slot index), sorted
+    VkDeviceSize end = 0;
+    std::vector<LastUser> lastUsers; // disjoint byte ranges sorted by begin -> their last resident
+    uint32_t typeBits = 0;
+
+    void reset(uint32_t bits) {
+        slots.clear();
+        freeBySize.clear();
+        lastUsers.clear();
+        end = 0;
+        typeBits = bits;
+    }
+};
+
+struct StageAccess {
+    VkPipelineStageFlags2 stages = 0;
+    VkAccessFlags2 writes = 0;
+};
+
+struct Workspace {
+    GraphIndex index;
+    std::vector<ResourceFacts> facts;
+    // validate
+    NameTable names;
+    std::vector<uint32_t> versionCount;
+    std::vector<SubresourceUse> layouts;
+    std::vector<uint32_t> indegree;
+    std::vector<PassId> ready;
+    std::vector<uint8_t> remaining;
+    std::vector<bool> noneCulled;
+    // edges, cull, order
+    std::vector<PassId> nextWriter;
+    std::vector<PassId> work;
+    std::vector<uint8_t> kept;
+    std::vector<std::vector<PassId>> orderEdges;
+    // barriers: one state per buffer, one per mip of a texture, flat (offsets per resource)
+    std::vector<uint32_t> stateOffset;
+    std::vector<SyncState> states;
+    std::vector<std::pair<std::pair<ResourceId, uint32_t>, MergedUse>> imageUses;
+    std::vector<std::pair<ResourceId, MergedUse>> bufferUses;
+    std::vector<ContentUse> contentRead;
+    // memory
+    std::vector<ResourceId> transient;
+    std::vector<MemoryRequirements> reqs;
+    std::vector<BlockState> blocks;
+    std::vector<std::pair<uint32_t, std::pair<uint32_t, uint32_t>>> busy; // heap: lastUse, (block, slot)
+    std::vector<ResourceId> waitScratch;
+    std::vector<StageAccess> uses;
+    std::vector<StageAccess> waits;
+    std::vector<uint8_t> bufferBarrierFound;
+};
+
+// Resizes `rows` to `n` rows, each emptied but keeping its capacity.
+template <class T> void resetRows(std::vector<std::vector<T>>& rows, std::size_t n) {
+    if (rows.size() > n)
+        rows.resize(n); // a smaller graph: the rows past it go (rare; sizes repeat frame to frame)
+    for (auto& row : rows)
+        row.clear();
+    rows.resize(n);
+}
+
+} // namespace glint::graph::detail
