@@ -23,6 +23,7 @@ add_library(glint_engine
   graph/compile_cull_order.cpp
   graph/compile_lifetimes.cpp
   graph/compile_memory.cpp
+  graph/plan_key.cpp
   graph/compile_validate.cpp
   graph/compile_content.cpp
   graph/compile_declarations.cpp

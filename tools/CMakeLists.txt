@@ -1,8 +1,10 @@
 find_package(benchmark REQUIRED)
 find_package(nlohmann_json REQUIRED)
 
-# Compile-time benchmark of the render graph (no GPU): synthetic graphs of 10, 100, 1000 passes.
-add_executable(glint-graph-bench bench/graph_compile_bench.cpp bench/synthetic_graph.cpp)
+# Compile-time benchmark of the render graph (no GPU): synthetic graphs of 10 to 10,000 passes,
+# with a counting global allocator and perf instruction counts where the kernel allows them.
+add_executable(glint-graph-bench bench/graph_compile_bench.cpp bench/synthetic_graph.cpp
+                                 bench/counting_allocator.cpp bench/instruction_counter.cpp)
 target_include_directories(glint-graph-bench PRIVATE bench)
 target_link_libraries(glint-graph-bench PRIVATE glint::engine benchmark::benchmark glint_warnings)
 

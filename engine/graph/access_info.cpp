@@ -2,23 +2,6 @@
 
 namespace glint::graph {
 
-bool isWrite(Access a) {
-    switch (a) {
-    case Access::StorageWrite:
-    case Access::StorageReadWrite:
-    case Access::ColorAttachment:
-    case Access::DepthAttachment:
-    case Access::TransferDst:
-        return true;
-    default:
-        return false;
-    }
-}
-
-bool isAttachment(Access a) {
-    return a == Access::ColorAttachment || a == Access::DepthAttachment || a == Access::DepthRead;
-}
-
 const char* accessName(Access a) {
     switch (a) {
     case Access::SampledRead:

@@ -156,8 +156,11 @@ void planMemory(const GraphDesc& desc, const CompileOptions& options, const Requ
         memory.bytesWithoutAliasing = addOrFail(memory.bytesWithoutAliasing, reqs[r].size, desc, r);
         transient.push_back(r);
     }
-    std::stable_sort(transient.begin(), transient.end(), [&](ResourceId a, ResourceId b) {
-        return graph.resources[a].firstUse < graph.resources[b].firstUse;
+    // By first use, ties in declaration order (`transient` is in it): std::sort on the pair,
+    // since std::stable_sort allocates a buffer on every call.
+    std::sort(transient.begin(), transient.end(), [&](ResourceId a, ResourceId b) {
+        const uint32_t fa = graph.resources[a].firstUse, fb = graph.resources[b].firstUse;
+        return fa != fb ? fa < fb : a < b;
     });
 
     // Blocks (and the plan's blocks) are reused in place: `blockCount` of them are live.

@@ -2,6 +2,7 @@
 // Internal interface between the compiler's phases (see compiler.h for the order). Each
 // phase reads the declarations and the Workspace the earlier phases filled, and writes
 // its part of the CompiledGraph in place.
+#include "graph/access_info.h"
 #include "graph/compile_workspace.h"
 #include "graph/compiler.h"
 
@@ -15,12 +16,27 @@ void dependencyEdges(const GraphDesc& desc, const GraphIndex& index, const std::
                      Workspace& ws, std::vector<std::vector<PassId>>& edges);
 
 // Whether the access needs the content of the version it names (for the mips it names).
-bool needsContent(const AccessDecl& access);
+// Inline: every phase asks it for every access.
+inline bool needsContent(const AccessDecl& a) {
+    if (!isWrite(a.access))
+        return true;
+    // A write to a later version keeps what earlier passes wrote (attachment loads, writes
+    // to single mips); the compiler treats that content as read.
+    if (a.access == Access::StorageWrite || a.access == Access::TransferDst)
+        return a.version > 0;
+    if (isAttachment(a.access))
+        return a.version > 0 && !a.clear;
+    return true; // read-write
+}
 // Whether a missing content is an error for the access (a true read), rather than
 // "keep whatever is there" (a write that preserves what it does not overwrite).
-bool readsContent(const AccessDecl& access);
+inline bool readsContent(const AccessDecl& a) {
+    return !isWrite(a.access) || a.access == Access::StorageReadWrite;
+}
 // One past the last mip the access names, for a resource of `mips` levels.
-uint32_t mipEnd(const AccessDecl& access, uint32_t mips);
+inline uint32_t mipEnd(const AccessDecl& a, uint32_t mips) {
+    return a.range.mipCount == kAllMips ? mips : a.range.baseMip + a.range.mipCount;
+}
 
 void validate(const GraphDesc& desc, Workspace& ws);
 // A fresh workspace's validate (tests read the index).

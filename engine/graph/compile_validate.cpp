@@ -17,26 +17,6 @@ std::string resourceLabel(const GraphDesc& desc, ResourceId resource) {
     return "resource '" + desc.resources[resource].name + "'";
 }
 
-bool needsContent(const AccessDecl& a) {
-    if (!isWrite(a.access))
-        return true;
-    // A write to a later version keeps what earlier passes wrote (attachment loads, writes
-    // to single mips); the compiler treats that content as read.
-    if (a.access == Access::StorageWrite || a.access == Access::TransferDst)
-        return a.version > 0;
-    if (isAttachment(a.access))
-        return a.version > 0 && !a.clear;
-    return true; // read-write
-}
-
-bool readsContent(const AccessDecl& a) {
-    return !isWrite(a.access) || a.access == Access::StorageReadWrite;
-}
-
-uint32_t mipEnd(const AccessDecl& a, uint32_t mips) {
-    return a.range.mipCount == kAllMips ? mips : a.range.baseMip + a.range.mipCount;
-}
-
 namespace {
 
 [[noreturn]] void fail(const std::string& message) {

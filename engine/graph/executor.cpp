@@ -6,6 +6,7 @@
 #include "gpu/format.h"
 #include "graph/access_info.h"
 #include "graph/executor_checks.h"
+#include "graph/plan_key.h"
 
 #include <algorithm>
 
@@ -242,18 +243,35 @@ void GraphExecutor::prepare(const RenderGraph& graph, const ExecuteOptions& opti
     checkRunnable(graph, limits); // before any Vulkan object is made for this frame
     CompileOptions compileOptions;
     compileOptions.aliasing = options.aliasing;
-    plan_ = compileGraph(
-        desc, compileOptions, [&](ResourceId, const ResourceDecl& decl, const ResourcePlan& plan) {
-            const VkMemoryRequirements req =
-                decl.kind == ResourceKind::Texture
-                    ? gpu::Image::memoryRequirements(context_, imageDescFor(decl, plan))
-                    : gpu::Buffer::memoryRequirements(context_, decl.buffer.size, plan.bufferUsage);
-            return MemoryRequirements{req.size, req.alignment, req.memoryTypeBits};
-        });
-    checkMemoryPlan(desc, plan_, limits);
+    // Same declarations as the last frame: the same plan (the memory requirements asked
+    // below depend only on the declarations and this executor's device).
+    const uint64_t key = planKey(desc, compileOptions);
+    planReused_ = planValid_ && key == planKey_;
+    if (planReused_) {
+        ++reusedPlans_;
+    } else {
+        planValid_ = false;
+        compiler_.compile(
+            desc, compileOptions,
+            [&](ResourceId, const ResourceDecl& decl, const ResourcePlan& plan) {
+                const VkMemoryRequirements req =
+                    decl.kind == ResourceKind::Texture
+                        ? gpu::Image::memoryRequirements(context_, imageDescFor(decl, plan))
+                        : gpu::Buffer::memoryRequirements(context_, decl.buffer.size, plan.bufferUsage);
+                return MemoryRequirements{req.size, req.alignment, req.memoryTypeBits};
+            },
+            plan_);
+        checkMemoryPlan(desc, plan_, limits);
+        planValid_ = true;
+        planKey_ = key;
+        ++compiledPlans_;
+    }
     FrameSlot& slot = slots_[slotIndex];
-    if (slot.prepareTransients(context_, desc, plan_))
-        ++allocations_;
+    if (!slot.preparedFor(key)) {
+        if (slot.prepareTransients(context_, desc, plan_))
+            ++allocations_;
+        slot.setPrepared(key);
+    }
     physical_.assign(desc.resources.size(), {});
     for (ResourceId r = 0; r < desc.resources.size(); ++r) {
         physical_[r].image = slot.image(r);

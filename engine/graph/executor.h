@@ -73,6 +73,12 @@ public:
     // How many times a slot's transient resources were (re)allocated: while plans repeat it
     // stays at the number of slots used (1 with execute() alone).
     uint32_t allocationCount() const { return allocations_; }
+    // Whether the last frame reused the previous frame's plan: its declarations and options
+    // had the same planKey(), so nothing was compiled (and the transients stayed).
+    bool planReused() const { return planReused_; }
+    // Frames so far that reused the plan / that compiled one.
+    uint64_t reusedPlanCount() const { return reusedPlans_; }
+    uint64_t compiledPlanCount() const { return compiledPlans_; }
     // The physical image behind a texture in the last frame (for tests and tools).
     gpu::Image* physicalImage(ResourceId id) const;
 
@@ -93,7 +99,13 @@ private:
     void releaseRetired();
 
     gpu::Context& context_;
+    GraphCompiler compiler_; // keeps its storage: a recompile of a same-shape graph allocates nothing
     CompiledGraph plan_;
+    bool planValid_ = false; // plan_ belongs to planKey_ (false after a compile that threw)
+    uint64_t planKey_ = 0;
+    bool planReused_ = false;
+    uint64_t reusedPlans_ = 0;
+    uint64_t compiledPlans_ = 0;
     std::vector<FrameSlot> slots_;
     uint32_t lastSlot_ = 0;
     std::map<std::string, HistoryPair> histories_;

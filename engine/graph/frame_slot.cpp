@@ -82,9 +82,11 @@ FrameSlot::FrameSlot(FrameSlot&&) noexcept = default;
 FrameSlot& FrameSlot::operator=(FrameSlot&&) noexcept = default;
 
 bool FrameSlot::prepareTransients(gpu::Context& context, const GraphDesc& desc, const CompiledGraph& plan) {
+    prepared_ = false; // until this preparation has succeeded (it may throw half-way)
     std::string signature = transientSignature(desc, plan);
     if (signature == signature_)
-        return false; // same plan as this slot's last frame: keep everything
+        return false;   // same plan as this slot's last frame: keep everything
+    signature_.clear(); // what follows may throw: then nothing here matches any plan
     images_.clear();
     buffers_.clear();
     blocks_.clear();

@@ -62,11 +62,21 @@ public:
 
     UploadRing& uploads() { return *uploads_; }
 
+    // The planKey() of the plan the transients were last prepared for: a frame with the same
+    // key has the same transients, so it skips even the signature comparison.
+    bool preparedFor(uint64_t key) const { return prepared_ && preparedKey_ == key; }
+    void setPrepared(uint64_t key) {
+        prepared_ = true;
+        preparedKey_ = key;
+    }
+
     // Timestamps written by the frame recorded into this slot and not read yet.
     bool timingsPending = false;
 
 private:
     std::string signature_;
+    bool prepared_ = false;
+    uint64_t preparedKey_ = 0;
     std::vector<std::shared_ptr<gpu::MemoryBlock>> blocks_;
     std::map<ResourceId, std::unique_ptr<gpu::Image>> images_;
     std::map<ResourceId, std::unique_ptr<gpu::Buffer>> buffers_;

@@ -36,8 +36,14 @@ enum class Access : uint8_t {
     IndirectRead, // buffer
 };
 
-bool isWrite(Access access);
-bool isAttachment(Access access);
+// Inline: the compiler asks for every access of every frame.
+inline bool isWrite(Access a) {
+    return a == Access::StorageWrite || a == Access::StorageReadWrite || a == Access::ColorAttachment ||
+           a == Access::DepthAttachment || a == Access::TransferDst;
+}
+inline bool isAttachment(Access a) {
+    return a == Access::ColorAttachment || a == Access::DepthAttachment || a == Access::DepthRead;
+}
 const char* accessName(Access access);
 
 // Texture extent: absolute, or a fraction of the graph's output size (Granite-style).

@@ -102,6 +102,10 @@ void SampleApp::run(const std::function<void(graph::RenderGraph&, const FrameInp
                     environment_->radiance().desc().height, environmentMilliseconds_);
     else
         std::printf("environment: procedural sky\n");
+    // Frames after the first declare the same graph: the executor reuses its compiled plan.
+    std::printf("plan reused: %s (%llu of %u frame(s) reused the previous frame's plan)\n",
+                executor_->planReused() ? "yes" : "no",
+                static_cast<unsigned long long>(executor_->reusedPlanCount()), options_.frames);
     if (options_.ssr)
         std::printf("ssr: %s, view %s, maxIterations %d, maxThickness %g\n",
                     passes::tracerName(options_.ssr->tracer), passes::viewName(options_.ssr->view),

@@ -78,7 +78,9 @@ std::string resultsJson(const BenchContext& c, const std::vector<ConfigResult>& 
             {"hiz_build", spreadJson(r.hizBuild)},
             {"ssr", spreadJson(r.ssr)},
             {"hiz_plus_ssr", spreadJson(r.ssrWithHiZ)},
-            {"frame", spreadJson(r.frame)}};
+            {"frame", spreadJson(r.frame)},
+            {"plan_reused", r.measuredFrames > 0 && r.planReusedFrames == r.measuredFrames},
+            {"plan_reused_frames", r.planReusedFrames}};
         for (const auto& [name, s] : r.passes)
             j["passes"][name] = spreadJson(s);
         if (r.stepsCounted)
@@ -133,6 +135,14 @@ std::string resultsMarkdown(const BenchContext& c, const std::vector<ConfigResul
                " | " + hits + " | " + rate(e.traceSamplesPerSecond, e.fractionOfDivergentPeak, c.ceiling) +
                " | " + rate(e.pyramidBytesPerSecond, e.pyramidFractionOfBandwidth, c.ceiling) + " |\n";
     }
+    uint32_t reused = 0, measured = 0;
+    for (const ConfigResult& r : results) {
+        reused += r.planReusedFrames;
+        measured += r.measuredFrames;
+    }
+    out += "\nPlan reused: " + std::string(measured > 0 && reused == measured ? "yes" : "no") + " (" +
+           std::to_string(reused) + " of " + std::to_string(measured) +
+           " measured frames reused the previous frame's compiled plan: same declarations, no compile).\n";
     if (c.ceiling)
         out +=
             "\nFractions: trace samples/s of the divergent-ray peak fetch rate, pyramid bytes/s (depth read "

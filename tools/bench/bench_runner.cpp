@@ -94,6 +94,8 @@ ConfigResult BenchRunner::run(const BenchRunner::Config& config, uint32_t warmup
         impl_->frame(executor, output, settings, config.hizBuild);
         if (f < warmup)
             continue;
+        ++result.measuredFrames;
+        result.planReusedFrames += executor.planReused();
         double hiz = 0.0, ssr = 0.0;
         for (const graph::PassTiming& t : executor.timings()) {
             perPass[t.name].push_back(t.milliseconds);

@@ -29,6 +29,10 @@ struct ConfigResult {
     Spread frame;                         // whole frame
     passes::SsrStatistics steps;          // from the instrumented frame
     bool stepsCounted = false;
+    // Measured frames whose declarations equalled the frame before (GraphExecutor::planReused):
+    // nothing was compiled for them.
+    uint32_t planReusedFrames = 0;
+    uint32_t measuredFrames = 0;
 };
 
 class BenchRunner {

@@ -1,27 +1,142 @@
 // Google Benchmark of the render graph compiler alone (validate, cull, order, lifetimes,
-// barriers, memory plan) on synthetic frame-like graphs. No GPU is involved.
-//   glint-graph-bench --benchmark_format=json --benchmark_out=compile.json
+// barriers, memory plan) on synthetic frame-like graphs of 10 to 10,000 passes. No GPU.
+//   glint-graph-bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+// Counters per compile: heap allocations and bytes (this binary counts every operator new,
+// counting_allocator.cpp), retired instructions where perf counters are readable
+// (instructions_available = 0 where they are not), and each phase's min / median time.
+#include "counting_allocator.h"
+#include "graph/plan_key.h"
+#include "instruction_counter.h"
 #include "synthetic_graph.h"
 
+#include <algorithm>
 #include <benchmark/benchmark.h>
+#include <chrono>
+#include <vector>
 
 namespace {
 
-void BM_CompileGraph(benchmark::State& state) {
-    const auto passes = static_cast<uint32_t>(state.range(0));
-    const glint::graph::RenderGraph graph = glint::bench::syntheticGraph(passes, 4, 42);
-    glint::graph::CompiledGraph plan;
-    for (auto _ : state) {
-        plan = glint::graph::compileGraph(graph.desc(), {}, glint::bench::syntheticRequirements);
-        benchmark::DoNotOptimize(plan);
+using namespace glint;
+
+struct PerCompile {
+    bench::AllocationCount start = bench::allocationsSoFar();
+    uint64_t instructionsStart = 0;
+    void report(benchmark::State& state, const bench::InstructionCounter& counter) const {
+        const bench::AllocationCount end = bench::allocationsSoFar();
+        const auto n = static_cast<double>(state.iterations());
+        state.counters["allocs_per_compile"] = static_cast<double>(end.allocations - start.allocations) / n;
+        state.counters["bytes_per_compile"] = static_cast<double>(end.bytes - start.bytes) / n;
+        state.counters["instructions_available"] = counter.available() ? 1 : 0;
+        if (counter.available())
+            state.counters["instructions_per_compile"] =
+                static_cast<double>(counter.read() - instructionsStart) / n;
     }
-    state.counters["passes"] = static_cast<double>(passes);
-    state.counters["resources"] = static_cast<double>(graph.desc().resources.size());
+};
+
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+void describe(benchmark::State& state, const graph::RenderGraph& g, uint32_t passes) {
+    state.counters["passes"] = passes;
+    state.counters["resources"] = static_cast<double>(g.desc().resources.size());
+}
+
+// Steady state: one GraphCompiler and one CompiledGraph, reused frame after frame on the
+// same graph (what GraphExecutor does when the declarations change but the shape does not).
+void BM_Compile(benchmark::State& state) {
+    const auto passes = static_cast<uint32_t>(state.range(0));
+    const graph::RenderGraph g = bench::syntheticGraph(passes, 4, 42);
+    graph::GraphCompiler compiler;
+    compiler.timePhases = true;
+    graph::CompiledGraph plan;
+    compiler.compile(g.desc(), {}, bench::syntheticRequirements, plan); // the first frame sizes everything
+    std::vector<double> phases[6];
+    for (auto& p : phases)
+        p.reserve(1 << 16);
+    const bench::InstructionCounter counter;
+    PerCompile count;
+    count.instructionsStart = counter.read();
+    for (auto _ : state) {
+        compiler.compile(g.desc(), {}, bench::syntheticRequirements, plan);
+        benchmark::DoNotOptimize(plan);
+        const graph::CompilePhaseTimes& t = compiler.phaseTimes();
+        const double values[6] = {t.validate, t.cull, t.order, t.lifetimes, t.barriers, t.memory};
+        for (int i = 0; i < 6; ++i)
+            if (phases[i].size() < phases[i].capacity()) // never reallocates inside the count
+                phases[i].push_back(values[i]);
+    }
+    count.report(state, counter);
+    describe(state, g, passes);
+    const char* names[6] = {"validate", "cull", "order", "lifetimes", "barriers", "memory"};
+    for (int i = 0; i < 6; ++i) {
+        state.counters[std::string(names[i]) + "_min_us"] =
+            *std::min_element(phases[i].begin(), phases[i].end());
+        state.counters[std::string(names[i]) + "_median_us"] = median(phases[i]);
+    }
     state.counters["aliasing_saving"] = 1.0 - static_cast<double>(plan.memory.bytesWithAliasing) /
                                                   static_cast<double>(plan.memory.bytesWithoutAliasing);
 }
 
+// What a frame pays in all: declaring the graph (RenderGraph, as an engine's frame code
+// would) and compiling it with the reused compiler.
+void BM_SetupAndCompile(benchmark::State& state) {
+    const auto passes = static_cast<uint32_t>(state.range(0));
+    graph::GraphCompiler compiler;
+    graph::CompiledGraph plan;
+    compiler.compile(bench::syntheticGraph(passes, 4, 42).desc(), {}, bench::syntheticRequirements, plan);
+    const bench::InstructionCounter counter;
+    PerCompile count;
+    count.instructionsStart = counter.read();
+    for (auto _ : state) {
+        const graph::RenderGraph g = bench::syntheticGraph(passes, 4, 42);
+        compiler.compile(g.desc(), {}, bench::syntheticRequirements, plan);
+        benchmark::DoNotOptimize(plan);
+    }
+    count.report(state, counter);
+    state.counters["passes"] = passes;
+}
+
+// The old path: compileGraph() with fresh storage every time.
+void BM_FreshCompile(benchmark::State& state) {
+    const auto passes = static_cast<uint32_t>(state.range(0));
+    const graph::RenderGraph g = bench::syntheticGraph(passes, 4, 42);
+    const bench::InstructionCounter counter;
+    PerCompile count;
+    count.instructionsStart = counter.read();
+    for (auto _ : state) {
+        graph::CompiledGraph plan = graph::compileGraph(g.desc(), {}, bench::syntheticRequirements);
+        benchmark::DoNotOptimize(plan);
+    }
+    count.report(state, counter);
+    describe(state, g, passes);
+}
+
+// A frame whose declarations equal the last frame's: the executor's planKey() and the
+// comparison, instead of a compile.
+void BM_PlanReuse(benchmark::State& state) {
+    const auto passes = static_cast<uint32_t>(state.range(0));
+    const graph::RenderGraph g = bench::syntheticGraph(passes, 4, 42);
+    const uint64_t last = graph::planKey(g.desc(), {});
+    const bench::InstructionCounter counter;
+    PerCompile count;
+    count.instructionsStart = counter.read();
+    uint64_t reused = 0;
+    for (auto _ : state) {
+        const uint64_t key = graph::planKey(g.desc(), {});
+        reused += key == last;
+        benchmark::DoNotOptimize(reused);
+    }
+    count.report(state, counter);
+    describe(state, g, passes);
+    state.counters["reused"] = static_cast<double>(reused) / static_cast<double>(state.iterations());
+}
+
 } // namespace
 
-BENCHMARK(BM_CompileGraph)->Arg(10)->Arg(100)->Arg(1000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Compile)->Arg(10)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SetupAndCompile)->Arg(10)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_FreshCompile)->Arg(10)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PlanReuse)->Arg(10)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
 BENCHMARK_MAIN();

@@ -1,0 +1,183 @@
+// planKey (issue 13): the executor reuses a plan while the key repeats, so the key must
+// change whenever anything the plan depends on does. Every field of every declaration is
+// changed, one at a time, on a graph with textures, a buffer, an import, a history pair,
+// clears and mip ranges; each change must change the key. (plan_key.cpp's static_asserts
+// on the declaration sizes make a new field fail the build until it is hashed and listed
+// here.)
+#include "graph/plan_key.h"
+
+#include <functional>
+#include <gtest/gtest.h>
+#include <string>
+#include <vector>
+
+using namespace glint::graph;
+
+namespace {
+
+GraphDesc baseGraph() {
+    GraphDesc d;
+    d.outputExtent = {64, 32};
+    ResourceDecl color;
+    color.name = "color";
+    color.texture.mipLevels = 2;
+    ResourceDecl buffer;
+    buffer.name = "stats";
+    buffer.kind = ResourceKind::Buffer;
+    buffer.buffer.size = 256;
+    ResourceDecl imported;
+    imported.name = "target";
+    imported.imported = true;
+    imported.importedExtent = {64, 32};
+    imported.importedState.initialLayout = VK_IMAGE_LAYOUT_GENERAL;
+    imported.importedImageUsage = VK_IMAGE_USAGE_STORAGE_BIT;
+    ResourceDecl current;
+    current.name = "history";
+    current.hasHistory = true;
+    ResourceDecl previous;
+    previous.name = "history.previous";
+    previous.historyOf = 3;
+    d.resources = {color, buffer, imported, current, previous};
+    PassDecl draw;
+    draw.name = "draw";
+    draw.kind = PassKind::Graphics;
+    draw.accesses.push_back(
+        {0, 0, Access::ColorAttachment, SubresourceRange::mip(0), ClearValue::rgba(1, 2, 3, 4)});
+    PassDecl compute;
+    compute.name = "compute";
+    compute.accesses.push_back({0, 1, Access::SampledRead, SubresourceRange::mip(0), {}});
+    compute.accesses.push_back({1, 0, Access::StorageWrite, {}, {}});
+    compute.accesses.push_back({2, 0, Access::StorageWrite, {}, {}});
+    compute.accesses.push_back({4, 0, Access::SampledRead, {}, {}});
+    compute.accesses.push_back({3, 0, Access::StorageWrite, {}, {}});
+    d.passes = {draw, compute};
+    d.outputs = {{1}};
+    return d;
+}
+
+struct Mutation {
+    std::string field;
+    std::function<void(GraphDesc&, CompileOptions&)> apply;
+};
+
+std::vector<Mutation> mutations() {
+    std::vector<Mutation> m;
+    auto res = [&](const std::string& field, std::function<void(ResourceDecl&)> f) {
+        for (ResourceId r = 0; r < 5; ++r)
+            m.push_back({"resources[" + std::to_string(r) + "]." + field,
+                         [r, f](GraphDesc& d, CompileOptions&) { f(d.resources[r]); }});
+    };
+    res("name", [](ResourceDecl& r) { r.name += "x"; });
+    res("kind", [](ResourceDecl& r) {
+        r.kind = r.kind == ResourceKind::Texture ? ResourceKind::Buffer : ResourceKind::Texture;
+    });
+    res("texture.format", [](ResourceDecl& r) { r.texture.format = VK_FORMAT_R16G16B16A16_SFLOAT; });
+    res("texture.size.mode", [](ResourceDecl& r) { r.texture.size.mode = TextureSize::Mode::Absolute; });
+    res("texture.size.width", [](ResourceDecl& r) { r.texture.size.width += 1; });
+    res("texture.size.height", [](ResourceDecl& r) { r.texture.size.height += 1; });
+    res("texture.size.scaleX", [](ResourceDecl& r) { r.texture.size.scaleX = 0.5f; });
+    res("texture.size.scaleY", [](ResourceDecl& r) { r.texture.size.scaleY = 0.5f; });
+    res("texture.mipLevels", [](ResourceDecl& r) { r.texture.mipLevels += 1; });
+    res("texture.layers", [](ResourceDecl& r) { r.texture.layers += 1; });
+    res("buffer.size", [](ResourceDecl& r) { r.buffer.size += 16; });
+    res("imported", [](ResourceDecl& r) { r.imported = !r.imported; });
+    res("importedState.initialLayout",
+        [](ResourceDecl& r) { r.importedState.initialLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL; });
+    res("importedState.initialStage",
+        [](ResourceDecl& r) { r.importedState.initialStage = VK_PIPELINE_STAGE_2_HOST_BIT; });
+    res("importedState.initialAccess",
+        [](ResourceDecl& r) { r.importedState.initialAccess = VK_ACCESS_2_HOST_WRITE_BIT; });
+    res("importedState.finalLayout",
+        [](ResourceDecl& r) { r.importedState.finalLayout = VK_IMAGE_LAYOUT_PRESENT_SRC_KHR; });
+    res("importedState.finalStage",
+        [](ResourceDecl& r) { r.importedState.finalStage = VK_PIPELINE_STAGE_2_HOST_BIT; });
+    res("importedState.finalAccess",
+        [](ResourceDecl& r) { r.importedState.finalAccess = VK_ACCESS_2_HOST_READ_BIT; });
+    res("importedState.hasContent",
+        [](ResourceDecl& r) { r.importedState.hasContent = !r.importedState.hasContent; });
+    res("importedExtent.width", [](ResourceDecl& r) { r.importedExtent.width += 1; });
+    res("importedExtent.height", [](ResourceDecl& r) { r.importedExtent.height += 1; });
+    res("importedMips", [](ResourceDecl& r) { r.importedMips += 1; });
+    res("importedImageUsage", [](ResourceDecl& r) { r.importedImageUsage ^= VK_IMAGE_USAGE_SAMPLED_BIT; });
+    res("historyOf", [](ResourceDecl& r) { r.historyOf = r.historyOf == kInvalidId ? 0 : kInvalidId; });
+    res("hasHistory", [](ResourceDecl& r) { r.hasHistory = !r.hasHistory; });
+    res("historyLayout", [](ResourceDecl& r) { r.historyLayout = VK_IMAGE_LAYOUT_GENERAL; });
+
+    const GraphDesc base = baseGraph();
+    for (PassId p = 0; p < base.passes.size(); ++p) {
+        auto pass = [&](const std::string& field, std::function<void(PassDecl&)> f) {
+            m.push_back({"passes[" + std::to_string(p) + "]." + field,
+                         [p, f](GraphDesc& d, CompileOptions&) { f(d.passes[p]); }});
+        };
+        pass("name", [](PassDecl& x) { x.name += "x"; });
+        pass("kind", [](PassDecl& x) { x.kind = PassKind::Transfer; });
+        pass("sideEffect", [](PassDecl& x) { x.sideEffect = !x.sideEffect; });
+        pass("queue", [](PassDecl& x) { x.queue += 1; });
+        pass("accesses (one more)", [](PassDecl& x) { x.accesses.push_back(x.accesses.front()); });
+        pass("accesses (one fewer)", [](PassDecl& x) { x.accesses.pop_back(); });
+        for (std::size_t a = 0; a < base.passes[p].accesses.size(); ++a) {
+            auto access = [&](const std::string& field, std::function<void(AccessDecl&)> f) {
+                pass("accesses[" + std::to_string(a) + "]." + field,
+                     [a, f](PassDecl& x) { f(x.accesses[a]); });
+            };
+            access("resource", [](AccessDecl& x) { x.resource ^= 1; });
+            access("version", [](AccessDecl& x) { x.version += 1; });
+            access("access", [](AccessDecl& x) {
+                x.access = x.access == Access::StorageRead ? Access::StorageWrite : Access::StorageRead;
+            });
+            access("range.baseMip", [](AccessDecl& x) { x.range.baseMip += 1; });
+            access("range.mipCount", [](AccessDecl& x) { x.range.mipCount = x.range.mipCount == 1 ? 2 : 1; });
+            access("clear (presence)", [](AccessDecl& x) {
+                if (x.clear)
+                    x.clear.reset();
+                else
+                    x.clear = ClearValue{};
+            });
+            if (base.passes[p].accesses[a].clear) {
+                for (int c = 0; c < 4; ++c)
+                    access("clear.color[" + std::to_string(c) + "]",
+                           [c](AccessDecl& x) { x.clear->color[c] += 0.25f; });
+                access("clear.depth", [](AccessDecl& x) { x.clear->depth = 0.5f; });
+            }
+        }
+    }
+    m.push_back({"outputs[0].resource", [](GraphDesc& d, CompileOptions&) { d.outputs[0].resource = 0; }});
+    m.push_back({"outputs (one more)", [](GraphDesc& d, CompileOptions&) { d.outputs.push_back({0}); }});
+    m.push_back({"outputExtent.width", [](GraphDesc& d, CompileOptions&) { d.outputExtent.width += 1; }});
+    m.push_back({"outputExtent.height", [](GraphDesc& d, CompileOptions&) { d.outputExtent.height += 1; }});
+    m.push_back({"options.aliasing", [](GraphDesc&, CompileOptions& o) { o.aliasing = !o.aliasing; }});
+    return m;
+}
+
+} // namespace
+
+TEST(PlanKey, EqualDeclarationsGiveEqualKeys) {
+    EXPECT_EQ(planKey(baseGraph(), {}), planKey(baseGraph(), {}));
+}
+
+TEST(PlanKey, ChangingAnyOneFieldOfAnyDeclarationChangesTheKey) {
+    const uint64_t base = planKey(baseGraph(), {});
+    std::vector<uint64_t> seen{base};
+    const std::vector<Mutation> all = mutations();
+    for (const Mutation& m : all) {
+        GraphDesc d = baseGraph();
+        CompileOptions o;
+        m.apply(d, o);
+        const uint64_t key = planKey(d, o);
+        EXPECT_NE(key, base) << m.field << " changed, the key did not";
+        seen.push_back(key);
+    }
+    // 26 fields x 5 resources, 6 pass-level changes x 2 passes, 6 fields x 6 accesses, the 5 of
+    // the one clear value, 5 of the graph and options.
+    EXPECT_EQ(all.size(), 26u * 5 + 6 * 2 + 6 * 6 + 5 + 5);
+}
+
+// Names move between neighbouring fields without colliding (a length-prefixed encoding).
+TEST(PlanKey, ShiftingCharactersBetweenNamesChangesTheKey) {
+    GraphDesc a = baseGraph(), b = baseGraph();
+    a.passes[0].name = "ab";
+    a.passes[1].name = "c";
+    b.passes[0].name = "a";
+    b.passes[1].name = "bc";
+    EXPECT_NE(planKey(a, {}), planKey(b, {}));
+}
