@@ -141,8 +141,13 @@ TEST_F(GpuTest, GraphReusesResourcesAndTimesEveryPassInOrder) {
     gpu::Image output(ctx, {"output", VK_FORMAT_R8G8B8A8_UNORM, kW, kH, 1, 1,
                             VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT});
     GraphExecutor executor(ctx);
-    for (int frame = 0; frame < 3; ++frame)
+    for (int frame = 0; frame < 3; ++frame) {
         runChain(ctx, executor, pipelines, output, true);
+        // Frames after the first declare the same graph: the plan is reused, not compiled.
+        EXPECT_EQ(executor.planReused(), frame > 0) << "frame " << frame;
+    }
+    EXPECT_EQ(executor.compiledPlanCount(), 1u);
+    EXPECT_EQ(executor.reusedPlanCount(), 2u);
     EXPECT_EQ(executor.allocationCount(), 1u) << "an unchanged plan must not reallocate";
     const auto& timings = executor.timings();
     ASSERT_EQ(timings.size(), 4u);
@@ -154,8 +159,15 @@ TEST_F(GpuTest, GraphReusesResourcesAndTimesEveryPassInOrder) {
             EXPECT_LE(timings[i - 1].endTicks, timings[i].beginTicks);
         }
     }
-    const auto pixels = gpu::readImage(ctx, output, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                                       VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+    auto pixels = gpu::readImage(ctx, output, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                                 VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+    EXPECT_EQ(wrongPatternTexels(pixels), 0u);
+    // Other options, other key: compiled again (and still right).
+    runChain(ctx, executor, pipelines, output, false);
+    EXPECT_FALSE(executor.planReused());
+    EXPECT_EQ(executor.compiledPlanCount(), 2u);
+    pixels = gpu::readImage(ctx, output, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                            VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
     EXPECT_EQ(wrongPatternTexels(pixels), 0u);
 }
 
