@@ -1,4 +1,4 @@
-add_library(glint_sample_common STATIC common/sample_app.cpp common/sample_options.cpp common/camera_option.cpp)
+add_library(glint_sample_common STATIC common/sample_app.cpp common/sample_options.cpp common/camera_option.cpp common/camera_path.cpp)
 target_include_directories(glint_sample_common PUBLIC common)
 target_link_libraries(glint_sample_common PUBLIC glint::engine glint::passes glint_cli PRIVATE glint_warnings)
 

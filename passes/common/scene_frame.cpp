@@ -29,10 +29,11 @@ SceneFrameTargets SceneFrame::addTo(graph::RenderGraph& graph, const SceneInputs
     if (request.ssr) {
         if (request.ssr->tracer == SsrTracer::HiZ)
             t.hiz = hiz_.addTo(graph, t.depth, request.camera.depth, request.hizBuild);
-        t.ssr = ssr_.addTo(graph,
-                           {t.sceneColor, t.depth, t.normalMask, request.camera,
-                            request.ssrStatisticsReadback, t.hiz, t.specular, request.environment},
-                           *request.ssr);
+        t.chain = ssr_.addTo(graph,
+                             {t.sceneColor, t.depth, t.normalMask, request.camera,
+                              request.ssrStatisticsReadback, t.hiz, t.specular, request.environment},
+                             *request.ssr);
+        t.ssr = t.chain.ssr;
         t.shown = t.ssr.color;
     }
     composite_.addTo(graph, t.shown, output);

@@ -12,7 +12,7 @@
 #include "lighting/lighting_pass.h"
 #include "normal_mask/normal_mask_pass.h"
 #include "scene/frame_uniforms.h"
-#include "ssr/ssr_pass.h"
+#include "common/ssr_chain.h"
 
 #include <optional>
 
@@ -40,6 +40,7 @@ struct SceneFrameTargets {
     graph::TextureHandle normalMask; // invalid for forward without SSR or needNormals
     graph::TextureHandle hiz;        // valid with the hiz tracer
     SsrOutputs ssr;                  // valid with SSR
+    SsrChainOutputs chain;           // with glossy SSR: the chain's intermediate targets
     graph::TextureHandle shown;      // what Composite wrote to the output
 };
 
@@ -56,7 +57,7 @@ private:
     ForwardPass forward_;
     NormalMaskPass normalMask_;
     HiZPass hiz_;
-    SsrPass ssr_;
+    SsrChain ssr_;
     CompositePass composite_;
 };
 

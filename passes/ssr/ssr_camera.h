@@ -22,7 +22,22 @@ struct SsrCamera {
     glm::vec4 lightColor{0.0f};
     glm::vec4 ambient{0.0f};
     glm::vec4 background{0.0f};
+    // Glossy reflections (SsrSettings::glossy): the previous frame's matrices for temporal
+    // reprojection (hasPrevious false, e.g. the first frame or after a cut: the history is
+    // reset) and the frame's index into the ray-sample sequence.
+    glm::mat4 previousView{1.0f};
+    glm::mat4 previousProjection{1.0f};
+    bool hasPrevious = false;
+    uint32_t frameIndex = 0;
 };
+
+// The same projection in the standard depth convention (reversed-Z flipped, z' = w - z).
+glm::mat4 standardDepthProjection(const glm::mat4& projection, DepthConvention depth);
+
+// True when the camera moved farther than maxDistance (world units) or turned more than
+// maxAngleDegrees between two view matrices: a cut, whose history must not be reprojected.
+bool cameraJumped(const glm::mat4& previousView, const glm::mat4& view, float maxDistance,
+                  float maxAngleDegrees);
 
 // The uniform block the SSR shaders read (std140, the layout of
 // shaders/include/frame_uniforms.glsl, so SSR shares its includes with the scene passes).

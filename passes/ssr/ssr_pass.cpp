@@ -25,6 +25,8 @@ struct SsrParams {
     float maxDistance;
     float distanceFade;
     float towardCameraFade;
+    float mirrorRoughness;
+    uint32_t frameIndex;
 };
 
 constexpr VkDeviceSize kStatisticsBytes = sizeof(SsrStatistics);
@@ -57,6 +59,21 @@ void validateSettings(const SsrSettings& s) {
         throw Error("SSR pass: maxDistance must be a positive number when distanceFade is on");
     if (!(s.towardCameraFade >= 0.0f && s.towardCameraFade <= 1.0f))
         throw Error("SSR pass: towardCameraFade must be within [0, 1]");
+    const SsrGlossy& g = s.glossy;
+    if (!(g.mirrorRoughness >= 0.0f && g.mirrorRoughness <= 1.0f))
+        throw Error("SSR pass: glossy.mirrorRoughness must be within [0, 1]");
+    if (g.maxHistory < 1 || g.maxHistory > 255)
+        throw Error("SSR pass: glossy.maxHistory must be within [1, 255] frames");
+    if (!(g.clampSigma > 0.0f && g.clampSigma <= 16.0f))
+        throw Error("SSR pass: glossy.clampSigma must be within (0, 16]");
+    if (!(g.denoiseRadius >= 0.0f && g.denoiseRadius <= 32.0f))
+        throw Error("SSR pass: glossy.denoiseRadius must be within [0, 32] pixels");
+    if (!(g.jumpDistance > 0.0f) || !std::isfinite(g.jumpDistance))
+        throw Error("SSR pass: glossy.jumpDistance must be a positive number");
+    if (!(g.jumpAngle > 0.0f && g.jumpAngle <= 180.0f))
+        throw Error("SSR pass: glossy.jumpAngle must be within (0, 180] degrees");
+    if (s.glossyView() && !g.enabled)
+        throw Error(std::string("SSR pass: the '") + viewName(s.view) + "' view needs glossy reflections on");
 }
 
 SsrPass::SsrPass(gpu::Context& context) : context_(context) {}
@@ -70,6 +87,7 @@ const gpu::ComputePipeline& SsrPass::tracePipeline(const SsrSettings& settings, 
         uint64_t(tracer) | (instrumented ? 0x10u : 0u) | (settings.traceTowardCamera ? 0x20u : 0u) |
         (settings.thicknessMode == SsrThickness::ViewSpace ? 0x40u : 0u) |
         (settings.rejectBackFaces ? 0x80u : 0u) | (settings.refineHits ? 1ull << 24 : 0ull) |
+        (settings.glossy.enabled ? 1ull << 25 : 0ull) |
         (hiz ? (uint64_t(settings.hizStartLevel) << 8 | uint64_t(settings.hizStopLevel) << 16) : 0ull) |
         uint64_t(settings.workgroupWidth) << 32 | uint64_t(settings.workgroupHeight) << 48;
     auto& slot = pipelines_[key];
@@ -94,7 +112,8 @@ const gpu::ComputePipeline& SsrPass::tracePipeline(const SsrSettings& settings, 
                 {5, settings.workgroupHeight},
                 {6, settings.thicknessMode == SsrThickness::ViewSpace ? 1u : 0u},
                 {7, settings.rejectBackFaces ? 1u : 0u},
-                {8, settings.refineHits ? 1u : 0u}});
+                {8, settings.refineHits ? 1u : 0u},
+                {9, settings.glossy.enabled ? 1u : 0u}});
     }
     return *slot;
 }
@@ -142,6 +161,15 @@ const gpu::ComputePipeline& SsrPass::depthConversionPipeline() {
 }
 
 SsrOutputs SsrPass::addTo(RenderGraph& graph, const SsrInputs& inputs, const SsrSettings& settings) {
+    if (settings.glossyView())
+        throw Error(std::string("SSR pass: the '") + viewName(settings.view) +
+                    "' view is the glossy chain's: use SsrChain (common/ssr_chain.h)");
+    const SsrTrace traced = trace(graph, inputs, settings);
+    const TextureHandle color = composite(graph, inputs, traced, traced.reflection, settings);
+    return present(graph, inputs, traced, traced.reflection, color, settings);
+}
+
+SsrTrace SsrPass::trace(RenderGraph& graph, const SsrInputs& inputs, const SsrSettings& settings) {
     validateSettings(settings);
     checkDepthInput(graph, inputs.depth, "SSR pass");
     const SsrCameraUniforms camera = ssrCameraUniforms(inputs.camera);
@@ -170,8 +198,7 @@ SsrOutputs SsrPass::addTo(RenderGraph& graph, const SsrInputs& inputs, const Ssr
     const bool hiz = settings.tracer == SsrTracer::HiZ;
     if (hiz && !in.hiz.valid())
         throw Error("SSR pass: the 'hiz' tracer needs SsrInputs::hiz (add the Hi-Z pass: HiZPass::addTo)");
-    const bool fresnel = settings.composite == SsrComposite::Fresnel;
-    if (fresnel && !in.specular.valid())
+    if (settings.composite == SsrComposite::Fresnel && !in.specular.valid())
         throw Error(
             "SSR pass: the Fresnel composite needs SsrInputs::specular (the lighting or forward pass's "
             "specular output)");
@@ -191,9 +218,10 @@ SsrOutputs SsrPass::addTo(RenderGraph& graph, const SsrInputs& inputs, const Ssr
                 vkCmdFillBuffer(ctx.cmd(), ctx.buffer(statistics), 0, kStatisticsBytes, 0);
             });
     }
-    const SsrParams params{settings.maxIterations, settings.maxThickness,    settings.minAdvance,
-                           settings.maxRoughness,  settings.edgeFade,        settings.maxDistance,
-                           settings.distanceFade,  settings.towardCameraFade};
+    const SsrParams params{settings.maxIterations, settings.maxThickness,     settings.minAdvance,
+                           settings.maxRoughness,  settings.edgeFade,         settings.maxDistance,
+                           settings.distanceFade,  settings.towardCameraFade, settings.glossy.mirrorRoughness,
+                           in.camera.frameIndex};
     graph.addPass(
         "ssr", PassKind::Compute,
         [&](PassBuilder& b) {
@@ -230,7 +258,17 @@ SsrOutputs SsrPass::addTo(RenderGraph& graph, const SsrInputs& inputs, const Ssr
                                &params);
             dispatchFor(ctx.cmd(), ctx.extent(out.reflection), groupW, groupH);
         });
+    return {out.reflection, out.hits, statistics, in.depth, camera};
+}
 
+TextureHandle SsrPass::composite(RenderGraph& graph, const SsrInputs& inputs, const SsrTrace& traced,
+                                 TextureHandle reflection, const SsrSettings& settings) {
+    const bool fresnel = settings.composite == SsrComposite::Fresnel;
+    SsrInputs in = inputs;
+    in.depth = traced.depth;
+    const SsrCameraUniforms camera = traced.camera;
+    SsrOutputs out;
+    out.reflection = reflection;
     const gpu::ComputePipeline& composite = compositePipeline(settings.composite, in.environment);
     out.color = graph.createTexture("ssr-color", {kSceneColorFormat});
     graph.addPass(
@@ -264,7 +302,15 @@ SsrOutputs SsrPass::addTo(RenderGraph& graph, const SsrInputs& inputs, const Ssr
             w.push(ctx.gpu(), ctx.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, composite.layout());
             dispatchFor(ctx.cmd(), ctx.extent(out.color));
         });
+    return out.color;
+}
 
+SsrOutputs SsrPass::present(RenderGraph& graph, const SsrInputs& inputs, const SsrTrace& traced,
+                            TextureHandle reflection, TextureHandle color, const SsrSettings& settings) {
+    const SsrInputs& in = inputs;
+    const bool instrumented = settings.instrumented();
+    BufferHandle statistics = traced.statistics;
+    SsrOutputs out{color, reflection, traced.hits};
     if (instrumented && in.statisticsReadback.valid()) {
         BufferHandle readback = in.statisticsReadback;
         graph.addPass(

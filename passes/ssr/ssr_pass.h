@@ -39,6 +39,15 @@ struct SsrOutputs {
     graph::TextureHandle hits;       // RGBA32F: hit uv, status, samples (instrumented only)
 };
 
+// What the tracing pass made: the inputs of the composite, the temporal and denoise passes.
+struct SsrTrace {
+    graph::TextureHandle reflection; // RGBA16F: reflection colour (environment on a miss), confidence
+    graph::TextureHandle hits;       // instrumented only
+    graph::BufferHandle statistics;  // instrumented only
+    graph::TextureHandle depth;      // the depth the tracer compared (standard convention)
+    SsrCameraUniforms camera;        // the standard-convention camera it traced with
+};
+
 // Status values in SsrOutputs::hits.z.
 enum class SsrStatus : int { NotReflective = 0, NotTraced = 1, Miss = 2, Hit = 3 };
 
@@ -57,8 +66,20 @@ public:
     explicit SsrPass(gpu::Context& context);
     ~SsrPass();
 
-    // Throws glint::Error naming the pass if the settings are invalid.
+    // Throws glint::Error naming the pass if the settings are invalid. trace + composite +
+    // present; the glossy chain's views need SsrChain (common/ssr_chain.h).
     SsrOutputs addTo(graph::RenderGraph& graph, const SsrInputs& inputs, const SsrSettings& settings);
+
+    // The steps of addTo, for SsrChain, which puts temporal accumulation and the denoise
+    // between tracing and compositing.
+    SsrTrace trace(graph::RenderGraph& graph, const SsrInputs& inputs, const SsrSettings& settings);
+    // The scene colour with `reflection` (colour, confidence) composited in.
+    graph::TextureHandle composite(graph::RenderGraph& graph, const SsrInputs& inputs, const SsrTrace& trace,
+                                   graph::TextureHandle reflection, const SsrSettings& settings);
+    // The statistics readback and the view settings.view asks for (Final, Reflection, HitMask, Steps).
+    SsrOutputs present(graph::RenderGraph& graph, const SsrInputs& inputs, const SsrTrace& trace,
+                       graph::TextureHandle reflection, graph::TextureHandle color,
+                       const SsrSettings& settings);
 
 private:
     const gpu::ComputePipeline& tracePipeline(const SsrSettings& settings, bool instrumented);

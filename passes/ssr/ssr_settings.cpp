@@ -42,6 +42,14 @@ const char* viewName(SsrView view) {
         return "hitmask";
     case SsrView::Steps:
         return "steps";
+    case SsrView::Raw:
+        return "raw";
+    case SsrView::Accumulated:
+        return "accumulated";
+    case SsrView::Confidence:
+        return "confidence";
+    case SsrView::Denoised:
+        return "denoised";
     }
     return "?";
 }
@@ -54,7 +62,8 @@ std::optional<SsrTracer> parseTracer(const std::string& name) {
 }
 
 std::optional<SsrView> parseView(const std::string& name) {
-    for (SsrView v : {SsrView::Final, SsrView::Reflection, SsrView::HitMask, SsrView::Steps})
+    for (SsrView v : {SsrView::Final, SsrView::Reflection, SsrView::HitMask, SsrView::Steps, SsrView::Raw,
+                      SsrView::Accumulated, SsrView::Confidence, SsrView::Denoised})
         if (name == viewName(v))
             return v;
     return std::nullopt;

@@ -22,6 +22,26 @@ enum class SsrView {
     Reflection, // the reflection colour only (environment where the ray missed)
     HitMask,    // hit / miss / not traced in three colours
     Steps,      // heat map of depth samples per pixel, with the ramp as legend
+    // Glossy chain (SsrSettings::glossy on; rendered by SsrChain): the reflection colour of
+    // this frame's stochastic rays, after temporal accumulation, the history length as a
+    // heat map (black: history rejected, white: the longest history), after the denoise.
+    Raw,
+    Accumulated,
+    Confidence,
+    Denoised,
+};
+
+// Glossy reflections: GGX-sampled rays, temporal accumulation, spatial denoise.
+struct SsrGlossy {
+    bool enabled = false;          // off: every traced pixel reflects the exact mirror ray
+    float mirrorRoughness = 0.02f; // at or below: the exact mirror ray, passed through unfiltered
+    uint32_t maxHistory = 32;      // frames of history the roughest pixels average (1..255)
+    float clampSigma = 1.5f;       // neighbourhood clamp box, standard deviations (at roughness 0.5)
+    float denoiseRadius = 6.0f;    // pixels, for the roughest pixels with a fresh history; 0: no denoise
+    // History is reset when the camera moves farther than this (world units) or turns more
+    // than jumpAngle (degrees) in one frame: a cut, not motion to reproject.
+    float jumpDistance = 2.0f;
+    float jumpAngle = 30.0f;
 };
 
 // How far behind a surface the ray may be and still hit it.
@@ -55,11 +75,14 @@ struct SsrSettings {
     float towardCameraFade = 0.6f; // view-space z of the reflection direction where hits have faded out
     SsrComposite composite = SsrComposite::Fresnel;
     SsrView view = SsrView::Final;
+    SsrGlossy glossy;
     // Also write the hit buffer (hit position, status, samples) and step statistics;
     // implied by the HitMask and Steps views. Same tracer code, one extra specialization.
     bool instrument = false;
     // Whether the pass runs its instrumented variant (asked for, or needed by the view).
     bool instrumented() const { return instrument || view == SsrView::HitMask || view == SsrView::Steps; }
+    // Whether the view is one of the glossy chain's (needs SsrChain and glossy.enabled).
+    bool glossyView() const { return view >= SsrView::Raw; }
 
     // Hi-Z tracer only.
     int hizStartLevel = 2;

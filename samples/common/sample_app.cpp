@@ -1,6 +1,7 @@
 #include "sample_app.h"
 
 #include "common/formats.h"
+#include "common/scene_frame.h"
 #include "core/error.h"
 #include "exit_codes.h"
 #include "gpu/readback.h"
@@ -55,19 +56,25 @@ SampleApp::SampleApp(const SampleOptions& options) : options_(options) {
 }
 
 void SampleApp::run(const std::function<void(graph::RenderGraph&, const FrameInputs&)>& buildFrame) {
-    const scene::FrameUniforms uniforms =
-        scene::makeFrameUniforms(scene_->scene(), options_.width, options_.height);
     graph::ExecuteOptions executeOptions;
     executeOptions.aliasing = !options_.noAliasing;
     std::unique_ptr<graph::RenderGraph> last;
+    scene::Scene moving = scene_->scene();
+    scene::FrameUniforms previous{};
     for (uint32_t frame = 0; frame < options_.frames; ++frame) {
+        moving.camera = cameraOnPath(scene_->scene().camera, options_.cameraPath, frame);
+        const scene::FrameUniforms uniforms =
+            scene::makeFrameUniforms(moving, options_.width, options_.height);
         uniforms_->upload(&uniforms, sizeof(uniforms)); // the previous frame has completed
         auto graph = std::make_unique<graph::RenderGraph>(graph::Extent{options_.width, options_.height});
         FrameInputs inputs{
             graph->importBuffer("frame-uniforms", *uniforms_, graph::ImportedState::hostWritten()),
             graph->importTexture("output", *output_, graph::ImportedState::leftForTransferRead()),
             {},
-            {}};
+            {},
+            uniforms,
+            frame > 0 ? previous : uniforms,
+            frame};
         if (statistics_)
             inputs.ssrStatistics =
                 graph->importBuffer("ssr-statistics-out", *statistics_, graph::ImportedState::readByHost());
@@ -77,6 +84,7 @@ void SampleApp::run(const std::function<void(graph::RenderGraph&, const FrameInp
         buildFrame(*graph, inputs);
         executor_->execute(*graph, executeOptions);
         last = std::move(graph);
+        previous = uniforms;
     }
     const graph::CompiledGraph& plan = executor_->plan();
     auto read = [&](const gpu::Image& image) {
@@ -103,9 +111,10 @@ void SampleApp::run(const std::function<void(graph::RenderGraph&, const FrameInp
     else
         std::printf("environment: procedural sky\n");
     if (options_.ssr)
-        std::printf("ssr: %s, view %s, maxIterations %d, maxThickness %g\n",
-                    passes::tracerName(options_.ssr->tracer), passes::viewName(options_.ssr->view),
-                    options_.ssr->maxIterations, options_.ssr->maxThickness);
+        std::printf("ssr: %s%s, view %s, maxIterations %d, maxThickness %g\n",
+                    passes::tracerName(options_.ssr->tracer), options_.ssr->glossy.enabled ? " glossy" : "",
+                    passes::viewName(options_.ssr->view), options_.ssr->maxIterations,
+                    options_.ssr->maxThickness);
     else
         std::printf("ssr: off\n");
     if (statistics_) {
@@ -133,6 +142,15 @@ void SampleApp::run(const std::function<void(graph::RenderGraph&, const FrameInp
                 double(plan.memory.bytesWithAliasing) / (1024.0 * 1024.0),
                 double(plan.memory.bytesWithoutAliasing) / (1024.0 * 1024.0), plan.memory.blocks.size());
     std::printf("wrote %s\n", options_.out.c_str());
+}
+
+passes::SsrCamera ssrCameraOf(const FrameInputs& frame) {
+    passes::SsrCamera camera = passes::ssrCamera(frame.uniforms);
+    camera.previousView = frame.previousUniforms.view;
+    camera.previousProjection = frame.previousUniforms.projection;
+    camera.hasPrevious = frame.index > 0;
+    camera.frameIndex = frame.index;
+    return camera;
 }
 
 int SampleApp::exitCode(const std::string& program) const {

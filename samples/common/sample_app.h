@@ -9,7 +9,9 @@
 #include "graph/executor.h"
 #include "graph/render_graph.h"
 #include "sample_options.h"
+#include "scene/frame_uniforms.h"
 #include "scene/scene_gpu.h"
+#include "ssr/ssr_camera.h"
 
 #include <functional>
 #include <memory>
@@ -23,7 +25,15 @@ struct FrameInputs {
     graph::TextureHandle comparison; // with --compare: the right half (SSR off); else invalid
     // With --view hitmask|steps: receives the SSR statistics (SsrInputs::statisticsReadback).
     graph::BufferHandle ssrStatistics;
+    // This frame's uniforms (the camera on --camera-path) and the previous frame's.
+    scene::FrameUniforms uniforms{};
+    scene::FrameUniforms previousUniforms{};
+    uint32_t index = 0; // 0 for the first frame (no previous)
 };
+
+// SSR's camera for the frame, with the previous frame's matrices and the frame index for
+// glossy SSR's temporal accumulation.
+passes::SsrCamera ssrCameraOf(const FrameInputs& frame);
 
 class SampleApp {
 public:

@@ -15,6 +15,8 @@ struct RawOptions {
     std::string size, frames, maxIterations, thickness, edgeFade, metallic, roughness;
     std::string ssr = "linear-v2", view = "final";
     std::string camera;
+    std::string cameraPath = "static";
+    bool glossy = false;
 };
 
 std::string realText(double value) {
@@ -43,6 +45,7 @@ void convert(const RawOptions& raw, SampleOptions& options) {
         options.ssr.reset();
     } else if (auto tracer = passes::parseTracer(raw.ssr)) {
         ssr.tracer = *tracer;
+        ssr.glossy.enabled = raw.glossy;
         options.ssr = ssr;
     } else {
         throw UsageError("--ssr",
@@ -50,11 +53,21 @@ void convert(const RawOptions& raw, SampleOptions& options) {
     }
     const auto view = passes::parseView(raw.view);
     if (!view)
-        throw UsageError("--view", "unknown view '" + raw.view + "' (final, reflection, hitmask, steps)");
+        throw UsageError("--view", "unknown view '" + raw.view +
+                                       "' (final, reflection, hitmask, steps, raw, accumulated, confidence, "
+                                       "denoised)");
     if (options.ssr)
         options.ssr->view = *view;
     else if (*view != passes::SsrView::Final)
         throw UsageError("--view", raw.view + " needs SSR on");
+    if (options.ssr && options.ssr->glossyView() && !raw.glossy)
+        throw UsageError("--view", raw.view + " needs --glossy");
+    if (raw.glossy && !options.ssr)
+        throw UsageError("--glossy", "needs SSR on");
+    const auto path = parseCameraPath(raw.cameraPath);
+    if (!path)
+        throw UsageError("--camera-path", "unknown path '" + raw.cameraPath + "' (static, orbit)");
+    options.cameraPath = *path;
     if (options.compare && !options.ssr)
         throw UsageError("--compare", "needs SSR on");
 
@@ -112,7 +125,16 @@ std::optional<int> parseOptions(int argc, char** argv, const std::string& progra
     app.add_option("--environment", options.environment,
                    "a Radiance .hdr equirect environment map (default: the procedural sky)");
     app.add_option("--ssr", raw.ssr, "off | linear-v0 | linear-v1 | linear-v2 | hiz")->capture_default_str();
-    app.add_option("--view", raw.view, "final | reflection | hitmask | steps")->capture_default_str();
+    app.add_option(
+           "--view", raw.view,
+           "final | reflection | hitmask | steps; with --glossy also raw | accumulated | confidence | "
+           "denoised")
+        ->capture_default_str();
+    app.add_flag("--glossy", raw.glossy,
+                 "glossy SSR: GGX-sampled rays on rough pixels, temporal accumulation, spatial denoise");
+    app.add_option("--camera-path", raw.cameraPath,
+                   "static | orbit (the camera circles its target, 0.5 degrees per frame)")
+        ->capture_default_str();
     app.add_flag("--compare", options.compare, "write SSR on (left) and off (right) side by side");
     app.add_option("--max-iterations", raw.maxIterations,
                    "SSR iteration cap, 1.." + std::to_string(kMaxSsrIterations))

@@ -1,6 +1,7 @@
 #pragma once
 // Command-line options shared by glint-deferred and glint-forward.
 #include "camera_option.h"
+#include "camera_path.h"
 #include "ssr/ssr_settings.h"
 
 #include <cstdint>
@@ -30,6 +31,7 @@ struct SampleOptions {
     float reflectiveRoughness = 0.35f;
     std::optional<CameraPlacement> camera; // --camera; nullopt: the scene's own camera
     std::string environment;               // --environment: a Radiance .hdr equirect; "" = procedural sky
+    CameraPath cameraPath = CameraPath::Static;
 };
 
 // Parses and checks argv (values, input file, output folders) before any work starts;

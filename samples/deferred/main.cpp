@@ -1,11 +1,11 @@
 // glint-deferred: G-buffer -> deferred lighting -> SSR -> composite, rendered to a PNG.
 #include "common/scene_frame.h"
+#include "common/ssr_chain.h"
 #include "composite/composite_pass.h"
 #include "gbuffer/gbuffer_pass.h"
 #include "hiz/hiz_pass.h"
 #include "lighting/lighting_pass.h"
 #include "sample_app.h"
-#include "ssr/ssr_pass.h"
 
 using namespace glint;
 
@@ -19,13 +19,11 @@ int main(int argc, char** argv) {
         const passes::GBufferPass gbuffer(app.context());
         const passes::LightingPass lighting(app.context());
         const passes::HiZPass hiz(app.context());
-        passes::SsrPass ssr(app.context());
+        passes::SsrChain ssr(app.context()); // SSR, with the glossy chain when asked for
         const passes::CompositePass composite(app.context());
-
-        // SSR's camera in the pass library's own terms, from the scene's frame uniforms.
-        const passes::SsrCamera camera =
-            passes::ssrCamera(scene::makeFrameUniforms(app.scene().scene(), options.width, options.height));
         app.run([&](graph::RenderGraph& graph, const samples::FrameInputs& frame) {
+            // SSR's camera in the pass library's own terms, from the frame's uniforms.
+            const passes::SsrCamera camera = samples::ssrCameraOf(frame);
             const auto g = gbuffer.addTo(graph, {app.scene(), frame.frameUniforms});
             const auto lit = lighting.addTo(
                 graph, {g.albedo, g.material, g.normalMask, g.depth, frame.frameUniforms, app.environment()});
@@ -37,7 +35,7 @@ int main(int argc, char** argv) {
                                   {lit.color, g.depth, g.normalMask, camera, frame.ssrStatistics, pyramid,
                                    lit.specular, app.environment()},
                                   *options.ssr)
-                            .color;
+                            .ssr.color;
             }
             composite.addTo(graph, shown, frame.output);
             if (frame.comparison.valid())

@@ -1,11 +1,11 @@
 // glint-forward: forward shading -> normal/mask pre-pass -> SSR -> composite, to a PNG.
 #include "common/scene_frame.h"
+#include "common/ssr_chain.h"
 #include "composite/composite_pass.h"
 #include "forward/forward_pass.h"
 #include "hiz/hiz_pass.h"
 #include "normal_mask/normal_mask_pass.h"
 #include "sample_app.h"
-#include "ssr/ssr_pass.h"
 
 using namespace glint;
 
@@ -19,13 +19,11 @@ int main(int argc, char** argv) {
         const passes::ForwardPass forward(app.context());
         const passes::NormalMaskPass normalMask(app.context());
         const passes::HiZPass hiz(app.context());
-        passes::SsrPass ssr(app.context());
+        passes::SsrChain ssr(app.context()); // SSR, with the glossy chain when asked for
         const passes::CompositePass composite(app.context());
-
-        // SSR's camera in the pass library's own terms, from the scene's frame uniforms.
-        const passes::SsrCamera camera =
-            passes::ssrCamera(scene::makeFrameUniforms(app.scene().scene(), options.width, options.height));
         app.run([&](graph::RenderGraph& graph, const samples::FrameInputs& frame) {
+            // SSR's camera in the pass library's own terms, from the frame's uniforms.
+            const passes::SsrCamera camera = samples::ssrCameraOf(frame);
             const passes::SceneInputs sceneInputs{app.scene(), frame.frameUniforms};
             const auto f = forward.addTo(graph, sceneInputs, app.environment());
             auto shown = f.color;
@@ -37,7 +35,7 @@ int main(int argc, char** argv) {
                                   {f.color, f.depth, normals, camera, frame.ssrStatistics, pyramid,
                                    f.specular, app.environment()},
                                   *options.ssr)
-                            .color;
+                            .ssr.color;
             }
             composite.addTo(graph, shown, frame.output);
             if (frame.comparison.valid())

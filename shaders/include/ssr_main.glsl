@@ -6,6 +6,7 @@
 #include "environment.glsl"
 #include "ssr_hiz.glsl"
 #include "ssr_linear.glsl"
+#include "ssr_glossy_sample.glsl"
 
 // Workgroup shape: specialization constants 4 and 5 (SsrSettings::workgroupWidth/Height).
 layout(local_size_x_id = 4, local_size_y_id = 5) in;
@@ -16,6 +17,9 @@ layout(constant_id = 2) const int kHiZStopLevel = 0;
 const bool kTraceTowardCamera = kTowardCameraEnd; // constant 3: both tracers; Hi-Z traces such rays backward
 layout(constant_id = 7) const bool kRejectBackFaces = true;
 layout(constant_id = 8) const bool kRefineHits = true; // linear tracers: bisect the last step
+// SsrSettings::glossy: pixels rougher than params.mirrorRoughness reflect about a GGX-sampled
+// normal (ssr_glossy_sample.glsl); off, and at or below it, the exact mirror ray.
+layout(constant_id = 9) const bool kGlossy = false;
 // SSR_INSTRUMENTED: also write the hit buffer and step statistics. A compile-time
 // switch (thin wrapper files) rather than a specialization constant so that a variant
 // has no bindings it does not use.
@@ -44,6 +48,8 @@ layout(push_constant) uniform SsrParams {
     float maxDistance;      // view-space units from the start at which hits have faded out
     float distanceFade;     // fraction of maxDistance over which they fade; 0: off
     float towardCameraFade; // view-space z of the reflection direction at which hits have faded out; 0: off
+    float mirrorRoughness;  // glossy rays only above this roughness
+    uint frameIndex;        // picks the frame's glossy samples
 } params;
 
 const float kStatusNotReflective = 0.0;
@@ -117,6 +123,8 @@ void main() {
         return;
     }
     vec3 normalVS = (frame.view * vec4(normalize(normalAndSmoothness.xyz), 0.0)).xyz;
+    if (kGlossy && roughness > params.mirrorRoughness)
+        normalVS = glossyReflectionNormal(pixel, normalVS, roughness, params.frameIndex);
     SsrRay ray = computePositionAndReflection(pixel, normalVS);
     vec3 directionWS = (transpose(frame.view) * vec4(ray.directionVS, 0.0)).xyz;
 

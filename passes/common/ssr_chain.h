@@ -1,0 +1,32 @@
+#pragma once
+// SSR with its glossy chain: the tracing pass, then (SsrSettings::glossy on) temporal
+// accumulation and the spatial denoise, then the composite and the view asked for. With
+// glossy off it is exactly SsrPass::addTo. One SsrChain per view: it remembers nothing
+// between frames itself (the history lives in the graph's history textures), but a
+// renderer keeps one for its pipelines.
+#include "ssr/ssr_pass.h"
+#include "ssr_denoise/ssr_denoise_pass.h"
+#include "ssr_temporal/ssr_temporal_pass.h"
+
+namespace glint::passes {
+
+struct SsrChainOutputs {
+    SsrOutputs ssr;                   // color: what settings.view asks for; reflection: what was composited
+    graph::TextureHandle raw;         // glossy: this frame's stochastic reflection
+    graph::TextureHandle accumulated; // glossy: premultiplied temporal average
+    graph::TextureHandle historyInfo; // glossy: frames accumulated (x), moments, view distance
+    bool historyReset = false;        // glossy: this frame ignored the history (first frame or a cut)
+};
+
+class SsrChain {
+public:
+    explicit SsrChain(gpu::Context& context);
+    SsrChainOutputs addTo(graph::RenderGraph& graph, const SsrInputs& inputs, const SsrSettings& settings);
+
+private:
+    SsrPass ssr_;
+    SsrTemporalPass temporal_;
+    SsrDenoisePass denoise_;
+};
+
+} // namespace glint::passes

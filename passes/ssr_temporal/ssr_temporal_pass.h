@@ -1,0 +1,48 @@
+#pragma once
+// Temporal accumulation of SSR's glossy reflections (shaders/ssr_temporal.comp): this
+// frame's stochastic reflection averaged with the reprojected history, kept in the
+// graph's history textures. Also the history-confidence view. Needs no other pass's
+// types: the camera comes as matrices in the standard depth convention.
+#include "gpu/pipeline.h"
+#include "graph/render_graph.h"
+
+#include <glm/glm.hpp>
+#include <memory>
+
+namespace glint::passes {
+
+struct SsrTemporalInputs {
+    graph::TextureHandle raw;        // RGBA16F: this frame's reflection colour, confidence
+    graph::TextureHandle depth;      // standard convention (near 0, far 1), sampled
+    graph::TextureHandle normalMask; // world normal xyz, smoothness w
+    glm::mat4 viewProjection{1.0f};  // this frame's, standard depth
+    glm::mat4 previousViewProjection{1.0f};
+    bool resetHistory = false; // first frame or a camera cut: ignore the history
+};
+
+struct SsrTemporalSettings {
+    float mirrorRoughness = 0.02f; // at or below: passed through
+    uint32_t maxHistory = 32;      // frames the roughest pixels average
+    float clampSigma = 1.5f;       // neighbourhood clamp box in standard deviations
+};
+
+struct SsrTemporalOutputs {
+    graph::TextureHandle accumulated; // RGBA16F, premultiplied: rgb * confidence, confidence
+    graph::TextureHandle info;        // RGBA32F: frames accumulated, luminance moments, view distance
+};
+
+class SsrTemporalPass {
+public:
+    explicit SsrTemporalPass(gpu::Context& context);
+    SsrTemporalOutputs addTo(graph::RenderGraph& graph, const SsrTemporalInputs& inputs,
+                             const SsrTemporalSettings& settings) const;
+    // The history-confidence view of `info` (RGBA16F).
+    graph::TextureHandle addConfidenceView(graph::RenderGraph& graph, graph::TextureHandle info,
+                                           uint32_t maxHistory) const;
+
+private:
+    gpu::ComputePipeline temporal_;
+    gpu::ComputePipeline view_;
+};
+
+} // namespace glint::passes

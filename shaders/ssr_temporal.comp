@@ -1,0 +1,134 @@
+#version 460
+// SSR temporal accumulation for glossy reflections: each glossy pixel averages this
+// frame's stochastic reflection with its reprojected history.
+//   reprojection: the pixel's world position (depth) through the previous frame's
+//     view-projection, read bilinearly from the history; a history texel counts only when
+//     its view distance and normal match this surface (disocclusion rejection);
+//   clamping: the history is clamped to a box around this frame's 3x3 neighbourhood
+//     (mean +- clampSigma standard deviations, widened for rougher, noisier pixels);
+//   weight: 1 / (frames accumulated + 1), the history length capped by roughness (near
+//     mirrors need few frames, the roughest maxHistory) and shortened where the clamp
+//     moved the history (the scene changed under it).
+// Colour is kept premultiplied by the confidence (rgb * a, a), so misses and faded hits
+// average in their share. Mirrors (roughness <= mirrorRoughness) and untraced pixels pass
+// through unchanged. Outputs are the history for the next frame: colour, info (frames,
+// luminance mean and mean square, view distance) and normal + roughness.
+layout(local_size_x = 8, local_size_y = 8) in;
+
+layout(set = 0, binding = 0, std140) uniform TemporalUniforms {
+    mat4 viewProjection;
+    mat4 inverseViewProjection;
+    mat4 previousViewProjection;
+    vec4 viewport;      // width, height, 1/width, 1/height
+    vec4 parameters;    // mirrorRoughness, maxHistory, clampSigma, reset (1: ignore the history)
+} u;
+
+layout(set = 0, binding = 1) uniform sampler2D rawTexture; // this frame's reflection (rgb, confidence)
+layout(set = 0, binding = 2) uniform sampler2D depthTexture;
+layout(set = 0, binding = 3) uniform sampler2D normalMaskTexture;
+layout(set = 0, binding = 4) uniform sampler2D previousColor;
+layout(set = 0, binding = 5) uniform sampler2D previousInfo;
+layout(set = 0, binding = 6) uniform sampler2D previousNormal;
+layout(set = 0, binding = 7, rgba16f) uniform writeonly image2D colorOut;
+layout(set = 0, binding = 8, rgba32f) uniform writeonly image2D infoOut;
+layout(set = 0, binding = 9, rgba16f) uniform writeonly image2D normalOut;
+
+float luminance(vec3 c) {
+    return dot(c, vec3(0.2126, 0.7152, 0.0722));
+}
+
+vec4 premultiplied(vec4 reflection) {
+    return vec4(reflection.rgb * reflection.a, reflection.a);
+}
+
+void main() {
+    ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
+    ivec2 size = ivec2(u.viewport.xy);
+    if (any(greaterThanEqual(pixel, size)))
+        return;
+    vec4 raw = texelFetch(rawTexture, pixel, 0);
+    vec4 normalMask = texelFetch(normalMaskTexture, pixel, 0);
+    float roughness = 1.0 - normalMask.w;
+    float depth = texelFetch(depthTexture, pixel, 0).r;
+    vec2 ndc = (vec2(pixel) + 0.5) * u.viewport.zw * 2.0 - 1.0;
+    vec4 world = u.inverseViewProjection * vec4(ndc, depth, 1.0);
+    world /= world.w;
+    float distance_ = (u.viewProjection * world).w; // clip w: distance from the camera plane
+    vec3 normal = normalMask.w > 0.0 ? normalize(normalMask.xyz) : vec3(0.0);
+    float mirrorRoughness = u.parameters.x;
+    vec4 current = premultiplied(raw);
+    imageStore(normalOut, pixel, vec4(normal, roughness));
+    if (normalMask.w <= 0.0 || roughness <= mirrorRoughness) { // not glossy: no accumulation
+        imageStore(colorOut, pixel, current);
+        imageStore(infoOut, pixel, vec4(0.0, luminance(current.rgb), 0.0, distance_));
+        return;
+    }
+
+    // Reprojection: bilinear over the four history texels around the previous position,
+    // each weighted by whether it saw this surface.
+    vec4 previousClip = u.previousViewProjection * world;
+    vec2 previousUv = previousClip.xy / previousClip.w * 0.5 + 0.5;
+    float previousDistance = previousClip.w;
+    vec2 texel = previousUv * u.viewport.xy - 0.5;
+    ivec2 base = ivec2(floor(texel));
+    vec2 f = texel - vec2(base);
+    vec4 history = vec4(0.0);
+    vec4 historyInfo = vec4(0.0);
+    float weightSum = 0.0;
+    bool reset = u.parameters.w > 0.5 || previousClip.w <= 0.0;
+    for (int i = 0; i < 4 && !reset; ++i) {
+        ivec2 offset = ivec2(i & 1, i >> 1);
+        ivec2 q = base + offset;
+        if (any(lessThan(q, ivec2(0))) || any(greaterThanEqual(q, size)))
+            continue;
+        vec4 info = texelFetch(previousInfo, q, 0);
+        vec4 n = texelFetch(previousNormal, q, 0);
+        bool sameSurface = info.x >= 1.0 && abs(info.w - previousDistance) <= 0.03 * previousDistance &&
+                           dot(n.xyz, normal) >= 0.9 && abs(n.w - roughness) <= 0.1;
+        if (!sameSurface)
+            continue;
+        vec2 bilinear = mix(1.0 - f, f, vec2(offset));
+        float w = bilinear.x * bilinear.y;
+        history += w * texelFetch(previousColor, q, 0);
+        historyInfo += w * info;
+        weightSum += w;
+    }
+    float frames = 0.0;
+    if (weightSum > 1e-3) {
+        history /= weightSum;
+        historyInfo /= weightSum;
+        frames = historyInfo.x;
+    }
+
+    // Neighbourhood statistics of this frame's samples.
+    vec4 mean = vec4(0.0), meanSquare = vec4(0.0);
+    float count = 0.0;
+    for (int y = -1; y <= 1; ++y)
+        for (int x = -1; x <= 1; ++x) {
+            ivec2 q = clamp(pixel + ivec2(x, y), ivec2(0), size - 1);
+            vec4 s = premultiplied(texelFetch(rawTexture, q, 0));
+            mean += s;
+            meanSquare += s * s;
+            count += 1.0;
+        }
+    mean /= count;
+    vec4 sigma = sqrt(max(meanSquare / count - mean * mean, 0.0));
+    float roughFactor = clamp((roughness - mirrorRoughness) / 0.5, 0.0, 1.0);
+    float gamma = u.parameters.z * mix(0.75, 1.5, roughFactor);
+    if (frames > 0.0) {
+        vec4 clamped = clamp(history, mean - gamma * sigma, mean + gamma * sigma);
+        // How far the clamp moved the history, in units of the box: a moved history is
+        // stale, so it keeps fewer frames (its weight drops toward this frame's sample).
+        float moved = length(clamped - history) / (length(gamma * sigma) + 1e-4);
+        frames *= clamp(1.0 - 0.5 * moved, 0.0, 1.0);
+        history = clamped;
+    }
+    float maxFrames = mix(4.0, u.parameters.y, roughFactor);
+    float accumulated = min(frames + 1.0, max(maxFrames, 1.0));
+    float alpha = 1.0 / accumulated;
+    vec4 color = frames > 0.0 ? mix(history, current, alpha) : current;
+    float l = luminance(current.rgb);
+    vec2 moments = frames > 0.0 ? mix(historyInfo.yz, vec2(l, l * l), alpha) : vec2(l, l * l);
+    imageStore(colorOut, pixel, color);
+    imageStore(infoOut, pixel, vec4(accumulated, moments, distance_));
+}
