@@ -10,7 +10,7 @@ namespace {
 
 struct RawOptions {
     std::string sizes = "1920x1080", tracers = "linear-v2", iterations = "2000", pipeline = "deferred";
-    std::string workgroups = "8x16", hizStarts = "2", hizBuilds = "single", warmup, frames;
+    std::string workgroups = "8x16", hizStarts = "2", hizBuilds = "single", glossy = "off", warmup, frames;
 };
 
 constexpr uint64_t kMaxFrames = 100000;
@@ -39,6 +39,12 @@ void convert(const RawOptions& raw, BenchOptions& options) {
             throw UsageError("--hiz-build", "unknown build '" + b + "' (single, per-level)");
         options.hizBuilds.push_back(b == "single" ? passes::HiZBuild::SingleDispatch
                                                   : passes::HiZBuild::PerLevel);
+    }
+    options.glossy.clear();
+    for (const std::string& g : cli::splitList("--glossy", raw.glossy)) {
+        if (g != "off" && g != "on")
+            throw UsageError("--glossy", "unknown value '" + g + "' (off, on)");
+        options.glossy.push_back(g == "on");
     }
     options.tracers.clear();
     for (const std::string& t : cli::splitList("--tracers", raw.tracers)) {
@@ -92,6 +98,10 @@ std::optional<int> parseBenchOptions(int argc, char** argv, BenchOptions& option
     app.add_option("--hiz-start", raw.hizStarts, "comma-separated Hi-Z start levels (0..15)")
         ->capture_default_str();
     app.add_option("--hiz-build", raw.hizBuilds, "comma-separated Hi-Z pyramid builds: single, per-level")
+        ->capture_default_str();
+    app.add_option("--glossy", raw.glossy,
+                   "comma-separated: off, on (glossy SSR: GGX rays, temporal accumulation, denoise; timed "
+                   "as the glossy chain next to the mirror-only trace)")
         ->capture_default_str();
     app.add_flag("--ceiling", options.ceiling,
                  "measure the device's peak ray-fetch rate and bandwidth first and report tracers and the "

@@ -19,7 +19,8 @@ struct BenchOptions {
     std::vector<std::pair<uint32_t, uint32_t>> workgroups{{8, 16}};            // SSR tracing workgroup shapes
     std::vector<int> hizStartLevels{2};                                        // Hi-Z tracer only
     std::vector<passes::HiZBuild> hizBuilds{passes::HiZBuild::SingleDispatch}; // Hi-Z tracer only
-    bool ceiling = false; // measure the device's ceiling (glint-ceiling) and report against it
+    std::vector<bool> glossy{false}; // glossy SSR (GGX rays + temporal + denoise) off / on
+    bool ceiling = false;            // measure the device's ceiling (glint-ceiling) and report against it
     PipelineKind pipeline = PipelineKind::Deferred;
     std::string scene = "temple";
     std::string environment; // a Radiance .hdr equirect; "" = the procedural sky

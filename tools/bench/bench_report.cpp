@@ -78,6 +78,8 @@ std::string resultsJson(const BenchContext& c, const std::vector<ConfigResult>& 
             {"hiz_build", spreadJson(r.hizBuild)},
             {"ssr", spreadJson(r.ssr)},
             {"hiz_plus_ssr", spreadJson(r.ssrWithHiZ)},
+            {"glossy", r.glossy},
+            {"ssr_chain", spreadJson(r.glossyChain)},
             {"frame", spreadJson(r.frame)}};
         for (const auto& [name, s] : r.passes)
             j["passes"][name] = spreadJson(s);
@@ -105,12 +107,13 @@ std::string resultsMarkdown(const BenchContext& c, const std::vector<ConfigResul
     out += "Device: " + c.device + " (driver " + c.driver + "); scene: " + c.scene +
            "; pipeline: " + pipelineName(c.options->pipeline) + "; " + std::to_string(c.options->frames) +
            " measured frames after " + std::to_string(c.options->warmup) +
-           " warm-up; GPU timestamps, ms, median [min–max]; MAX_THICKNESS 0.001.\n\n";
-    out +=
-        "| size | tracer | max iterations | workgroup | Hi-Z start | Hi-Z build | SSR | Hi-Z + SSR | frame | "
-        "trace steps / frame | "
-        "hit pixels | trace samples/s | pyramid B/s |\n";
-    out += "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+           " warm-up; GPU timestamps, ms, median [min–max]; MAX_THICKNESS 0.001. SSR chain: the ssr pass, "
+           "plus ssr-temporal and ssr-denoise for glossy rows (static camera).\n\n";
+    out += "| size | tracer | max iterations | workgroup | Hi-Z start | Hi-Z build | SSR | Hi-Z + SSR | SSR "
+           "chain | frame | "
+           "trace steps / frame | "
+           "hit pixels | trace samples/s | pyramid B/s |\n";
+    out += "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const ConfigResult& r : results) {
         const Efficiency e = efficiencyOf(r, c.ceiling);
         char steps[64] = "-", hits[32] = "-";
@@ -119,7 +122,8 @@ std::string resultsMarkdown(const BenchContext& c, const std::vector<ConfigResul
             std::snprintf(hits, sizeof(hits), "%u", r.steps.hitPixels);
         }
         out += "| " + std::to_string(r.width) + "x" + std::to_string(r.height) + " | " + tracerLabel(r) +
-               " | " + (r.tracer ? std::to_string(r.maxIterations) : std::string("-")) + " | " +
+               (r.glossy ? " glossy" : "") + " | " +
+               (r.tracer ? std::to_string(r.maxIterations) : std::string("-")) + " | " +
                (r.tracer ? std::to_string(r.workgroupWidth) + "x" + std::to_string(r.workgroupHeight)
                          : std::string("-")) +
                " | " +
@@ -129,7 +133,8 @@ std::string resultsMarkdown(const BenchContext& c, const std::vector<ConfigResul
                     ? std::string(passes::hiZBuildName(r.hizBuildKind)) + " " + cell(r.hizBuild)
                     : std::string("-")) +
                " | " + (r.tracer ? cell(r.ssr) : std::string("-")) + " | " +
-               (r.tracer ? cell(r.ssrWithHiZ) : std::string("-")) + " | " + cell(r.frame) + " | " + steps +
+               (r.tracer ? cell(r.ssrWithHiZ) : std::string("-")) + " | " +
+               (r.tracer ? cell(r.glossyChain) : std::string("-")) + " | " + cell(r.frame) + " | " + steps +
                " | " + hits + " | " + rate(e.traceSamplesPerSecond, e.fractionOfDivergentPeak, c.ceiling) +
                " | " + rate(e.pyramidBytesPerSecond, e.pyramidFractionOfBandwidth, c.ceiling) + " |\n";
     }

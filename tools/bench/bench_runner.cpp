@@ -37,7 +37,7 @@ struct BenchRunner::Impl {
         : ctx(c), sceneGpu(c, s), pipeline(p), environment(e) {}
 
     void frame(graph::GraphExecutor& executor, gpu::Image& output,
-               std::optional<passes::SsrSettings> settings, passes::HiZBuild hizBuild) {
+               std::optional<passes::SsrSettings> settings, passes::HiZBuild hizBuild, uint32_t index) {
         graph::RenderGraph graph({output.desc().width, output.desc().height});
         passes::SceneFrameRequest request;
         request.pipeline = pipeline;
@@ -46,6 +46,12 @@ struct BenchRunner::Impl {
         request.ssr = settings;
         request.camera = passes::ssrCamera(
             scene::makeFrameUniforms(sceneGpu.scene(), output.desc().width, output.desc().height));
+        // Glossy SSR: a static camera whose history carries over (each frame runs the whole
+        // temporal and denoise work whatever the camera does).
+        request.camera.previousView = request.camera.view;
+        request.camera.previousProjection = request.camera.projection;
+        request.camera.hasPrevious = index > 0;
+        request.camera.frameIndex = index;
         if (settings && settings->instrumented())
             request.ssrStatisticsReadback =
                 graph.importBuffer("ssr-statistics-out", statistics, graph::ImportedState::readByHost());
@@ -74,6 +80,7 @@ ConfigResult BenchRunner::run(const BenchRunner::Config& config, uint32_t warmup
     result.workgroupHeight = config.workgroup.second;
     result.hizStartLevel = config.hizStartLevel;
     result.hizBuildKind = config.hizBuild;
+    result.glossy = config.glossy;
     const scene::FrameUniforms u = scene::makeFrameUniforms(impl_->sceneGpu.scene(), width, height);
     impl_->uniforms.upload(&u, sizeof(u));
     gpu::Image output(impl_->ctx, {"output", passes::kOutputFormat, width, height, 1, 1,
@@ -86,22 +93,26 @@ ConfigResult BenchRunner::run(const BenchRunner::Config& config, uint32_t warmup
         settings->workgroupWidth = config.workgroup.first;
         settings->workgroupHeight = config.workgroup.second;
         settings->hizStartLevel = config.hizStartLevel;
+        settings->glossy.enabled = config.glossy;
     }
     graph::GraphExecutor executor(impl_->ctx);
     std::map<std::string, std::vector<double>> perPass;
-    std::vector<double> hizTimes, ssrTimes, both, frameTimes;
+    std::vector<double> hizTimes, ssrTimes, both, frameTimes, chainTimes;
     for (uint32_t f = 0; f < warmup + frames; ++f) {
-        impl_->frame(executor, output, settings, config.hizBuild);
+        impl_->frame(executor, output, settings, config.hizBuild, f);
         if (f < warmup)
             continue;
-        double hiz = 0.0, ssr = 0.0;
+        double hiz = 0.0, ssr = 0.0, chain = 0.0;
         for (const graph::PassTiming& t : executor.timings()) {
             perPass[t.name].push_back(t.milliseconds);
             if (t.name.rfind("hiz", 0) == 0)
                 hiz += t.milliseconds;
             if (t.name == "ssr")
                 ssr = t.milliseconds;
+            if (t.name == "ssr" || t.name == "ssr-temporal" || t.name == "ssr-denoise")
+                chain += t.milliseconds;
         }
+        chainTimes.push_back(chain);
         hizTimes.push_back(hiz);
         ssrTimes.push_back(ssr);
         both.push_back(hiz + ssr);
@@ -113,10 +124,11 @@ ConfigResult BenchRunner::run(const BenchRunner::Config& config, uint32_t warmup
     result.ssr = spreadOf(ssrTimes);
     result.ssrWithHiZ = spreadOf(both);
     result.frame = spreadOf(frameTimes);
+    result.glossyChain = spreadOf(chainTimes);
     if (settings && countSteps) {
         // Counting in a separate frame, so the atomics never distort the timings above.
         settings->instrument = true;
-        impl_->frame(executor, output, settings, config.hizBuild);
+        impl_->frame(executor, output, settings, config.hizBuild, warmup + frames);
         std::memcpy(&result.steps, impl_->statistics.mapped(), sizeof(result.steps));
         result.stepsCounted = true;
     }

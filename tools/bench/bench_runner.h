@@ -22,10 +22,12 @@ struct ConfigResult {
     uint32_t workgroupWidth = 8, workgroupHeight = 16;
     int hizStartLevel = 2;
     passes::HiZBuild hizBuildKind = passes::HiZBuild::SingleDispatch;
+    bool glossy = false;
     std::map<std::string, Spread> passes; // by pass name
     Spread hizBuild;                      // all hiz-mip passes
     Spread ssr;                           // the ssr pass
     Spread ssrWithHiZ;                    // Hi-Z build + SSR
+    Spread glossyChain;                   // glossy: trace + temporal + denoise (the ssr pass alone otherwise)
     Spread frame;                         // whole frame
     passes::SsrStatistics steps;          // from the instrumented frame
     bool stepsCounted = false;
@@ -44,6 +46,7 @@ public:
         std::pair<uint32_t, uint32_t> workgroup{8, 16};
         int hizStartLevel = 2;
         passes::HiZBuild hizBuild = passes::HiZBuild::SingleDispatch;
+        bool glossy = false;
     };
     ConfigResult run(const Config& config, uint32_t warmup, uint32_t frames, bool countSteps);
 
