@@ -7,7 +7,7 @@
 //   clamping: the history is clamped to a box around this frame's 3x3 neighbourhood
 //     (mean +- clampSigma standard deviations, widened for rougher, noisier pixels);
 //   weight: 1 / (frames accumulated + 1), the history length capped by roughness (near
-//     mirrors need few frames, the roughest maxHistory) and shortened where the clamp
+//     mirrors 8 frames, from roughness ~0.2 maxHistory) and shortened where the clamp
 //     moved the history (the scene changed under it).
 // Colour is kept premultiplied by the confidence (rgb * a, a), so misses and faded hits
 // average in their share. Mirrors (roughness <= mirrorRoughness) and untraced pixels pass
@@ -116,14 +116,21 @@ void main() {
     float roughFactor = clamp((roughness - mirrorRoughness) / 0.5, 0.0, 1.0);
     float gamma = u.parameters.z * mix(0.75, 1.5, roughFactor);
     if (frames > 0.0) {
-        vec4 clamped = clamp(history, mean - gamma * sigma, mean + gamma * sigma);
-        // How far the clamp moved the history, in units of the box: a moved history is
-        // stale, so it keeps fewer frames (its weight drops toward this frame's sample).
-        float moved = length(clamped - history) / (length(gamma * sigma) + 1e-4);
-        frames *= clamp(1.0 - 0.5 * moved, 0.0, 1.0);
+        // The box has a floor: a 3x3 of one-sample rays often agrees exactly (all hit the
+        // same object, or all miss) while the true average lies between, and a box of zero
+        // width would discard a converged history every frame.
+        vec4 extent = gamma * sigma + 0.02 + 0.1 * abs(mean);
+        vec4 clamped = clamp(history, mean - extent, mean + extent);
+        // A history just outside the box is noise in the box; only one well outside it,
+        // where the scene changed, loses frames.
+        vec4 outside = abs(clamped - history) / extent;
+        float moved = max(max(outside.r, outside.g), max(outside.b, outside.a));
+        frames *= clamp(1.5 - moved, 0.0, 1.0);
         history = clamped;
     }
-    float maxFrames = mix(4.0, u.parameters.y, roughFactor);
+    // Near-mirror lobes are narrow (little noise) and show motion sharply: a shorter
+    // history; from roughness ~0.2 up the full one.
+    float maxFrames = mix(min(8.0, u.parameters.y), u.parameters.y, clamp(roughFactor * 3.0, 0.0, 1.0));
     float accumulated = min(frames + 1.0, max(maxFrames, 1.0));
     float alpha = 1.0 / accumulated;
     vec4 color = frames > 0.0 ? mix(history, current, alpha) : current;

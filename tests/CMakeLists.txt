@@ -59,6 +59,16 @@ if(GLINT_BUILD_SAMPLES)
   add_test(NAME sample_renders_with_camera
            COMMAND glint-deferred --camera 3,1.5,6:0,0.8,0 --size 64x36 --out ${CMAKE_CURRENT_BINARY_DIR}/camera.png)
   set_tests_properties(sample_renders_with_camera PROPERTIES ENVIRONMENT "${GLINT_TEST_ENV}" PASS_REGULAR_EXPRESSION "wrote ")
+  # Glossy SSR on an orbiting camera, every glossy view, both pipelines (validation on: exit 3 on a message).
+  foreach(sample deferred forward)
+    foreach(view final raw accumulated confidence denoised)
+      add_test(NAME sample_${sample}_glossy_${view}
+               COMMAND glint-${sample} --glossy --camera-path orbit --frames 3 --view ${view} --compare --size 64x36
+                       --out ${CMAKE_CURRENT_BINARY_DIR}/glossy_${sample}_${view}.png)
+      set_tests_properties(sample_${sample}_glossy_${view} PROPERTIES
+        ENVIRONMENT "${GLINT_TEST_ENV};GLINT_VALIDATION=1" PASS_REGULAR_EXPRESSION "ssr: linear-v2 glossy, view ${view}.*wrote ")
+    endforeach()
+  endforeach()
   foreach(camera "1,2:3,4,5" "1,1,1:1,1,1" "nan,0,0:0,0,1")
     string(MAKE_C_IDENTIFIER "${camera}" id)
     add_test(NAME sample_rejects_camera_${id}

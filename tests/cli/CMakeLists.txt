@@ -89,6 +89,12 @@ if(GLINT_BUILD_SAMPLES)
                          ARGS --view bogus)
     glint_cli_usage_test(NAME ${sample}_compare_without_ssr TARGET ${p} EXPECT "--compare: needs SSR on"
                          ARGS --ssr off --compare)
+    glint_cli_usage_test(NAME ${sample}_glossy_view_without_glossy TARGET ${p} EXPECT "--view: denoised needs --glossy"
+                         ARGS --view denoised)
+    glint_cli_usage_test(NAME ${sample}_glossy_without_ssr TARGET ${p} EXPECT "--glossy: needs SSR on"
+                         ARGS --ssr off --glossy)
+    glint_cli_usage_test(NAME ${sample}_unknown_camera_path TARGET ${p}
+                         EXPECT "--camera-path: unknown path 'spiral'" ARGS --camera-path spiral)
     glint_cli_usage_test(NAME ${sample}_missing_scene TARGET ${p}
                          EXPECT "--scene: no such file '/nonexistent/scene.gltf'" ARGS --scene /nonexistent/scene.gltf)
     glint_cli_usage_test(NAME ${sample}_scene_is_folder TARGET ${p} EXPECT "--scene: '/tmp' is not a regular file"
@@ -125,6 +131,8 @@ endif()
 if(GLINT_BUILD_TOOLS)
   set(json "${glint_cli_out}/bench-not-written.json")
   glint_cli_usage_test(NAME bench_unknown_option TARGET glint-bench EXPECT "usage error: .*--bogus" ARGS --bogus)
+  glint_cli_usage_test(NAME bench_unknown_glossy TARGET glint-bench EXPECT "--glossy: unknown value 'maybe'"
+                       ARGS --glossy off,maybe)
   glint_cli_usage_test(NAME bench_iterations_exponent TARGET glint-bench EXPECT "--iterations: '1e12' is not an integer"
                        NO_FILE ${json} ARGS --iterations 1e12 --json ${json})
   glint_cli_usage_test(NAME bench_iterations_overflow TARGET glint-bench

@@ -22,7 +22,7 @@ GlossyRenderer::GlossyRenderer(gpu::Context& context, const scene::Scene& scene,
 GlossyRenderer::~GlossyRenderer() = default;
 
 GlossyFrame GlossyRenderer::render(const scene::Camera& camera, uint32_t frameIndex,
-                                   const passes::SsrSettings& settings, bool capture) {
+                                   const passes::SsrSettings& settings, GlossyCapture capture) {
     scene::Scene moved = scene_;
     moved.camera = camera;
     GlossyFrame frame;
@@ -43,9 +43,9 @@ GlossyFrame GlossyRenderer::render(const scene::Camera& camera, uint32_t frameIn
     const passes::SceneFrameTargets t = sceneFrame_->addTo(graph, {*sceneGpu_, frameUniforms}, request, out);
     frame.historyReset = t.chain.historyReset;
     Capture captures[6];
-    if (capture) {
-        if (t.chain.raw.valid()) // glossy on
-            captures[0].add(ctx_, graph, t.chain.raw, passes::kSceneColorFormat, "raw-copy");
+    if (t.chain.raw.valid()) // glossy on
+        captures[0].add(ctx_, graph, t.chain.raw, passes::kSceneColorFormat, "raw-copy");
+    if (capture == GlossyCapture::Everything) {
         captures[1].add(ctx_, graph, t.ssr.reflection, passes::kSceneColorFormat, "reflection-copy");
         if (t.chain.historyInfo.valid())
             captures[2].add(ctx_, graph, t.chain.historyInfo, VK_FORMAT_R32G32B32A32_SFLOAT, "info-copy");
@@ -56,8 +56,8 @@ GlossyFrame GlossyRenderer::render(const scene::Camera& camera, uint32_t frameIn
     executor_->execute(graph);
     hasPrevious_ = true;
     previous_ = frame.uniforms;
-    if (capture) {
-        frame.raw = captures[0].read(ctx_);
+    frame.raw = captures[0].read(ctx_);
+    if (capture == GlossyCapture::Everything) {
         frame.reflection = captures[1].read(ctx_);
         frame.historyInfo = captures[2].read(ctx_);
         frame.depth = captures[3].read(ctx_);

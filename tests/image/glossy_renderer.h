@@ -25,14 +25,16 @@ struct GlossyFrame {
     gpu::HostImage color; // SSR's HDR output (settings.view)
 };
 
+enum class GlossyCapture { Everything, RawOnly };
+
 class GlossyRenderer {
 public:
     GlossyRenderer(gpu::Context& context, const scene::Scene& scene, uint32_t width, uint32_t height);
     ~GlossyRenderer();
     // One frame with `camera`; the previous frame's camera is the last one rendered (none
-    // before the first). `capture`: read the targets back (the frame waits either way).
+    // before the first). Reads back every target of GlossyFrame, or only `raw`.
     GlossyFrame render(const scene::Camera& camera, uint32_t frameIndex, const passes::SsrSettings& settings,
-                       bool capture = true);
+                       GlossyCapture capture = GlossyCapture::Everything);
 
 private:
     gpu::Context& ctx_;

@@ -105,14 +105,20 @@ TEST_F(GpuTest, SsrGlossySettingsAreChecked) {
 // temple (rough floor and sphere) it must differ, so the comparison can fail.
 TEST_F(GpuTest, SsrGlossyRoughnessZeroIsTheMirrorResultBitForBit) {
     const scene::Scene mirrors = mirrorTemple();
-    GlossyRenderer mirror(context(), mirrors, kWidth, kHeight);
-    GlossyRenderer glossy(context(), mirrors, kWidth, kHeight);
-    const GlossyFrame expected = mirror.render(mirrors.camera, 0, passes::SsrSettings{});
-    GlossyFrame got;
-    for (uint32_t frame = 0; frame < 3; ++frame)
-        got = glossy.render(mirrors.camera, frame, glossySettings());
-    EXPECT_EQ(differingTexels(expected.color, got.color), 0u);
-    EXPECT_EQ(differingTexels(expected.reflection, got.reflection), 0u);
+    for (passes::SsrTracer tracer : {passes::SsrTracer::LinearV2, passes::SsrTracer::HiZ}) {
+        passes::SsrSettings mirrorSettings;
+        mirrorSettings.tracer = tracer;
+        passes::SsrSettings glossy = glossySettings();
+        glossy.tracer = tracer;
+        GlossyRenderer mirrorRenderer(context(), mirrors, kWidth, kHeight);
+        GlossyRenderer glossyRenderer(context(), mirrors, kWidth, kHeight);
+        const GlossyFrame expected = mirrorRenderer.render(mirrors.camera, 0, mirrorSettings);
+        GlossyFrame got;
+        for (uint32_t frame = 0; frame < 3; ++frame)
+            got = glossyRenderer.render(mirrors.camera, frame, glossy);
+        EXPECT_EQ(differingTexels(expected.color, got.color), 0u) << passes::tracerName(tracer);
+        EXPECT_EQ(differingTexels(expected.reflection, got.reflection), 0u) << passes::tracerName(tracer);
+    }
 
     const scene::Scene temple = scene::makeTempleScene();
     GlossyRenderer mirrorTempleRenderer(context(), temple, kWidth, kHeight);
@@ -124,29 +130,35 @@ TEST_F(GpuTest, SsrGlossyRoughnessZeroIsTheMirrorResultBitForBit) {
 }
 
 // A static camera: after kFrames frames the denoised reflection approaches the average of
-// 256 frames of the raw stochastic tracer (other sample indices), far closer than one raw
-// frame does.
+// 256 frames of the raw stochastic tracer (other sample indices; Hi-Z tracer), far closer
+// than one raw frame does and nearly as close as a plain average of as many frames.
 TEST_F(GpuTest, SsrGlossyStaticCameraConvergesToTheManySampleAverage) {
     constexpr uint32_t kFrames = 24, kReferenceSamples = 256;
     const scene::Scene temple = scene::makeTempleScene();
-    const passes::SsrSettings settings = glossySettings();
+    passes::SsrSettings settings = glossySettings();
+    settings.tracer = passes::SsrTracer::HiZ;
     passes::SsrSettings rawOnly = settings;
     rawOnly.view = passes::SsrView::Raw;
     GlossyRenderer reference(context(), temple, kWidth, kHeight);
     std::vector<glm::vec4> average(std::size_t(kWidth) * kHeight, glm::vec4(0.0f));
+    std::vector<glm::vec4> plain(average.size(), glm::vec4(0.0f)); // the first kFrames samples, averaged
     GlossyFrame last;
     for (uint32_t i = 0; i < kReferenceSamples; ++i) {
-        last = reference.render(temple.camera, 1000 + i, rawOnly);
+        last = reference.render(temple.camera, 1000 + i, rawOnly, glint::testing::GlossyCapture::RawOnly);
         for (uint32_t y = 0; y < kHeight; ++y)
-            for (uint32_t x = 0; x < kWidth; ++x)
-                average[y * kWidth + x] += premultiplied(texel(last.raw, x, y)) / float(kReferenceSamples);
+            for (uint32_t x = 0; x < kWidth; ++x) {
+                const glm::vec4 sample = premultiplied(texel(last.raw, x, y));
+                average[y * kWidth + x] += sample / float(kReferenceSamples);
+                if (i < kFrames)
+                    plain[y * kWidth + x] += sample / float(kFrames);
+            }
     }
     GlossyRenderer chain(context(), temple, kWidth, kHeight);
     GlossyFrame frame;
     for (uint32_t i = 0; i < kFrames; ++i)
         frame = chain.render(temple.camera, i, settings);
 
-    double denoisedError = 0.0, rawError = 0.0;
+    double denoisedError = 0.0, rawError = 0.0, plainError = 0.0;
     std::size_t pixels = 0, far = 0;
     for (uint32_t y = 0; y < kHeight; ++y)
         for (uint32_t x = 0; x < kWidth; ++x) {
@@ -158,18 +170,27 @@ TEST_F(GpuTest, SsrGlossyStaticCameraConvergesToTheManySampleAverage) {
             const double e = (std::abs(d.r) + std::abs(d.g) + std::abs(d.b)) / 3.0;
             denoisedError += e;
             rawError += (std::abs(r.r) + std::abs(r.g) + std::abs(r.b)) / 3.0;
+            const glm::vec4 p = plain[y * kWidth + x] - truth;
+            plainError += (std::abs(p.r) + std::abs(p.g) + std::abs(p.b)) / 3.0;
             far += e > 0.1;
             ++pixels;
         }
     ASSERT_GT(pixels, 10000u) << "the temple's floor and sphere should be glossy";
     denoisedError /= double(pixels);
     rawError /= double(pixels);
+    plainError /= double(pixels);
     std::printf("glossy convergence: %zu glossy pixels; mean |error| vs the %u-sample average: %.4f after %u "
-                "frames (denoised), %.4f for one raw frame; %.2f %% of pixels off by more than 0.1\n",
-                pixels, kReferenceSamples, denoisedError, kFrames, rawError,
+                "frames (denoised), %.4f for one raw frame, %.4f for a plain average of %u raw frames; %.2f "
+                "%% of pixels "
+                "off by more than 0.1\n",
+                pixels, kReferenceSamples, denoisedError, kFrames, rawError, plainError, kFrames,
                 100.0 * double(far) / double(pixels));
-    EXPECT_LT(denoisedError, 0.02);
-    EXPECT_LT(denoisedError, rawError * 0.35);
+    // Measured on lavapipe: 0.0059, one raw frame 0.0190, a plain average of 24 frames
+    // 0.0049 (the clamp and the near-mirror history cap cost a little convergence, the
+    // price of not ghosting under motion).
+    EXPECT_LT(denoisedError, 0.01);
+    EXPECT_LT(denoisedError, rawError * 0.4);
+    EXPECT_LT(denoisedError, plainError * 1.5);
     EXPECT_LT(double(far), 0.02 * double(pixels));
 }
 
