@@ -1,6 +1,6 @@
 #version 460
 // SSR history-confidence view: how many frames each glossy pixel's reflection averages,
-// grey from black (1 frame) to white (maxHistory frames); red where this frame rejected
+// grey from black (2 frames) to white (maxHistory frames); red where this frame rejected
 // the history (disocclusion, a cut or a clamp that discarded it: 1 frame); mirrors and
 // untraced pixels dark blue.
 layout(local_size_x = 8, local_size_y = 8) in;

@@ -24,7 +24,7 @@ enum class SsrView {
     Steps,      // heat map of depth samples per pixel, with the ramp as legend
     // Glossy chain (SsrSettings::glossy on; rendered by SsrChain): the reflection colour of
     // this frame's stochastic rays, after temporal accumulation, the history length as a
-    // heat map (black: history rejected, white: the longest history), after the denoise.
+    // grey ramp (red: history rejected, white: the longest history), after the denoise.
     Raw,
     Accumulated,
     Confidence,
