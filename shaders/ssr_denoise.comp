@@ -19,6 +19,7 @@ layout(set = 0, binding = 5, rgba16f) uniform writeonly image2D outputImage;
 layout(push_constant) uniform DenoiseParams {
     float maxRadius;       // pixels, at roughness >= mirrorRoughness + 0.5 and one frame
     float mirrorRoughness; // at or below: passed through
+    float maxRoughness;    // above: not traced, passed through
 } params;
 
 vec4 unpremultiplied(vec4 c, vec4 fallback) {
@@ -33,7 +34,7 @@ void main() {
     vec4 raw = texelFetch(rawTexture, pixel, 0);
     vec4 normalMask = texelFetch(normalMaskTexture, pixel, 0);
     float roughness = 1.0 - normalMask.w;
-    if (normalMask.w <= 0.0 || roughness <= params.mirrorRoughness) {
+    if (normalMask.w <= 0.0 || roughness <= params.mirrorRoughness || roughness > params.maxRoughness) {
         imageStore(outputImage, pixel, raw);
         return;
     }
@@ -58,7 +59,7 @@ void main() {
                 continue;
             vec4 nm = texelFetch(normalMaskTexture, q, 0);
             float r = 1.0 - nm.w;
-            if (nm.w <= 0.0 || r <= params.mirrorRoughness)
+            if (nm.w <= 0.0 || r <= params.mirrorRoughness || r > params.maxRoughness)
                 continue; // not glossy: another material
             vec4 qi = texelFetch(infoTexture, q, 0);
             float wDistance = exp(-dot(offset, offset) / (2.0 * sigma * sigma));

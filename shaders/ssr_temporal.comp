@@ -10,8 +10,8 @@
 //     mirrors 8 frames, from roughness ~0.2 maxHistory) and shortened where the clamp
 //     moved the history (the scene changed under it).
 // Colour is kept premultiplied by the confidence (rgb * a, a), so misses and faded hits
-// average in their share. Mirrors (roughness <= mirrorRoughness) and untraced pixels pass
-// through unchanged. Outputs are the history for the next frame: colour, info (frames,
+// average in their share. Mirrors (roughness <= mirrorRoughness) and untraced pixels
+// (smoothness 0, roughness above maxRoughness) pass through unchanged. Outputs are the history for the next frame: colour, info (frames,
 // luminance mean and mean square, view distance) and normal + roughness.
 layout(local_size_x = 8, local_size_y = 8) in;
 
@@ -21,6 +21,7 @@ layout(set = 0, binding = 0, std140) uniform TemporalUniforms {
     mat4 previousViewProjection;
     vec4 viewport;      // width, height, 1/width, 1/height
     vec4 parameters;    // mirrorRoughness, maxHistory, clampSigma, reset (1: ignore the history)
+    vec4 maxRoughness;  // x: rougher surfaces are not traced (SsrSettings::maxRoughness)
 } u;
 
 layout(set = 0, binding = 1) uniform sampler2D rawTexture; // this frame's reflection (rgb, confidence)
@@ -58,7 +59,8 @@ void main() {
     float mirrorRoughness = u.parameters.x;
     vec4 current = premultiplied(raw);
     imageStore(normalOut, pixel, vec4(normal, roughness));
-    if (normalMask.w <= 0.0 || roughness <= mirrorRoughness) { // not glossy: no accumulation
+    if (normalMask.w <= 0.0 || roughness <= mirrorRoughness || roughness > u.maxRoughness.x) {
+        // not glossy (a mirror, or not traced): no accumulation
         imageStore(colorOut, pixel, current);
         imageStore(infoOut, pixel, vec4(0.0, luminance(current.rgb), 0.0, distance_));
         return;

@@ -5,6 +5,7 @@
 // Composite. Tools and tests that render many configurations share this composition;
 // the samples spell theirs out in main() to show how passes are put together.
 #include "common/scene_geometry.h"
+#include "common/ssr_chain.h"
 #include "composite/composite_pass.h"
 #include "forward/forward_pass.h"
 #include "gbuffer/gbuffer_pass.h"
@@ -12,7 +13,6 @@
 #include "lighting/lighting_pass.h"
 #include "normal_mask/normal_mask_pass.h"
 #include "scene/frame_uniforms.h"
-#include "common/ssr_chain.h"
 
 #include <optional>
 

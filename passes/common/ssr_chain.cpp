@@ -23,12 +23,12 @@ SsrChainOutputs SsrChain::addTo(graph::RenderGraph& graph, const SsrInputs& inpu
         standardDepthProjection(camera.previousProjection, camera.depth) * camera.previousView;
     temporal.resetHistory =
         !camera.hasPrevious || cameraJumped(camera.previousView, camera.view, g.jumpDistance, g.jumpAngle);
-    const SsrTemporalOutputs accumulated =
-        temporal_.addTo(graph, temporal, {g.mirrorRoughness, g.maxHistory, g.clampSigma});
+    const SsrTemporalOutputs accumulated = temporal_.addTo(
+        graph, temporal, {g.mirrorRoughness, settings.maxRoughness, g.maxHistory, g.clampSigma});
     const SsrDenoiseInputs denoiseInputs{traced.reflection, accumulated.accumulated, accumulated.info,
                                          inputs.normalMask};
     const graph::TextureHandle denoised =
-        denoise_.addTo(graph, denoiseInputs, {g.denoiseRadius, g.mirrorRoughness});
+        denoise_.addTo(graph, denoiseInputs, {g.denoiseRadius, g.mirrorRoughness, settings.maxRoughness});
     const graph::TextureHandle color = ssr_.composite(graph, inputs, traced, denoised, settings);
     out.raw = traced.reflection;
     out.accumulated = accumulated.accumulated;
@@ -44,8 +44,8 @@ SsrChainOutputs SsrChain::addTo(graph::RenderGraph& graph, const SsrInputs& inpu
         out.ssr.color = traced.reflection;
         break;
     case SsrView::Accumulated: // the temporal average alone: the denoise with radius 0
-        out.ssr.color =
-            denoise_.addTo(graph, denoiseInputs, {0.0f, g.mirrorRoughness}, "ssr-view-accumulated");
+        out.ssr.color = denoise_.addTo(graph, denoiseInputs, {0.0f, g.mirrorRoughness, settings.maxRoughness},
+                                       "ssr-view-accumulated");
         break;
     case SsrView::Confidence:
         out.ssr.color = temporal_.addConfidenceView(graph, accumulated.info, g.maxHistory);

@@ -14,6 +14,7 @@ namespace {
 struct DenoiseParams { // mirrors the push constants of shaders/ssr_denoise.comp
     float maxRadius;
     float mirrorRoughness;
+    float maxRoughness;
 };
 } // namespace
 
@@ -33,7 +34,7 @@ TextureHandle SsrDenoisePass::addTo(RenderGraph& graph, const SsrDenoiseInputs& 
     if (!(settings.maxRadius >= 0.0f && settings.maxRadius <= 32.0f))
         throw Error(name + ": maxRadius must be within [0, 32] pixels");
     TextureHandle out = graph.createTexture(name, {VK_FORMAT_R16G16B16A16_SFLOAT});
-    const DenoiseParams params{settings.maxRadius, settings.mirrorRoughness};
+    const DenoiseParams params{settings.maxRadius, settings.mirrorRoughness, settings.maxRoughness};
     graph.addPass(
         name, PassKind::Compute,
         [&](PassBuilder& b) {

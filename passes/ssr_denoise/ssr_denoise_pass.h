@@ -18,6 +18,7 @@ struct SsrDenoiseInputs {
 struct SsrDenoiseSettings {
     float maxRadius = 6.0f;        // pixels, roughest pixels with one frame; 0: only un-premultiply
     float mirrorRoughness = 0.02f; // at or below: passed through
+    float maxRoughness = 0.6f;     // above: not traced, passed through
 };
 
 class SsrDenoisePass {

@@ -17,6 +17,7 @@ struct TemporalUniforms {
     glm::mat4 previousViewProjection;
     glm::vec4 viewport;
     glm::vec4 parameters; // mirrorRoughness, maxHistory, clampSigma, reset
+    glm::vec4 maxRoughness;
 };
 
 void dispatch8x8(VkCommandBuffer cmd, Extent e) {
@@ -60,6 +61,7 @@ SsrTemporalOutputs SsrTemporalPass::addTo(RenderGraph& graph, const SsrTemporalI
     u.viewport = {float(e.width), float(e.height), 1.0f / float(e.width), 1.0f / float(e.height)};
     u.parameters = {settings.mirrorRoughness, float(settings.maxHistory), settings.clampSigma,
                     in.resetHistory ? 1.0f : 0.0f};
+    u.maxRoughness = {settings.maxRoughness, 0.0f, 0.0f, 0.0f};
     SsrTemporalOutputs out;
     graph.addPass(
         "ssr-temporal", PassKind::Compute,

@@ -22,6 +22,7 @@ struct SsrTemporalInputs {
 
 struct SsrTemporalSettings {
     float mirrorRoughness = 0.02f; // at or below: passed through
+    float maxRoughness = 0.6f;     // above: not traced, passed through
     uint32_t maxHistory = 32;      // frames the roughest pixels average
     float clampSigma = 1.5f;       // neighbourhood clamp box in standard deviations
 };
