@@ -24,7 +24,22 @@ struct SsrCamera {
     // (Shading's ambient and background colour are no SSR input: no SSR shader reads them.)
     glm::vec4 lightDirection{0.0f, -1.0f, 0.0f, 0.0f}; // xyz: the way light travels
     glm::vec4 lightColor{0.0f};
+    // Glossy reflections (SsrSettings::glossy): the previous frame's matrices for temporal
+    // reprojection (hasPrevious false, e.g. the first frame or after a cut: the history is
+    // reset) and the frame's index into the ray-sample sequence.
+    glm::mat4 previousView{1.0f};
+    glm::mat4 previousProjection{1.0f};
+    bool hasPrevious = false;
+    uint32_t frameIndex = 0;
 };
+
+// The same projection in the standard depth convention (reversed-Z flipped, z' = w - z).
+glm::mat4 standardDepthProjection(const glm::mat4& projection, DepthConvention depth);
+
+// True when the camera moved farther than maxDistance (world units) or turned more than
+// maxAngleDegrees between two view matrices: a cut, whose history must not be reprojected.
+bool cameraJumped(const glm::mat4& previousView, const glm::mat4& view, float maxDistance,
+                  float maxAngleDegrees);
 
 // The uniform block the SSR shaders read (std140, the layout of
 // shaders/include/frame_uniforms.glsl, so SSR shares its includes with the scene passes).
