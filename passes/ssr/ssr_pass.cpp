@@ -8,6 +8,7 @@
 #include "graph/pass_context.h"
 
 #include <cmath>
+#include <optional>
 
 namespace glint::passes {
 
@@ -57,9 +58,14 @@ void validateSettings(const SsrSettings& s) {
         throw Error("SSR pass: maxDistance must be a positive number when distanceFade is on");
     if (!(s.towardCameraFade >= 0.0f && s.towardCameraFade <= 1.0f))
         throw Error("SSR pass: towardCameraFade must be within [0, 1]");
+    if (s.linearBatch != 2 && s.linearBatch != 4)
+        throw Error("SSR pass: linearBatch must be 2 or 4 (got " + std::to_string(s.linearBatch) + ")");
+    if (s.minTraceOccupancy > 128)
+        throw Error("SSR pass: minTraceOccupancy must be within [0, 128] lanes (got " +
+                    std::to_string(s.minTraceOccupancy) + ")");
 }
 
-SsrPass::SsrPass(gpu::Context& context) : context_(context) {}
+SsrPass::SsrPass(gpu::Context& context) : context_(context), tiles_(context) {}
 SsrPass::~SsrPass() = default;
 
 const gpu::ComputePipeline& SsrPass::tracePipeline(const SsrSettings& settings, bool instrumented) {
@@ -71,7 +77,9 @@ const gpu::ComputePipeline& SsrPass::tracePipeline(const SsrSettings& settings, 
         (settings.thicknessMode == SsrThickness::ViewSpace ? 0x40u : 0u) |
         (settings.rejectBackFaces ? 0x80u : 0u) | (settings.refineHits ? 1ull << 24 : 0ull) |
         (hiz ? (uint64_t(settings.hizStartLevel) << 8 | uint64_t(settings.hizStopLevel) << 16) : 0ull) |
-        uint64_t(settings.workgroupWidth) << 32 | uint64_t(settings.workgroupHeight) << 48;
+        uint64_t(settings.workgroupWidth) << 32 | uint64_t(settings.workgroupHeight) << 48 |
+        (settings.classifyTiles ? 1ull << 25 : 0ull) | (settings.linearBatch == 2 ? 1ull << 26 : 0ull) |
+        uint64_t(settings.minTraceOccupancy) << 27;
     auto& slot = pipelines_[key];
     if (!slot) {
         std::vector<gpu::DescriptorBinding> bindings{
@@ -82,7 +90,10 @@ const gpu::ComputePipeline& SsrPass::tracePipeline(const SsrSettings& settings, 
             bindings.push_back({6, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE});
             bindings.push_back({7, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER});
         }
-        const std::string shader = instrumented ? "ssr_instrumented.comp" : "ssr.comp";
+        if (settings.classifyTiles)
+            bindings.push_back({9, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER});
+        const std::string shader = std::string(settings.classifyTiles ? "ssr_tiled" : "ssr") +
+                                   (instrumented ? "_instrumented.comp" : ".comp");
         slot = std::make_unique<gpu::ComputePipeline>(
             context_, shader, bindings, sizeof(SsrParams),
             std::vector<gpu::SpecializationConstant>{
@@ -94,7 +105,9 @@ const gpu::ComputePipeline& SsrPass::tracePipeline(const SsrSettings& settings, 
                 {5, settings.workgroupHeight},
                 {6, settings.thicknessMode == SsrThickness::ViewSpace ? 1u : 0u},
                 {7, settings.rejectBackFaces ? 1u : 0u},
-                {8, settings.refineHits ? 1u : 0u}});
+                {8, settings.refineHits ? 1u : 0u},
+                {9, settings.minTraceOccupancy},
+                {10, settings.linearBatch}});
     }
     return *slot;
 }
@@ -191,6 +204,16 @@ SsrOutputs SsrPass::addTo(RenderGraph& graph, const SsrInputs& inputs, const Ssr
                 vkCmdFillBuffer(ctx.cmd(), ctx.buffer(statistics), 0, kStatisticsBytes, 0);
             });
     }
+    std::optional<SsrTileList> tileList;
+    if (settings.classifyTiles) {
+        SsrTileClassification classification{
+            in.normalMask,           out.reflection,           out.hits,
+            settings.workgroupWidth, settings.workgroupHeight, settings.maxRoughness};
+        tileList = tiles_.addTo(graph, classification);
+        out.reflection = classification.reflection;
+        out.hits = classification.hits;
+        out.tiles = *tileList;
+    }
     const SsrParams params{settings.maxIterations, settings.maxThickness,    settings.minAdvance,
                            settings.maxRoughness,  settings.edgeFade,        settings.maxDistance,
                            settings.distanceFade,  settings.towardCameraFade};
@@ -202,14 +225,19 @@ SsrOutputs SsrPass::addTo(RenderGraph& graph, const SsrInputs& inputs, const Ssr
             b.sample(in.normalMask);
             if (hiz)
                 b.sample(in.hiz);
-            out.reflection = b.writeStorage(out.reflection);
+            // Tiled, the trace writes the listed tiles only: the rest is the classification's.
+            out.reflection = tileList ? b.readWriteStorage(out.reflection) : b.writeStorage(out.reflection);
             if (instrumented) {
-                out.hits = b.writeStorage(out.hits);
+                out.hits = tileList ? b.readWriteStorage(out.hits) : b.writeStorage(out.hits);
                 statistics = b.write(statistics, Access::StorageReadWrite);
             }
+            if (tileList) {
+                b.read(tileList->arguments, Access::IndirectRead);
+                b.read(tileList->tiles, Access::StorageRead);
+            }
         },
-        [&trace, in, out, statistics, params, camera, instrumented, hiz, groupW = settings.workgroupWidth,
-         groupH = settings.workgroupHeight](PassContext& ctx) {
+        [&trace, in, out, statistics, params, camera, instrumented, hiz, tileList,
+         groupW = settings.workgroupWidth, groupH = settings.workgroupHeight](PassContext& ctx) {
             const VkSampler nearest = ctx.gpu().sampler(gpu::SamplerKind::NearestClamp);
             const VkImageLayout ro = VK_IMAGE_LAYOUT_READ_ONLY_OPTIMAL;
             const UploadedRange cameraData = ctx.uploadUniform(camera);
@@ -224,11 +252,16 @@ SsrOutputs SsrPass::addTo(RenderGraph& graph, const SsrInputs& inputs, const Ssr
             if (instrumented)
                 w.storageImage(6, ctx.view(out.hits))
                     .storageBuffer(7, ctx.buffer(statistics), 0, kStatisticsBytes);
+            if (tileList)
+                w.storageBuffer(9, ctx.buffer(tileList->tiles), 0, VK_WHOLE_SIZE);
             vkCmdBindPipeline(ctx.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, trace.handle());
             w.push(ctx.gpu(), ctx.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, trace.layout());
             vkCmdPushConstants(ctx.cmd(), trace.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params),
                                &params);
-            dispatchFor(ctx.cmd(), ctx.extent(out.reflection), groupW, groupH);
+            if (tileList)
+                vkCmdDispatchIndirect(ctx.cmd(), ctx.buffer(tileList->arguments), 0);
+            else
+                dispatchFor(ctx.cmd(), ctx.extent(out.reflection), groupW, groupH);
         });
 
     const gpu::ComputePipeline& composite = compositePipeline(settings.composite, in.environment);

@@ -8,6 +8,7 @@
 #include "graph/render_graph.h"
 #include "ssr/ssr_camera.h"
 #include "ssr/ssr_settings.h"
+#include "ssr/ssr_tiles.h"
 
 #include <map>
 #include <memory>
@@ -37,6 +38,7 @@ struct SsrOutputs {
     graph::TextureHandle color;      // what settings.view asks for (the composited scene by default)
     graph::TextureHandle reflection; // RGBA16F: reflection colour (environment on a miss), confidence
     graph::TextureHandle hits;       // RGBA32F: hit uv, status, samples (instrumented only)
+    SsrTileList tiles;               // with classifyTiles: the traced tiles and their dispatch arguments
 };
 
 // Status values in SsrOutputs::hits.z.
@@ -68,6 +70,7 @@ private:
 
     gpu::Context& context_;
     std::map<uint64_t, std::unique_ptr<gpu::ComputePipeline>> pipelines_;
+    SsrTileClassifier tiles_;
 };
 
 void validateSettings(const SsrSettings& settings);

@@ -69,6 +69,19 @@ struct SsrSettings {
     uint32_t workgroupWidth = 8;
     uint32_t workgroupHeight = 16;
 
+    // Performance (issue #12). Tile classification: a pass lists the workgroup-sized tiles
+    // that hold a pixel to trace and the trace dispatches indirectly over that list; the
+    // classification pass writes the output of every other tile (the image is the same).
+    bool classifyTiles = true;
+    // Wave-level early exit (FidelityFX SSSR's minimum traversal occupancy): when fewer
+    // than this many lanes of a subgroup are still tracing, the rest stop and miss (they
+    // get the environment). 0: off. In lanes, so it depends on the subgroup size (32 on
+    // NVIDIA, 8 on lavapipe).
+    uint32_t minTraceOccupancy = 0;
+    // Samples per batch of the batched linear tracers (v1, v2): 4 (the article) or 2
+    // (fewer live registers). Same samples, same hits.
+    uint32_t linearBatch = 4;
+
     // The article's tracer and composite: clip-space thickness 0.001, no guards, rays
     // toward the camera not traced, no fades, colour + reflection.
     static SsrSettings article();

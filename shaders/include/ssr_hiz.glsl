@@ -8,6 +8,7 @@
 #define GLINT_SSR_HIZ_GLSL
 
 #include "ssr_common.glsl"
+#include "ssr_occupancy.glsl"
 
 layout(set = 0, binding = 8) uniform sampler2D hizTexture; // R32F min-depth pyramid
 
@@ -60,6 +61,10 @@ bool traceHiZ(SsrRay ray, int maxIterations, HitWindow window, int startLevel, i
     int level = startLevel;
     int iteration = 0;
     while (level >= stopLevel && p.z * rayDir <= maxZ * rayDir && iteration < maxIterations) {
+        if (occupancyTooLow()) {
+            hit = p;
+            return false;
+        }
         vec2 cellCount = cellCountAt(level);
         vec2 oldCell = cellOf(p.xy, cellCount);
         float cellMinZ = minimumDepthAt(oldCell, cellCount, level);

@@ -6,6 +6,11 @@
 #define GLINT_SSR_LINEAR_GLSL
 
 #include "ssr_common.glsl"
+#include "ssr_occupancy.glsl"
+
+// Specialization constant 10 (SsrSettings::linearBatch): samples per batch of v1 and v2,
+// 4 (the article) or 2 (fewer live registers: two positions and depths, not four).
+layout(constant_id = 10) const int kLinearBatch = 4;
 
 struct LinearTrace {
     vec3 start; // first sample: one step out (no self-intersection)
@@ -66,6 +71,8 @@ vec3 refineHit(LinearTrace t, int k) {
 // v0: one sample per iteration, `if (hit) break`.
 int traceLinearV0(LinearTrace t, HitWindow window, inout uint samples) {
     for (int i = 0; i < t.limit; i++) {
+        if (occupancyTooLow())
+            return -1;
         samples++;
         vec3 ray = rayAt(t, i);
         if (isHit(ray, depthAt(ray.xy), window))
@@ -98,6 +105,34 @@ Batch fetchBatch(LinearTrace t, int i) {
     return b;
 }
 
+// The batch of two: the same samples, two at a time.
+struct Batch2 {
+    vec3 r0, r1;
+    float d0, d1;
+};
+
+Batch2 fetchBatch2(LinearTrace t, int i) {
+    Batch2 b;
+    b.r0 = rayAt(t, i);
+    b.r1 = rayAt(t, i + 1);
+    b.d1 = depthAt(b.r1.xy);
+    b.d0 = depthAt(b.r0.xy);
+    return b;
+}
+
+int firstHitBranching2(Batch2 b, int i, int valid, HitWindow window) {
+    if (isHit(b.r0, b.d0, window))
+        return i;
+    if (1 < valid && isHit(b.r1, b.d1, window))
+        return i + 1;
+    return -1;
+}
+
+int firstHitSelecting2(Batch2 b, int i, int valid, HitWindow window) {
+    int hitIndex = (1 < valid && isHit(b.r1, b.d1, window)) ? i + 1 : -1;
+    return isHit(b.r0, b.d0, window) ? i : hitIndex;
+}
+
 // v1's test: four branches, the nearest first.
 int firstHitBranching(Batch b, int i, int valid, HitWindow window) {
     if (isHit(b.r0, b.d0, window))
@@ -121,10 +156,28 @@ int firstHitSelecting(Batch b, int i, int valid, HitWindow window) {
     return hitIndex;
 }
 
-// v1: four samples per iteration (batched texture fetches), then four branches.
+// v1: four (or two) samples per iteration (batched texture fetches), then one branch per
+// sample.
 int traceLinearV1(LinearTrace t, HitWindow window, inout uint samples) {
     int i = 0;
+    if (kLinearBatch == 2) {
+        for (; i + 2 <= t.limit; i += 2) {
+            if (occupancyTooLow())
+                return -1;
+            samples += 2u;
+            int hit = firstHitBranching2(fetchBatch2(t, i), i, 2, window);
+            if (hit != -1)
+                return hit;
+        }
+        if (i < t.limit) { // the last, single sample
+            samples += 2u;
+            return firstHitBranching2(fetchBatch2(t, i), i, t.limit - i, window);
+        }
+        return -1;
+    }
     for (; i + 4 <= t.limit; i += 4) {
+        if (occupancyTooLow())
+            return -1;
         samples += 4u;
         int hit = firstHitBranching(fetchBatch(t, i), i, 4, window);
         if (hit != -1)
@@ -137,11 +190,28 @@ int traceLinearV1(LinearTrace t, HitWindow window, inout uint samples) {
     return -1;
 }
 
-// v2: four samples per iteration, hits chosen by conditional assignment; one branch per
-// batch.
+// v2: four (or two) samples per iteration, hits chosen by conditional assignment; one
+// branch per batch.
 int traceLinearV2(LinearTrace t, HitWindow window, inout uint samples) {
     int i = 0;
+    if (kLinearBatch == 2) {
+        for (; i + 2 <= t.limit; i += 2) {
+            if (occupancyTooLow())
+                return -1;
+            samples += 2u;
+            int hit = firstHitSelecting2(fetchBatch2(t, i), i, 2, window);
+            if (hit != -1)
+                return hit;
+        }
+        if (i < t.limit) { // the last, single sample
+            samples += 2u;
+            return firstHitSelecting2(fetchBatch2(t, i), i, t.limit - i, window);
+        }
+        return -1;
+    }
     for (; i + 4 <= t.limit; i += 4) {
+        if (occupancyTooLow())
+            return -1;
         samples += 4u;
         int hit = firstHitSelecting(fetchBatch(t, i), i, 4, window);
         if (hit != -1)

@@ -6,6 +6,7 @@
 #include "environment.glsl"
 #include "ssr_hiz.glsl"
 #include "ssr_linear.glsl"
+#include "ssr_tiles.glsl"
 
 // Workgroup shape: specialization constants 4 and 5 (SsrSettings::workgroupWidth/Height).
 layout(local_size_x_id = 4, local_size_y_id = 5) in;
@@ -16,6 +17,12 @@ layout(constant_id = 2) const int kHiZStopLevel = 0;
 const bool kTraceTowardCamera = kTowardCameraEnd; // constant 3: both tracers; Hi-Z traces such rays backward
 layout(constant_id = 7) const bool kRejectBackFaces = true;
 layout(constant_id = 8) const bool kRefineHits = true; // linear tracers: bisect the last step
+// SSR_TILED (SsrSettings::classifyTiles): the dispatch runs one workgroup per listed tile
+// (ssr_classify_tiles.comp wrote the list and the other tiles' output). A compile-time
+// switch like SSR_INSTRUMENTED: the full-screen variant has no tile-list binding.
+#ifndef SSR_TILED
+#define SSR_TILED 0
+#endif
 // SSR_INSTRUMENTED: also write the hit buffer and step statistics. A compile-time
 // switch (thin wrapper files) rather than a specialization constant so that a variant
 // has no bindings it does not use.
@@ -23,6 +30,12 @@ layout(constant_id = 8) const bool kRefineHits = true; // linear tracers: bisect
 layout(set = 0, binding = 1) uniform sampler2D sceneColorTexture;
 layout(set = 0, binding = 3) uniform sampler2D normalMaskTexture;
 layout(set = 0, binding = 5, rgba16f) uniform writeonly image2D reflectionImage;
+#if SSR_TILED
+// The tiles to trace, x | y << 16 in tile units (ssr_classify_tiles.comp).
+layout(set = 0, binding = 9, std430) readonly buffer SsrTileList {
+    uint tiles[];
+} tileList;
+#endif
 #if SSR_INSTRUMENTED
 // x, y: hit position (texture space); z: status; w: depth samples taken.
 layout(set = 0, binding = 6, rgba32f) uniform writeonly image2D hitImage;
@@ -102,14 +115,23 @@ bool acceptedHit(SsrRay ray, vec3 hit) {
     return dot(normalVS, ray.directionVS) < 0.0;
 }
 
+// The pixel this invocation shades: its place in the listed tile, or in the full-screen grid.
+ivec2 shadedPixel() {
+#if SSR_TILED
+    uint tile = tileList.tiles[gl_WorkGroupID.x];
+    return ivec2(tile & 0xffffu, tile >> 16) * ivec2(gl_WorkGroupSize.xy) + ivec2(gl_LocalInvocationID.xy);
+#else
+    return ivec2(gl_GlobalInvocationID.xy);
+#endif
+}
+
 void main() {
-    ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
+    ivec2 pixel = shadedPixel();
     if (any(greaterThanEqual(pixel, ivec2(frame.viewport.xy))))
         return;
     vec4 normalAndSmoothness = texelFetch(normalMaskTexture, pixel, 0);
     float roughness = 1.0 - normalAndSmoothness.w;
-    // w = smoothness: 0 for background and surfaces SSR must not trace.
-    if (normalAndSmoothness.w <= 0.0 || roughness > params.maxRoughness) {
+    if (!ssrTraces(normalAndSmoothness, params.maxRoughness)) {
         imageStore(reflectionImage, pixel, vec4(0.0));
 #if SSR_INSTRUMENTED
         imageStore(hitImage, pixel, vec4(0.0, 0.0, kStatusNotReflective, 0.0));
@@ -127,6 +149,7 @@ void main() {
     uint samples = 0u;
     bool traced = ray.directionTS.z > 0.0 || (kTraceTowardCamera && ray.directionTS.z < 0.0);
     if (traced) {
+        beginOccupancyCount();
         status = kStatusMiss;
         HitWindow window = HitWindow(params.maxThickness, ray.depthStep);
         // A rejected hit (back face, self-hit) is not the end of the ray: trace on from

@@ -9,6 +9,7 @@
 #include "io/image_convert.h"
 #include "scene/scene_gpu.h"
 
+#include <algorithm>
 #include <cstring>
 #include <memory>
 
@@ -108,9 +109,39 @@ RenderResult renderScene(gpu::Context& ctx, const scene::Scene& scene, const Ren
             captures[5].add(ctx, graph, t.hiz, passes::kHiZFormat, "hiz-copy",
                             graph::textureMips(graph.desc(), graph.desc().resources[t.hiz.id]));
     }
+    std::optional<gpu::Buffer> tileArguments, tiles;
+    if (options.capture && t.ssr.tiles.arguments.valid()) {
+        const VkDeviceSize tileBytes = graph.desc().resources[t.ssr.tiles.tiles.id].buffer.size;
+        tileArguments.emplace(ctx, sizeof(VkDispatchIndirectCommand), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                              gpu::MemoryUsage::Readback);
+        tiles.emplace(ctx, tileBytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, gpu::MemoryUsage::Readback);
+        auto argumentsOut =
+            graph.importBuffer("tile-arguments-out", *tileArguments, graph::ImportedState::readByHost());
+        auto tilesOut = graph.importBuffer("tiles-out", *tiles, graph::ImportedState::readByHost());
+        graph.addPass(
+            "capture-tiles", graph::PassKind::Transfer,
+            [&](graph::PassBuilder& b) {
+                b.read(t.ssr.tiles.arguments, graph::Access::TransferSrc);
+                b.read(t.ssr.tiles.tiles, graph::Access::TransferSrc);
+                argumentsOut = b.write(argumentsOut, graph::Access::TransferDst);
+                tilesOut = b.write(tilesOut, graph::Access::TransferDst);
+            },
+            [from = t.ssr.tiles, argumentsOut, tilesOut, tileBytes](graph::PassContext& pc) {
+                const VkBufferCopy arguments{0, 0, sizeof(VkDispatchIndirectCommand)}, list{0, 0, tileBytes};
+                vkCmdCopyBuffer(pc.cmd(), pc.buffer(from.arguments), pc.buffer(argumentsOut), 1, &arguments);
+                vkCmdCopyBuffer(pc.cmd(), pc.buffer(from.tiles), pc.buffer(tilesOut), 1, &list);
+            });
+    }
     graph::GraphExecutor executor(ctx);
     executor.execute(graph);
     result.timings = executor.timings();
+    if (tileArguments) {
+        const auto* arguments = static_cast<const VkDispatchIndirectCommand*>(tileArguments->mapped());
+        result.tileArgumentsX = arguments->x;
+        const auto* listed = static_cast<const uint32_t*>(tiles->mapped());
+        const std::size_t capacity = tiles->size() / sizeof(uint32_t);
+        result.tiles.assign(listed, listed + std::min<std::size_t>(arguments->x, capacity));
+    }
     result.image =
         io::toRgba8(gpu::readImage(ctx, output, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                                    VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT));

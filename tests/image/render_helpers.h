@@ -35,6 +35,10 @@ struct RenderResult {
     gpu::HostImage ssrReflection, specular; // reflection colour + confidence; specular weight + roughness
     std::vector<gpu::HostImage> hizLevels;  // with the hiz tracer
     passes::SsrStatistics statistics;
+    // With capture and SsrSettings::classifyTiles: the tiles the classification listed
+    // (x | y << 16, in the order written) and the dispatch arguments' x.
+    std::vector<uint32_t> tiles;
+    uint32_t tileArgumentsX = 0;
 };
 
 RenderResult renderScene(gpu::Context& context, const scene::Scene& scene, const RenderOptions& options);
