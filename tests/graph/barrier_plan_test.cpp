@@ -132,3 +132,64 @@ TEST(BarrierPlan, OneBarrierBatchPerPassAndMipsMerged) {
         hizBarriers += g.desc().resources[b.resource].name == "hiz";
     EXPECT_LE(hizBarriers, 2u);
 }
+
+// SSR tile classification's shape: dispatch arguments reset by a transfer, counted up by a
+// compute pass's atomics, then read by vkCmdDispatchIndirect of the next compute pass. The
+// indirect read happens at DRAW_INDIRECT (not COMPUTE_SHADER): the barrier must name that
+// stage and INDIRECT_COMMAND_READ, and the buffer must be created with INDIRECT_BUFFER usage.
+TEST(BarrierPlan, IndirectDispatchArgumentsWaitForTheComputeWrite) {
+    RenderGraph g({64, 32});
+    auto arguments = g.createBuffer("arguments", {12});
+    auto tiles = g.createBuffer("tiles", {64});
+    auto out = g.createTexture("out", {VK_FORMAT_R16G16B16A16_SFLOAT});
+    g.addPass(
+        "reset", PassKind::Transfer,
+        [&](PassBuilder& b) { arguments = b.write(arguments, Access::TransferDst); }, noop);
+    g.addPass(
+        "classify", PassKind::Compute,
+        [&](PassBuilder& b) {
+            arguments = b.write(arguments, Access::StorageReadWrite);
+            tiles = b.write(tiles, Access::StorageWrite);
+        },
+        noop);
+    g.addPass(
+        "trace", PassKind::Compute,
+        [&](PassBuilder& b) {
+            b.read(arguments, Access::IndirectRead);
+            b.read(tiles, Access::StorageRead);
+            out = b.writeStorage(out);
+        },
+        noop);
+    g.markOutput(out);
+    const auto c = compile(g);
+    ASSERT_EQ(c.passes.size(), 3u);
+    const auto barrierFor = [&](const PassPlan& p, const char* name) -> const BufferBarrier* {
+        for (const BufferBarrier& b : p.barriers.buffers)
+            if (g.desc().resources[b.resource].name == name)
+                return &b;
+        return nullptr;
+    };
+    const PassPlan& classify = c.passes[c.orderOf(1)];
+    const BufferBarrier* afterReset = barrierFor(classify, "arguments");
+    ASSERT_NE(afterReset, nullptr);
+    EXPECT_EQ(afterReset->srcStage, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT);
+    EXPECT_EQ(afterReset->srcAccess, VK_ACCESS_2_TRANSFER_WRITE_BIT);
+    EXPECT_EQ(afterReset->dstStage, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT);
+    const PassPlan& trace = c.passes[c.orderOf(2)];
+    const BufferBarrier* indirect = barrierFor(trace, "arguments");
+    ASSERT_NE(indirect, nullptr);
+    EXPECT_EQ(indirect->srcStage, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT);
+    EXPECT_EQ(indirect->srcAccess, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+    EXPECT_EQ(indirect->dstStage, VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT);
+    EXPECT_EQ(indirect->dstAccess, VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT);
+    const BufferBarrier* list = barrierFor(trace, "tiles");
+    ASSERT_NE(list, nullptr);
+    EXPECT_EQ(list->dstStage, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT);
+    EXPECT_EQ(list->dstAccess, VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
+    const VkBufferUsageFlags usage = c.resources[arguments.id].bufferUsage;
+    EXPECT_TRUE(usage & VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT);
+    EXPECT_TRUE(usage & VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+    EXPECT_TRUE(usage & VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+    const auto problems = glint::testing::checkPlan(g.desc(), c);
+    EXPECT_TRUE(problems.empty()) << problems.front();
+}
