@@ -31,6 +31,11 @@ struct SsrParams {
 constexpr VkDeviceSize kStatisticsBytes = sizeof(SsrStatistics);
 constexpr uint32_t kCompositeEnvironmentBinding = 7; // ssr_composite.comp's GLINT_ENVIRONMENT_BINDING
 
+// The images the trace pass writes.
+struct TraceTargets {
+    TextureHandle reflection, hits;
+};
+
 void dispatchFor(VkCommandBuffer cmd, Extent e, uint32_t groupWidth = 8, uint32_t groupHeight = 8) {
     vkCmdDispatch(cmd, (e.width + groupWidth - 1) / groupWidth, (e.height + groupHeight - 1) / groupHeight,
                   1);
@@ -65,21 +70,23 @@ void validateSettings(const SsrSettings& s) {
                     std::to_string(s.minTraceOccupancy) + ")");
 }
 
-SsrPass::SsrPass(gpu::Context& context) : context_(context), tiles_(context) {}
+SsrPass::SsrPass(gpu::Context& context) : context_(context), tiles_(context), upsampler_(context) {}
 SsrPass::~SsrPass() = default;
 
 const gpu::ComputePipeline& SsrPass::tracePipeline(const SsrSettings& settings, bool instrumented) {
     const uint32_t tracer = static_cast<uint32_t>(settings.tracer);
     const bool hiz = settings.tracer == SsrTracer::HiZ;
-    // Everything that makes a different pipeline is part of the cache key.
+    // Everything that makes a different pipeline is part of the cache key (workgroup sides
+    // <= 1024: 11 bits each; bits 61-63 are the other pipelines').
     const uint64_t key =
         uint64_t(tracer) | (instrumented ? 0x10u : 0u) | (settings.traceTowardCamera ? 0x20u : 0u) |
         (settings.thicknessMode == SsrThickness::ViewSpace ? 0x40u : 0u) |
-        (settings.rejectBackFaces ? 0x80u : 0u) | (settings.refineHits ? 1ull << 24 : 0ull) |
+        (settings.rejectBackFaces ? 0x80u : 0u) |
         (hiz ? (uint64_t(settings.hizStartLevel) << 8 | uint64_t(settings.hizStopLevel) << 16) : 0ull) |
-        uint64_t(settings.workgroupWidth) << 32 | uint64_t(settings.workgroupHeight) << 48 |
-        (settings.classifyTiles ? 1ull << 25 : 0ull) | (settings.linearBatch == 2 ? 1ull << 26 : 0ull) |
-        uint64_t(settings.minTraceOccupancy) << 27;
+        (settings.refineHits ? 1ull << 24 : 0ull) | (settings.classifyTiles ? 1ull << 25 : 0ull) |
+        (settings.linearBatch == 2 ? 1ull << 26 : 0ull) | (settings.halfResolution ? 1ull << 27 : 0ull) |
+        uint64_t(settings.minTraceOccupancy) << 28 | uint64_t(settings.workgroupWidth) << 36 |
+        uint64_t(settings.workgroupHeight) << 47;
     auto& slot = pipelines_[key];
     if (!slot) {
         std::vector<gpu::DescriptorBinding> bindings{
@@ -107,7 +114,8 @@ const gpu::ComputePipeline& SsrPass::tracePipeline(const SsrSettings& settings, 
                 {7, settings.rejectBackFaces ? 1u : 0u},
                 {8, settings.refineHits ? 1u : 0u},
                 {9, settings.minTraceOccupancy},
-                {10, settings.linearBatch}});
+                {10, settings.linearBatch},
+                {11, settings.halfResolution ? 1u : 0u}});
     }
     return *slot;
 }
@@ -204,14 +212,26 @@ SsrOutputs SsrPass::addTo(RenderGraph& graph, const SsrInputs& inputs, const Ssr
                 vkCmdFillBuffer(ctx.cmd(), ctx.buffer(statistics), 0, kStatisticsBytes, 0);
             });
     }
+    // What the trace writes: the outputs, or at half resolution half-size images that the
+    // upsample brings to the outputs.
+    const Extent screen = graph.desc().outputExtent;
+    const bool half = settings.halfResolution;
+    const Extent traceSize = half ? Extent{(screen.width + 1) / 2, (screen.height + 1) / 2} : screen;
+    TraceTargets target{out.reflection, out.hits};
+    if (half) {
+        const TextureSize size = TextureSize::absolute(traceSize.width, traceSize.height);
+        target.reflection = graph.createTexture("ssr-reflection-half", {kSceneColorFormat, size});
+        if (instrumented)
+            target.hits = graph.createTexture("ssr-hits-half", {VK_FORMAT_R32G32B32A32_SFLOAT, size});
+    }
     std::optional<SsrTileList> tileList;
     if (settings.classifyTiles) {
         SsrTileClassification classification{
-            in.normalMask,           out.reflection,           out.hits,
+            in.normalMask,           target.reflection,        target.hits,          traceSize, half,
             settings.workgroupWidth, settings.workgroupHeight, settings.maxRoughness};
         tileList = tiles_.addTo(graph, classification);
-        out.reflection = classification.reflection;
-        out.hits = classification.hits;
+        target.reflection = classification.reflection;
+        target.hits = classification.hits;
         out.tiles = *tileList;
     }
     const SsrParams params{settings.maxIterations, settings.maxThickness,    settings.minAdvance,
@@ -226,9 +246,10 @@ SsrOutputs SsrPass::addTo(RenderGraph& graph, const SsrInputs& inputs, const Ssr
             if (hiz)
                 b.sample(in.hiz);
             // Tiled, the trace writes the listed tiles only: the rest is the classification's.
-            out.reflection = tileList ? b.readWriteStorage(out.reflection) : b.writeStorage(out.reflection);
+            target.reflection =
+                tileList ? b.readWriteStorage(target.reflection) : b.writeStorage(target.reflection);
             if (instrumented) {
-                out.hits = tileList ? b.readWriteStorage(out.hits) : b.writeStorage(out.hits);
+                target.hits = tileList ? b.readWriteStorage(target.hits) : b.writeStorage(target.hits);
                 statistics = b.write(statistics, Access::StorageReadWrite);
             }
             if (tileList) {
@@ -236,7 +257,7 @@ SsrOutputs SsrPass::addTo(RenderGraph& graph, const SsrInputs& inputs, const Ssr
                 b.read(tileList->tiles, Access::StorageRead);
             }
         },
-        [&trace, in, out, statistics, params, camera, instrumented, hiz, tileList,
+        [&trace, in, target, statistics, params, camera, instrumented, hiz, tileList,
          groupW = settings.workgroupWidth, groupH = settings.workgroupHeight](PassContext& ctx) {
             const VkSampler nearest = ctx.gpu().sampler(gpu::SamplerKind::NearestClamp);
             const VkImageLayout ro = VK_IMAGE_LAYOUT_READ_ONLY_OPTIMAL;
@@ -246,11 +267,11 @@ SsrOutputs SsrPass::addTo(RenderGraph& graph, const SsrInputs& inputs, const Ssr
                 .sampledImage(1, ctx.view(in.sceneColor), nearest, ro)
                 .sampledImage(2, ctx.view(in.depth), nearest, ro)
                 .sampledImage(3, ctx.view(in.normalMask), nearest, ro)
-                .storageImage(5, ctx.view(out.reflection))
+                .storageImage(5, ctx.view(target.reflection))
                 // Linear tracers never read binding 8; the depth buffer stands in for the pyramid.
                 .sampledImage(8, ctx.view(hiz ? in.hiz : in.depth), nearest, ro);
             if (instrumented)
-                w.storageImage(6, ctx.view(out.hits))
+                w.storageImage(6, ctx.view(target.hits))
                     .storageBuffer(7, ctx.buffer(statistics), 0, kStatisticsBytes);
             if (tileList)
                 w.storageBuffer(9, ctx.buffer(tileList->tiles), 0, VK_WHOLE_SIZE);
@@ -261,8 +282,19 @@ SsrOutputs SsrPass::addTo(RenderGraph& graph, const SsrInputs& inputs, const Ssr
             if (tileList)
                 vkCmdDispatchIndirect(ctx.cmd(), ctx.buffer(tileList->arguments), 0);
             else
-                dispatchFor(ctx.cmd(), ctx.extent(out.reflection), groupW, groupH);
+                dispatchFor(ctx.cmd(), ctx.extent(target.reflection), groupW, groupH);
         });
+
+    if (half) {
+        SsrUpsample upsample{in.depth,       in.normalMask, target.reflection,     target.hits,
+                             out.reflection, out.hits,      settings.maxRoughness, camera};
+        upsampler_.addTo(graph, upsample);
+        out.reflection = upsample.reflection;
+        out.hits = upsample.hits;
+    } else {
+        out.reflection = target.reflection;
+        out.hits = target.hits;
+    }
 
     const gpu::ComputePipeline& composite = compositePipeline(settings.composite, in.environment);
     out.color = graph.createTexture("ssr-color", {kSceneColorFormat});

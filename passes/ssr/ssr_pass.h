@@ -9,6 +9,7 @@
 #include "ssr/ssr_camera.h"
 #include "ssr/ssr_settings.h"
 #include "ssr/ssr_tiles.h"
+#include "ssr/ssr_upsample.h"
 
 #include <map>
 #include <memory>
@@ -71,6 +72,7 @@ private:
     gpu::Context& context_;
     std::map<uint64_t, std::unique_ptr<gpu::ComputePipeline>> pipelines_;
     SsrTileClassifier tiles_;
+    SsrUpsampler upsampler_;
 };
 
 void validateSettings(const SsrSettings& settings);

@@ -81,6 +81,9 @@ struct SsrSettings {
     // Samples per batch of the batched linear tracers (v1, v2): 4 (the article) or 2
     // (fewer live registers). Same samples, same hits.
     uint32_t linearBatch = 4;
+    // Half-resolution tracing: one ray per 2x2 pixels (the top-left one's depth and normal),
+    // then a depth- and normal-aware upsample to full resolution (ssr_upsample.comp).
+    bool halfResolution = false;
 
     // The article's tracer and composite: clip-space thickness 0.001, no guards, rays
     // toward the camera not traced, no fades, colour + reflection.

@@ -11,7 +11,8 @@ namespace {
 
 // Mirrors the push constants of shaders/include/ssr_classify_main.glsl.
 struct ClassifyParams {
-    int32_t width, height;
+    int32_t width, height;             // the traced images
+    int32_t screenWidth, screenHeight; // the normal mask
     float maxRoughness;
 };
 
@@ -24,9 +25,9 @@ uint32_t tilesAcross(uint32_t pixels, uint32_t tile) {
 } // namespace
 
 const gpu::ComputePipeline& SsrTileClassifier::pipeline(uint32_t tileWidth, uint32_t tileHeight,
-                                                        bool instrumented) {
-    auto& slot =
-        pipelines_[uint64_t(tileWidth) | uint64_t(tileHeight) << 16 | (instrumented ? 1ull << 32 : 0)];
+                                                        bool instrumented, bool half) {
+    auto& slot = pipelines_[uint64_t(tileWidth) | uint64_t(tileHeight) << 16 |
+                            (instrumented ? 1ull << 32 : 0) | (half ? 1ull << 33 : 0)];
     if (!slot) {
         std::vector<gpu::DescriptorBinding> bindings{{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
                                                      {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
@@ -37,15 +38,16 @@ const gpu::ComputePipeline& SsrTileClassifier::pipeline(uint32_t tileWidth, uint
         slot = std::make_unique<gpu::ComputePipeline>(
             context_, instrumented ? "ssr_classify_tiles_instrumented.comp" : "ssr_classify_tiles.comp",
             bindings, sizeof(ClassifyParams),
-            std::vector<gpu::SpecializationConstant>{{0, tileWidth}, {1, tileHeight}});
+            std::vector<gpu::SpecializationConstant>{{0, tileWidth}, {1, tileHeight}, {2, half ? 1u : 0u}});
     }
     return *slot;
 }
 
 SsrTileList SsrTileClassifier::addTo(RenderGraph& graph, SsrTileClassification& in) {
     const bool instrumented = in.hits.valid();
-    const gpu::ComputePipeline& classify = pipeline(in.tileWidth, in.tileHeight, instrumented);
-    const Extent size = graph.desc().outputExtent; // the reflection image is output-sized
+    const gpu::ComputePipeline& classify =
+        pipeline(in.tileWidth, in.tileHeight, instrumented, in.halfResolution);
+    const Extent size = in.size, screen = graph.desc().outputExtent; // the SSR images are output-sized
     const uint32_t across = tilesAcross(size.width, in.tileWidth),
                    down = tilesAcross(size.height, in.tileHeight);
     SsrTileList list;
@@ -58,7 +60,8 @@ SsrTileList SsrTileClassifier::addTo(RenderGraph& graph, SsrTileClassification& 
             const VkDispatchIndirectCommand empty{0, 1, 1}; // the classification counts x up
             vkCmdUpdateBuffer(ctx.cmd(), ctx.buffer(arguments), 0, sizeof(empty), &empty);
         });
-    const ClassifyParams params{int32_t(size.width), int32_t(size.height), in.maxRoughness};
+    const ClassifyParams params{int32_t(size.width), int32_t(size.height), int32_t(screen.width),
+                                int32_t(screen.height), in.maxRoughness};
     graph.addPass(
         "ssr-classify-tiles", PassKind::Compute,
         [&](PassBuilder& b) {

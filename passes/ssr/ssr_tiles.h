@@ -21,6 +21,8 @@ struct SsrTileClassification {
     graph::TextureHandle normalMask; // what decides whether a pixel traces
     graph::TextureHandle reflection; // written for the tiles not listed
     graph::TextureHandle hits;       // likewise, instrumented runs only (else invalid)
+    graph::Extent size;              // of the traced images (half the screen at half resolution)
+    bool halfResolution = false;     // a texel is a 2x2 quad, tracing if any of its pixels does
     uint32_t tileWidth = 8, tileHeight = 16;
     float maxRoughness = 1.0f;
 };
@@ -34,7 +36,8 @@ public:
     SsrTileList addTo(graph::RenderGraph& graph, SsrTileClassification& in);
 
 private:
-    const gpu::ComputePipeline& pipeline(uint32_t tileWidth, uint32_t tileHeight, bool instrumented);
+    const gpu::ComputePipeline& pipeline(uint32_t tileWidth, uint32_t tileHeight, bool instrumented,
+                                         bool half);
     gpu::Context& context_;
     std::map<uint64_t, std::unique_ptr<gpu::ComputePipeline>> pipelines_;
 };

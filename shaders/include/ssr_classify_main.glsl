@@ -7,6 +7,9 @@
 #include "ssr_tiles.glsl"
 
 layout(local_size_x_id = 0, local_size_y_id = 1) in;
+// Constant 2 (SsrSettings::halfResolution): the traced image is half size, each of its
+// texels one 2x2 quad of the screen, which traces if any of its pixels does.
+layout(constant_id = 2) const bool kHalfResolution = false;
 
 layout(set = 0, binding = 0) uniform sampler2D normalMaskTexture;
 // VkDispatchIndirectCommand: x counts listed tiles (zero on entry), y = z = 1.
@@ -24,7 +27,8 @@ layout(set = 0, binding = 4, rgba32f) uniform writeonly image2D hitImage;
 #endif
 
 layout(push_constant) uniform ClassifyParams {
-    ivec2 size; // the traced image's size in pixels
+    ivec2 size;   // the traced image's size in texels
+    ivec2 screen; // the normal mask's size in pixels
     float maxRoughness;
 } params;
 
@@ -36,8 +40,12 @@ void main() {
     barrier();
     ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
     bool inside = all(lessThan(pixel, params.size));
-    if (inside && ssrTraces(texelFetch(normalMaskTexture, pixel, 0), params.maxRoughness))
-        atomicOr(tileTraces, 1u);
+    if (inside) {
+        ivec2 traced =
+            kHalfResolution ? quadRepresentative(normalMaskTexture, pixel, params.screen, params.maxRoughness) : pixel;
+        if (ssrTraces(texelFetch(normalMaskTexture, traced, 0), params.maxRoughness))
+            atomicOr(tileTraces, 1u);
+    }
     barrier();
     if (tileTraces != 0u) {
         if (gl_LocalInvocationIndex == 0u)

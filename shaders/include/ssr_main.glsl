@@ -17,6 +17,9 @@ layout(constant_id = 2) const int kHiZStopLevel = 0;
 const bool kTraceTowardCamera = kTowardCameraEnd; // constant 3: both tracers; Hi-Z traces such rays backward
 layout(constant_id = 7) const bool kRejectBackFaces = true;
 layout(constant_id = 8) const bool kRefineHits = true; // linear tracers: bisect the last step
+// Constant 11 (SsrSettings::halfResolution): one ray per 2x2 quad (quadRepresentative),
+// written to a half-size image that ssr_upsample.comp brings to full resolution.
+layout(constant_id = 11) const bool kHalfResolution = false;
 // SSR_TILED (SsrSettings::classifyTiles): the dispatch runs one workgroup per listed tile
 // (ssr_classify_tiles.comp wrote the list and the other tiles' output). A compile-time
 // switch like SSR_INSTRUMENTED: the full-screen variant has no tile-list binding.
@@ -126,15 +129,19 @@ ivec2 shadedPixel() {
 }
 
 void main() {
-    ivec2 pixel = shadedPixel();
-    if (any(greaterThanEqual(pixel, ivec2(frame.viewport.xy))))
+    // `texel`: where the result goes (the half-size image at half resolution); `pixel`:
+    // the full-resolution pixel whose ray is traced.
+    ivec2 texel = shadedPixel();
+    ivec2 screen = ivec2(frame.viewport.xy);
+    if (any(greaterThanEqual(texel, kHalfResolution ? (screen + 1) / 2 : screen)))
         return;
+    ivec2 pixel = kHalfResolution ? quadRepresentative(normalMaskTexture, texel, screen, params.maxRoughness) : texel;
     vec4 normalAndSmoothness = texelFetch(normalMaskTexture, pixel, 0);
     float roughness = 1.0 - normalAndSmoothness.w;
     if (!ssrTraces(normalAndSmoothness, params.maxRoughness)) {
-        imageStore(reflectionImage, pixel, vec4(0.0));
+        imageStore(reflectionImage, texel, vec4(0.0));
 #if SSR_INSTRUMENTED
-        imageStore(hitImage, pixel, vec4(0.0, 0.0, kStatusNotReflective, 0.0));
+        imageStore(hitImage, texel, vec4(0.0, 0.0, kStatusNotReflective, 0.0));
 #endif
         return;
     }
@@ -175,10 +182,10 @@ void main() {
                 break;
         }
     }
-    imageStore(reflectionImage, pixel, vec4(reflection, confidence));
+    imageStore(reflectionImage, texel, vec4(reflection, confidence));
 #if SSR_INSTRUMENTED
     {
-        imageStore(hitImage, pixel, vec4(hitUv, status, float(samples)));
+        imageStore(hitImage, texel, vec4(hitUv, status, float(samples)));
         atomicMax(statistics.maxSamples, samples);
         if (status != kStatusNotTraced)
             atomicAdd(statistics.tracedPixels, 1u);

@@ -177,6 +177,12 @@ if(GLINT_BUILD_TOOLS)
   glint_cli_usage_test(NAME bench_warmup_negative TARGET glint-bench EXPECT "--warmup: '-1' is not an integer"
                        ARGS --warmup -1)
   glint_cli_usage_test(NAME bench_frames_zero TARGET glint-bench EXPECT "--frames: '0' is out of range" ARGS --frames 0)
+  glint_cli_usage_test(NAME bench_variant_unknown_key TARGET glint-bench
+                       EXPECT "--ssr-variants: unknown key 'bogus'" ARGS --ssr-variants default,bogus=1)
+  glint_cli_usage_test(NAME bench_variant_batch_three TARGET glint-bench
+                       EXPECT "--ssr-variants: batch=3: the batch is 2 or 4" ARGS --ssr-variants batch=3)
+  glint_cli_usage_test(NAME bench_variant_not_key_value TARGET glint-bench
+                       EXPECT "--ssr-variants: 'tiles' is not key=value" ARGS --ssr-variants tiles)
   glint_cli_usage_test(NAME bench_unknown_tracer TARGET glint-bench EXPECT "--tracers: unknown tracer 'bogus'"
                        ARGS --tracers linear-v2,bogus)
   glint_cli_usage_test(NAME bench_unknown_pipeline TARGET glint-bench EXPECT "--pipeline: 'sideways' is not deferred"

@@ -165,3 +165,43 @@ TEST_F(GpuTest, SsrLinearBatchOfTwoFindsTheSameHits) {
         EXPECT_GT(two.statistics.hitPixels, 0u);
     }
 }
+
+// Half resolution: the tile classification still changes nothing, a quarter of the rays
+// are traced, and the upsampled result stays close to the full-resolution trace on the
+// ground truth (its cost printed; docs/QUALITY.md has the 1280x720 figures). A plain
+// nearest-quad copy of the hit points reached 74 % hits here and fails.
+TEST_F(GpuTest, SsrHalfResolutionKeepsMostHitsOnTheGroundTruth) {
+    const scene::Scene temple = scene::makeTempleScene();
+    for (SsrTracer tracer : {SsrTracer::LinearV2, SsrTracer::HiZ}) {
+        SCOPED_TRACE(passes::tracerName(tracer));
+        const RenderResult full = renderWith(context(), tracer, [](auto&) {});
+        const RenderResult half = renderWith(context(), tracer, [](auto& s) { s.halfResolution = true; });
+        const RenderResult halfUntiled = renderWith(context(), tracer, [](auto& s) {
+            s.halfResolution = true;
+            s.classifyTiles = false;
+        });
+        EXPECT_EQ(half.image.pixels, halfUntiled.image.pixels);
+        EXPECT_EQ(differingTexels(half.hits, halfUntiled.hits), 0u);
+        RenderOptions truthOptions;
+        truthOptions.capture = true;
+        truthOptions.ssr = passes::SsrSettings{};
+        truthOptions.ssr->tracer = tracer;
+        const auto truth = glint::testing::buildMirrorTruth(context(), temple, full, truthOptions);
+        const auto fullQuality = glint::testing::measureQuality(truth, full.hits, full.ssrReflection);
+        const auto halfQuality = glint::testing::measureQuality(truth, half.hits, half.ssrReflection);
+        std::printf("[ half resolution ] %s: hits within 1.5 px %.2f %% (full: %.2f %%), false hits %.2f %% "
+                    "(%.2f %%), "
+                    "colour error %.1f (%.1f), traced pixels %u (%u)\n",
+                    passes::tracerName(tracer), halfQuality.hitShare() * 100.0,
+                    fullQuality.hitShare() * 100.0, halfQuality.falseHitShare() * 100.0,
+                    fullQuality.falseHitShare() * 100.0, halfQuality.meanColorError,
+                    fullQuality.meanColorError, half.statistics.tracedPixels, full.statistics.tracedPixels);
+        // A quarter of the rays (within the quads at the floor's edges, a few more).
+        EXPECT_LT(half.statistics.tracedPixels, full.statistics.tracedPixels / 3);
+        // Half resolution's own bar (the full-resolution one is 93 % hits): every pixel's hit
+        // is interpolated from rays up to two pixels away, so fewer land within 1.5 px.
+        EXPECT_GE(halfQuality.hitShare(), 0.80);
+        EXPECT_LE(halfQuality.falseHitShare(), glint::testing::kMaxFalseHitShare);
+        EXPECT_LE(halfQuality.meanColorError, 1.15 * fullQuality.meanColorError);
+    }
+}

@@ -4,13 +4,15 @@
 #include "number_parse.h"
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 
 namespace glint::bench {
 namespace {
 
 struct RawOptions {
     std::string sizes = "1920x1080", tracers = "linear-v2", iterations = "2000", pipeline = "deferred";
-    std::string workgroups = "8x16", hizStarts = "2", hizBuilds = "single", warmup, frames;
+    std::string workgroups = "8x16", hizStarts = "2", hizBuilds = "single", variants = "default", warmup,
+                frames;
 };
 
 constexpr uint64_t kMaxFrames = 100000;
@@ -40,6 +42,9 @@ void convert(const RawOptions& raw, BenchOptions& options) {
         options.hizBuilds.push_back(b == "single" ? passes::HiZBuild::SingleDispatch
                                                   : passes::HiZBuild::PerLevel);
     }
+    options.variants.clear();
+    for (const std::string& v : cli::splitList("--ssr-variants", raw.variants))
+        options.variants.push_back(parseSsrVariant(v));
     options.tracers.clear();
     for (const std::string& t : cli::splitList("--tracers", raw.tracers)) {
         if (t == "off")
@@ -67,7 +72,57 @@ void convert(const RawOptions& raw, BenchOptions& options) {
     cli::requireWritableOutput("--markdown", options.markdown);
 }
 
+bool onOff(const std::string& key, const std::string& value) {
+    if (value != "on" && value != "off")
+        throw cli::UsageError("--ssr-variants", key + "=" + value + ": expected on or off");
+    return value == "on";
+}
+
 } // namespace
+
+void SsrVariant::applyTo(passes::SsrSettings& s) const {
+    if (classifyTiles)
+        s.classifyTiles = *classifyTiles;
+    if (minTraceOccupancy)
+        s.minTraceOccupancy = *minTraceOccupancy;
+    if (linearBatch)
+        s.linearBatch = *linearBatch;
+    if (halfResolution)
+        s.halfResolution = *halfResolution;
+}
+
+SsrVariant parseSsrVariant(const std::string& text) {
+    SsrVariant v;
+    v.label = text;
+    if (text == "default")
+        return v;
+    std::size_t begin = 0;
+    while (begin <= text.size()) {
+        const std::size_t end = std::min(text.find('+', begin), text.size());
+        const std::string change = text.substr(begin, end - begin);
+        const std::size_t eq = change.find('=');
+        if (eq == std::string::npos)
+            throw cli::UsageError("--ssr-variants",
+                                  "'" + change +
+                                      "' is not key=value (tiles=on|off, exit=K, batch=2|4, "
+                                      "half=on|off) or 'default'");
+        const std::string key = change.substr(0, eq), value = change.substr(eq + 1);
+        if (key == "tiles")
+            v.classifyTiles = onOff(key, value);
+        else if (key == "half")
+            v.halfResolution = onOff(key, value);
+        else if (key == "exit")
+            v.minTraceOccupancy = static_cast<uint32_t>(cli::parseUnsigned("--ssr-variants", value, 0, 128));
+        else if (key == "batch") {
+            v.linearBatch = static_cast<uint32_t>(cli::parseUnsigned("--ssr-variants", value, 2, 4));
+            if (*v.linearBatch == 3)
+                throw cli::UsageError("--ssr-variants", "batch=3: the batch is 2 or 4");
+        } else
+            throw cli::UsageError("--ssr-variants", "unknown key '" + key + "' (tiles, exit, batch, half)");
+        begin = end + 1;
+    }
+    return v;
+}
 
 const char* pipelineName(PipelineKind kind) {
     return kind == PipelineKind::Deferred ? "deferred" : "forward";
@@ -92,6 +147,12 @@ std::optional<int> parseBenchOptions(int argc, char** argv, BenchOptions& option
     app.add_option("--hiz-start", raw.hizStarts, "comma-separated Hi-Z start levels (0..15)")
         ->capture_default_str();
     app.add_option("--hiz-build", raw.hizBuilds, "comma-separated Hi-Z pyramid builds: single, per-level")
+        ->capture_default_str();
+    app.add_option(
+           "--ssr-variants", raw.variants,
+           "comma-separated SSR performance variants over the defaults: 'default' or key=value changes "
+           "joined by '+' (tiles=on|off, exit=K lanes, batch=2|4, half=on|off), e.g. "
+           "default,tiles=off,exit=16,batch=2+tiles=off")
         ->capture_default_str();
     app.add_flag("--ceiling", options.ceiling,
                  "measure the device's peak ray-fetch rate and bandwidth first and report tracers and the "

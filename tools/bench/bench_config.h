@@ -12,6 +12,21 @@ namespace glint::bench {
 
 using passes::PipelineKind;
 
+// SSR performance settings to compare (issue #12), applied over SsrSettings' defaults.
+// Written "default" or key=value changes joined by '+': tiles=on|off, exit=K (minimum
+// trace occupancy, lanes), batch=2|4 (linear v1/v2), half=on|off (half-resolution trace).
+struct SsrVariant {
+    std::string label = "default";
+    std::optional<bool> classifyTiles;
+    std::optional<uint32_t> minTraceOccupancy;
+    std::optional<uint32_t> linearBatch;
+    std::optional<bool> halfResolution;
+    void applyTo(passes::SsrSettings& settings) const;
+};
+
+// Parses one variant; throws cli::UsageError naming --ssr-variants.
+SsrVariant parseSsrVariant(const std::string& text);
+
 struct BenchOptions {
     std::vector<std::pair<uint32_t, uint32_t>> sizes{{1920, 1080}};
     std::vector<std::optional<passes::SsrTracer>> tracers{passes::SsrTracer::LinearV2}; // nullopt: SSR off
@@ -19,6 +34,7 @@ struct BenchOptions {
     std::vector<std::pair<uint32_t, uint32_t>> workgroups{{8, 16}};            // SSR tracing workgroup shapes
     std::vector<int> hizStartLevels{2};                                        // Hi-Z tracer only
     std::vector<passes::HiZBuild> hizBuilds{passes::HiZBuild::SingleDispatch}; // Hi-Z tracer only
+    std::vector<SsrVariant> variants{SsrVariant{}};
     bool ceiling = false; // measure the device's ceiling (glint-ceiling) and report against it
     PipelineKind pipeline = PipelineKind::Deferred;
     std::string scene = "temple";

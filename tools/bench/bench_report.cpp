@@ -76,6 +76,15 @@ std::string resultsJson(const BenchContext& c, const std::vector<ConfigResult>& 
             {"hiz_start_level", r.hizStartLevel},
             {"hiz_pyramid_build", passes::hiZBuildName(r.hizBuildKind)},
             {"hiz_build", spreadJson(r.hizBuild)},
+            {"ssr_variant", r.variant.label},
+            {"ssr_settings",
+             {{"classify_tiles", r.settings.classifyTiles},
+              {"min_trace_occupancy", r.settings.minTraceOccupancy},
+              {"linear_batch", r.settings.linearBatch},
+              {"half_resolution", r.settings.halfResolution},
+              {"thickness_mode",
+               r.settings.thicknessMode == passes::SsrThickness::ViewSpace ? "view" : "clip"},
+              {"max_thickness", r.settings.maxThickness}}},
             {"ssr", spreadJson(r.ssr)},
             {"hiz_plus_ssr", spreadJson(r.ssrWithHiZ)},
             {"frame", spreadJson(r.frame)},
@@ -107,12 +116,16 @@ std::string resultsMarkdown(const BenchContext& c, const std::vector<ConfigResul
     out += "Device: " + c.device + " (driver " + c.driver + "); scene: " + c.scene +
            "; pipeline: " + pipelineName(c.options->pipeline) + "; " + std::to_string(c.options->frames) +
            " measured frames after " + std::to_string(c.options->warmup) +
-           " warm-up; GPU timestamps, ms, median [min–max]; MAX_THICKNESS 0.001.\n\n";
-    out +=
-        "| size | tracer | max iterations | workgroup | Hi-Z start | Hi-Z build | SSR | Hi-Z + SSR | frame | "
-        "trace steps / frame | "
-        "hit pixels | trace samples/s | pyramid B/s |\n";
-    out += "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+           " warm-up; GPU timestamps, ms, median [min–max]; SSR settings: the defaults (view-space "
+           "thickness " +
+           std::to_string(passes::SsrSettings{}.maxThickness) +
+           ") with the variant's changes; SSR = tile classification + trace + upsample passes.\n\n";
+    out += "| size | tracer | variant | max iterations | workgroup | Hi-Z start | Hi-Z build | SSR | Hi-Z + "
+           "SSR | "
+           "frame | "
+           "trace steps / frame | "
+           "hit pixels | trace samples/s | pyramid B/s |\n";
+    out += "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const ConfigResult& r : results) {
         const Efficiency e = efficiencyOf(r, c.ceiling);
         char steps[64] = "-", hits[32] = "-";
@@ -121,7 +134,8 @@ std::string resultsMarkdown(const BenchContext& c, const std::vector<ConfigResul
             std::snprintf(hits, sizeof(hits), "%u", r.steps.hitPixels);
         }
         out += "| " + std::to_string(r.width) + "x" + std::to_string(r.height) + " | " + tracerLabel(r) +
-               " | " + (r.tracer ? std::to_string(r.maxIterations) : std::string("-")) + " | " +
+               " | " + (r.tracer ? r.variant.label : std::string("-")) + " | " +
+               (r.tracer ? std::to_string(r.maxIterations) : std::string("-")) + " | " +
                (r.tracer ? std::to_string(r.workgroupWidth) + "x" + std::to_string(r.workgroupHeight)
                          : std::string("-")) +
                " | " +

@@ -22,6 +22,17 @@ Spread spreadOf(std::vector<double> v) {
     return {at(0.5), v.front(), v.back(), at(0.9)};
 }
 
+namespace {
+
+// The passes the SSR trace costs: with tile classification its list pass and argument
+// reset, at half resolution the upsample; the composite and debug views are not counted.
+bool isTracePass(const std::string& name) {
+    return name == "ssr" || name == "ssr-classify-tiles" || name == "ssr-tile-arguments-reset" ||
+           name == "ssr-upsample";
+}
+
+} // namespace
+
 struct BenchRunner::Impl {
     gpu::Context& ctx;
     scene::SceneGpu sceneGpu;
@@ -74,6 +85,7 @@ ConfigResult BenchRunner::run(const BenchRunner::Config& config, uint32_t warmup
     result.workgroupHeight = config.workgroup.second;
     result.hizStartLevel = config.hizStartLevel;
     result.hizBuildKind = config.hizBuild;
+    result.variant = config.variant;
     const scene::FrameUniforms u = scene::makeFrameUniforms(impl_->sceneGpu.scene(), width, height);
     impl_->uniforms.upload(&u, sizeof(u));
     gpu::Image output(impl_->ctx, {"output", passes::kOutputFormat, width, height, 1, 1,
@@ -86,6 +98,8 @@ ConfigResult BenchRunner::run(const BenchRunner::Config& config, uint32_t warmup
         settings->workgroupWidth = config.workgroup.first;
         settings->workgroupHeight = config.workgroup.second;
         settings->hizStartLevel = config.hizStartLevel;
+        config.variant.applyTo(*settings);
+        result.settings = *settings;
     }
     graph::GraphExecutor executor(impl_->ctx);
     std::map<std::string, std::vector<double>> perPass;
@@ -101,8 +115,8 @@ ConfigResult BenchRunner::run(const BenchRunner::Config& config, uint32_t warmup
             perPass[t.name].push_back(t.milliseconds);
             if (t.name.rfind("hiz", 0) == 0)
                 hiz += t.milliseconds;
-            if (t.name == "ssr")
-                ssr = t.milliseconds;
+            if (isTracePass(t.name))
+                ssr += t.milliseconds;
         }
         hizTimes.push_back(hiz);
         ssrTimes.push_back(ssr);

@@ -22,9 +22,11 @@ struct ConfigResult {
     uint32_t workgroupWidth = 8, workgroupHeight = 16;
     int hizStartLevel = 2;
     passes::HiZBuild hizBuildKind = passes::HiZBuild::SingleDispatch;
+    SsrVariant variant;
+    passes::SsrSettings settings;         // what the SSR pass ran with (SSR on)
     std::map<std::string, Spread> passes; // by pass name
     Spread hizBuild;                      // all hiz-mip passes
-    Spread ssr;                           // the ssr pass
+    Spread ssr;                           // the trace: tile classification + ssr + upsample passes
     Spread ssrWithHiZ;                    // Hi-Z build + SSR
     Spread frame;                         // whole frame
     passes::SsrStatistics steps;          // from the instrumented frame
@@ -48,6 +50,7 @@ public:
         std::pair<uint32_t, uint32_t> workgroup{8, 16};
         int hizStartLevel = 2;
         passes::HiZBuild hizBuild = passes::HiZBuild::SingleDispatch;
+        SsrVariant variant;
     };
     ConfigResult run(const Config& config, uint32_t warmup, uint32_t frames, bool countSteps);
 

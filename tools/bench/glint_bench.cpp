@@ -50,23 +50,26 @@ int main(int argc, char** argv) {
                 for (int iterations : options.iterations)
                     for (auto workgroup : options.workgroups)
                         for (int hizStart : options.hizStartLevels)
-                            for (passes::HiZBuild build : options.hizBuilds) {
-                                // SSR off depends on none of these; linear tracers not on the Hi-Z level.
-                                const bool first = iterations == options.iterations.front() &&
-                                                   workgroup == options.workgroups.front();
-                                if ((!tracer && !first) ||
-                                    (!tracer && hizStart != options.hizStartLevels.front()) ||
-                                    (tracer != passes::SsrTracer::HiZ &&
-                                     (hizStart != options.hizStartLevels.front() ||
-                                      build != options.hizBuilds.front())))
-                                    continue;
-                                std::fprintf(stderr, "glint-bench: %ux%u %s %d %ux%u %d\n", w, h,
-                                             tracer ? passes::tracerName(*tracer) : "off", iterations,
-                                             workgroup.first, workgroup.second, hizStart);
-                                results.push_back(
-                                    runner.run({w, h, tracer, iterations, workgroup, hizStart, build},
-                                               options.warmup, options.frames, options.countSteps));
-                            }
+                            for (passes::HiZBuild build : options.hizBuilds)
+                                for (const bench::SsrVariant& variant : options.variants) {
+                                    // SSR off depends on none of these; linear tracers not on the Hi-Z level.
+                                    const bool first = iterations == options.iterations.front() &&
+                                                       workgroup == options.workgroups.front();
+                                    if ((!tracer &&
+                                         (!first || variant.label != options.variants.front().label)) ||
+                                        (!tracer && hizStart != options.hizStartLevels.front()) ||
+                                        (tracer != passes::SsrTracer::HiZ &&
+                                         (hizStart != options.hizStartLevels.front() ||
+                                          build != options.hizBuilds.front())))
+                                        continue;
+                                    std::fprintf(stderr, "glint-bench: %ux%u %s %d %ux%u %d %s\n", w, h,
+                                                 tracer ? passes::tracerName(*tracer) : "off", iterations,
+                                                 workgroup.first, workgroup.second, hizStart,
+                                                 variant.label.c_str());
+                                    results.push_back(runner.run(
+                                        {w, h, tracer, iterations, workgroup, hizStart, build, variant},
+                                        options.warmup, options.frames, options.countSteps));
+                                }
         const std::string sceneLabel =
             environment ? scene.name + ", environment " + environment->name() : scene.name;
         const bench::BenchContext info{context.deviceName(), context.driverDescription(), sceneLabel,
