@@ -86,7 +86,7 @@ const gpu::ComputePipeline& SsrPass::tracePipeline(const SsrSettings& settings, 
         (settings.refineHits ? 1ull << 24 : 0ull) | (settings.classifyTiles ? 1ull << 25 : 0ull) |
         (settings.linearBatch == 2 ? 1ull << 26 : 0ull) | (settings.halfResolution ? 1ull << 27 : 0ull) |
         uint64_t(settings.minTraceOccupancy) << 28 | uint64_t(settings.workgroupWidth) << 36 |
-        uint64_t(settings.workgroupHeight) << 47;
+        uint64_t(settings.workgroupHeight) << 47 | (settings.crossingTest ? 1ull << 58 : 0ull);
     auto& slot = pipelines_[key];
     if (!slot) {
         std::vector<gpu::DescriptorBinding> bindings{
@@ -115,7 +115,8 @@ const gpu::ComputePipeline& SsrPass::tracePipeline(const SsrSettings& settings, 
                 {8, settings.refineHits ? 1u : 0u},
                 {9, settings.minTraceOccupancy},
                 {10, settings.linearBatch},
-                {11, settings.halfResolution ? 1u : 0u}});
+                {11, settings.halfResolution ? 1u : 0u},
+                {12, settings.crossingTest ? 1u : 0u}});
     }
     return *slot;
 }

@@ -10,6 +10,7 @@ SsrSettings SsrSettings::article() {
     s.rejectBackFaces = false;
     s.traceTowardCamera = false;
     s.refineHits = false;
+    s.crossingTest = false;
     s.maxRoughness = 1.0f;
     s.edgeFade = 0.0f;
     s.distanceFade = 0.0f;

@@ -47,7 +47,11 @@ struct SsrSettings {
     bool rejectBackFaces = true;   // a hit whose normal faces the way the ray goes is behind an object
     bool traceTowardCamera = true; // off: such rays are not traced (the article)
     bool refineHits = true;        // linear tracers: bisect the last step for the crossing (the article: off)
-    float maxRoughness = 0.6f;     // rougher surfaces are not traced (their environment term stays)
+    // Linear tracers: also test where the ray leaves each sample's texel against that
+    // texel's depth, so a surface one pixel tall along the ray is not stepped over
+    // (issue #10; the article: off). No extra depth fetch.
+    bool crossingTest = true;
+    float maxRoughness = 0.6f; // rougher surfaces are not traced (their environment term stays)
     // Fades of the confidence (0: off).
     float edgeFade = 0.05f;        // fraction of the screen at its border
     float maxDistance = 30.0f;     // view-space units from the ray's start where hits have faded out...

@@ -50,6 +50,22 @@ bool isHit(vec3 rayTS, float depth, HitWindow window) {
     return depth < 1.0 && rayTS.z >= depth && !beyondThickness(rayTS.z, depth, window);
 }
 
+// Specialization constant 12 (SsrSettings::crossingTest): also test where the ray leaves
+// the previous sample's texel (halfway to this sample) against that texel's depth. A
+// surface only one pixel tall along the ray (the top edge of a step seen past it) can
+// otherwise lie between two samples: in front of it at one, in front of the next surface
+// at the other. The depth is the one already fetched, so it costs no sample.
+layout(constant_id = 12) const bool kCrossingTest = true;
+
+// Sample i hits: the crossing since sample i - 1 (whose position and depth are given),
+// then the sample itself. Sample 0 has no previous one (hasPrevious false).
+bool sampleHits(vec3 previousRay, float previousDepth, bool hasPrevious, vec3 ray, float depth,
+                HitWindow window) {
+    if (kCrossingTest && hasPrevious && isHit(0.5 * (previousRay + ray), previousDepth, window))
+        return true;
+    return isHit(ray, depth, window);
+}
+
 // The hit lies between sample k - 1 (in front of the surface) and sample k (behind it,
 // within the window): bisect that pixel-long segment for where the ray goes behind the
 // surface, so the hit is no longer up to a whole step past the true intersection. Done
@@ -70,13 +86,18 @@ vec3 refineHit(LinearTrace t, int k) {
 
 // v0: one sample per iteration, `if (hit) break`.
 int traceLinearV0(LinearTrace t, HitWindow window, inout uint samples) {
+    vec3 previousRay = vec3(0.0);
+    float previousDepth = 1.0;
     for (int i = 0; i < t.limit; i++) {
         if (occupancyTooLow())
             return -1;
         samples++;
         vec3 ray = rayAt(t, i);
-        if (isHit(ray, depthAt(ray.xy), window))
+        float depth = depthAt(ray.xy);
+        if (sampleHits(previousRay, previousDepth, i > 0, ray, depth, window))
             return i;
+        previousRay = ray;
+        previousDepth = depth;
     }
     return -1;
 }
@@ -89,11 +110,15 @@ int traceLinearV0(LinearTrace t, HitWindow window, inout uint samples) {
 struct Batch {
     vec3 r0, r1, r2, r3; // sample positions i .. i+3
     float d0, d1, d2, d3;
+    vec3 rp;  // sample i - 1 (for the crossing test)
+    float dp; // its depth (the last batch's d3; unused for i = 0)
 };
 
 // Four positions, then four fetches issued back to back (the article fetches 3, 2, 1, 0).
-Batch fetchBatch(LinearTrace t, int i) {
+Batch fetchBatch(LinearTrace t, int i, float previousDepth) {
     Batch b;
+    b.rp = rayAt(t, i - 1);
+    b.dp = previousDepth;
     b.r0 = rayAt(t, i);
     b.r1 = rayAt(t, i + 1);
     b.r2 = rayAt(t, i + 2);
@@ -109,10 +134,14 @@ Batch fetchBatch(LinearTrace t, int i) {
 struct Batch2 {
     vec3 r0, r1;
     float d0, d1;
+    vec3 rp;
+    float dp;
 };
 
-Batch2 fetchBatch2(LinearTrace t, int i) {
+Batch2 fetchBatch2(LinearTrace t, int i, float previousDepth) {
     Batch2 b;
+    b.rp = rayAt(t, i - 1);
+    b.dp = previousDepth;
     b.r0 = rayAt(t, i);
     b.r1 = rayAt(t, i + 1);
     b.d1 = depthAt(b.r1.xy);
@@ -121,27 +150,27 @@ Batch2 fetchBatch2(LinearTrace t, int i) {
 }
 
 int firstHitBranching2(Batch2 b, int i, int valid, HitWindow window) {
-    if (isHit(b.r0, b.d0, window))
+    if (sampleHits(b.rp, b.dp, i > 0, b.r0, b.d0, window))
         return i;
-    if (1 < valid && isHit(b.r1, b.d1, window))
+    if (1 < valid && sampleHits(b.r0, b.d0, true, b.r1, b.d1, window))
         return i + 1;
     return -1;
 }
 
 int firstHitSelecting2(Batch2 b, int i, int valid, HitWindow window) {
-    int hitIndex = (1 < valid && isHit(b.r1, b.d1, window)) ? i + 1 : -1;
-    return isHit(b.r0, b.d0, window) ? i : hitIndex;
+    int hitIndex = (1 < valid && sampleHits(b.r0, b.d0, true, b.r1, b.d1, window)) ? i + 1 : -1;
+    return sampleHits(b.rp, b.dp, i > 0, b.r0, b.d0, window) ? i : hitIndex;
 }
 
 // v1's test: four branches, the nearest first.
 int firstHitBranching(Batch b, int i, int valid, HitWindow window) {
-    if (isHit(b.r0, b.d0, window))
+    if (sampleHits(b.rp, b.dp, i > 0, b.r0, b.d0, window))
         return i;
-    if (1 < valid && isHit(b.r1, b.d1, window))
+    if (1 < valid && sampleHits(b.r0, b.d0, true, b.r1, b.d1, window))
         return i + 1;
-    if (2 < valid && isHit(b.r2, b.d2, window))
+    if (2 < valid && sampleHits(b.r1, b.d1, true, b.r2, b.d2, window))
         return i + 2;
-    if (3 < valid && isHit(b.r3, b.d3, window))
+    if (3 < valid && sampleHits(b.r2, b.d2, true, b.r3, b.d3, window))
         return i + 3;
     return -1;
 }
@@ -149,10 +178,10 @@ int firstHitBranching(Batch b, int i, int valid, HitWindow window) {
 // v2's test: conditional assignment in the order 3, 2, 1, 0 so the nearest wins.
 int firstHitSelecting(Batch b, int i, int valid, HitWindow window) {
     int hitIndex = -1;
-    hitIndex = (3 < valid && isHit(b.r3, b.d3, window)) ? i + 3 : hitIndex;
-    hitIndex = (2 < valid && isHit(b.r2, b.d2, window)) ? i + 2 : hitIndex;
-    hitIndex = (1 < valid && isHit(b.r1, b.d1, window)) ? i + 1 : hitIndex;
-    hitIndex = isHit(b.r0, b.d0, window) ? i : hitIndex;
+    hitIndex = (3 < valid && sampleHits(b.r2, b.d2, true, b.r3, b.d3, window)) ? i + 3 : hitIndex;
+    hitIndex = (2 < valid && sampleHits(b.r1, b.d1, true, b.r2, b.d2, window)) ? i + 2 : hitIndex;
+    hitIndex = (1 < valid && sampleHits(b.r0, b.d0, true, b.r1, b.d1, window)) ? i + 1 : hitIndex;
+    hitIndex = sampleHits(b.rp, b.dp, i > 0, b.r0, b.d0, window) ? i : hitIndex;
     return hitIndex;
 }
 
@@ -160,18 +189,21 @@ int firstHitSelecting(Batch b, int i, int valid, HitWindow window) {
 // sample.
 int traceLinearV1(LinearTrace t, HitWindow window, inout uint samples) {
     int i = 0;
+    float previousDepth = 1.0; // none before sample 0
     if (kLinearBatch == 2) {
         for (; i + 2 <= t.limit; i += 2) {
             if (occupancyTooLow())
                 return -1;
             samples += 2u;
-            int hit = firstHitBranching2(fetchBatch2(t, i), i, 2, window);
+            Batch2 b = fetchBatch2(t, i, previousDepth);
+            int hit = firstHitBranching2(b, i, 2, window);
             if (hit != -1)
                 return hit;
+            previousDepth = b.d1;
         }
         if (i < t.limit) { // the last, single sample
             samples += 2u;
-            return firstHitBranching2(fetchBatch2(t, i), i, t.limit - i, window);
+            return firstHitBranching2(fetchBatch2(t, i, previousDepth), i, t.limit - i, window);
         }
         return -1;
     }
@@ -179,13 +211,15 @@ int traceLinearV1(LinearTrace t, HitWindow window, inout uint samples) {
         if (occupancyTooLow())
             return -1;
         samples += 4u;
-        int hit = firstHitBranching(fetchBatch(t, i), i, 4, window);
+        Batch b = fetchBatch(t, i, previousDepth);
+        int hit = firstHitBranching(b, i, 4, window);
         if (hit != -1)
             return hit;
+        previousDepth = b.d3;
     }
     if (i < t.limit) { // the last, partial batch
         samples += 4u;
-        return firstHitBranching(fetchBatch(t, i), i, t.limit - i, window);
+        return firstHitBranching(fetchBatch(t, i, previousDepth), i, t.limit - i, window);
     }
     return -1;
 }
@@ -194,18 +228,21 @@ int traceLinearV1(LinearTrace t, HitWindow window, inout uint samples) {
 // branch per batch.
 int traceLinearV2(LinearTrace t, HitWindow window, inout uint samples) {
     int i = 0;
+    float previousDepth = 1.0; // none before sample 0
     if (kLinearBatch == 2) {
         for (; i + 2 <= t.limit; i += 2) {
             if (occupancyTooLow())
                 return -1;
             samples += 2u;
-            int hit = firstHitSelecting2(fetchBatch2(t, i), i, 2, window);
+            Batch2 b = fetchBatch2(t, i, previousDepth);
+            int hit = firstHitSelecting2(b, i, 2, window);
             if (hit != -1)
                 return hit;
+            previousDepth = b.d1;
         }
         if (i < t.limit) { // the last, single sample
             samples += 2u;
-            return firstHitSelecting2(fetchBatch2(t, i), i, t.limit - i, window);
+            return firstHitSelecting2(fetchBatch2(t, i, previousDepth), i, t.limit - i, window);
         }
         return -1;
     }
@@ -213,13 +250,15 @@ int traceLinearV2(LinearTrace t, HitWindow window, inout uint samples) {
         if (occupancyTooLow())
             return -1;
         samples += 4u;
-        int hit = firstHitSelecting(fetchBatch(t, i), i, 4, window);
+        Batch b = fetchBatch(t, i, previousDepth);
+        int hit = firstHitSelecting(b, i, 4, window);
         if (hit != -1)
             return hit;
+        previousDepth = b.d3;
     }
     if (i < t.limit) { // the last, partial batch
         samples += 4u;
-        return firstHitSelecting(fetchBatch(t, i), i, t.limit - i, window);
+        return firstHitSelecting(fetchBatch(t, i, previousDepth), i, t.limit - i, window);
     }
     return -1;
 }

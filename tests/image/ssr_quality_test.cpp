@@ -149,6 +149,11 @@ TEST_F(GpuTest, SsrQualityReport) {
         change(s);
         configurations.push_back({name, s, false});
     };
+    ablation("glint, no crossing test", [](passes::SsrSettings& s) { s.crossingTest = false; });
+    // Issue #12's performance settings (lavapipe's subgroups have 8 lanes).
+    ablation("glint, early exit K=2", [](passes::SsrSettings& s) { s.minTraceOccupancy = 2; });
+    ablation("glint, early exit K=4", [](passes::SsrSettings& s) { s.minTraceOccupancy = 4; });
+    ablation("glint, half resolution", [](passes::SsrSettings& s) { s.halfResolution = true; });
     ablation("glint, no back-face rejection", [](passes::SsrSettings& s) { s.rejectBackFaces = false; });
     ablation("glint, minAdvance 0", [](passes::SsrSettings& s) { s.minAdvance = 0.0f; });
     ablation("glint, minAdvance 2", [](passes::SsrSettings& s) { s.minAdvance = 2.0f; });
@@ -158,6 +163,9 @@ TEST_F(GpuTest, SsrQualityReport) {
         s.thicknessMode = passes::SsrThickness::ClipSpace;
         s.maxThickness = 0.001f;
     });
+    // GLINT_QUALITY_ONLY=NAME: only the configuration of that name (a quicker look).
+    if (const char* only = std::getenv("GLINT_QUALITY_ONLY"))
+        std::erase_if(configurations, [only](const Configuration& c) { return c.name != only; });
     std::optional<glint::testing::MirrorTruth> truth;
     for (const Configuration& c : configurations)
         for (SsrTracer tracer :
