@@ -44,6 +44,7 @@ void ssrControls(passes::SsrSettings& s) {
     ImGui::Checkbox("reject back faces", &s.rejectBackFaces);
     ImGui::Checkbox("trace toward camera", &s.traceTowardCamera);
     ImGui::Checkbox("refine hits", &s.refineHits);
+    ImGui::Checkbox("crossing test (linear)", &s.crossingTest);
     ImGui::SliderFloat("max roughness", &s.maxRoughness, 0.0f, 1.0f, "%.2f");
     ImGui::SliderFloat("edge fade", &s.edgeFade, 0.0f, 0.5f, "%.3f");
     ImGui::SliderFloat("max distance", &s.maxDistance, 0.1f, 200.0f, "%.1f", ImGuiSliderFlags_Logarithmic);
@@ -53,6 +54,17 @@ void ssrControls(passes::SsrSettings& s) {
     if (ImGui::Combo("composite", &composite, kComposites, 2))
         s.composite = static_cast<passes::SsrComposite>(composite);
     ImGui::Checkbox("instrument (hit buffer, statistics)", &s.instrument);
+    if (ImGui::TreeNode("performance")) {
+        ImGui::Checkbox("classify tiles (indirect trace)", &s.classifyTiles);
+        ImGui::Checkbox("half resolution", &s.halfResolution);
+        int occupancy = static_cast<int>(s.minTraceOccupancy), batch = s.linearBatch == 2 ? 0 : 1;
+        if (ImGui::SliderInt("early exit below K lanes (0: off)", &occupancy, 0, 64))
+            s.minTraceOccupancy = static_cast<uint32_t>(occupancy);
+        static const char* const kBatches[] = {"2", "4"};
+        if (ImGui::Combo("linear batch", &batch, kBatches, 2))
+            s.linearBatch = batch == 0 ? 2u : 4u;
+        ImGui::TreePop();
+    }
     if (ImGui::TreeNode("Hi-Z tracer")) {
         ImGui::SliderInt("start level", &s.hizStartLevel, 0, 12);
         ImGui::SliderInt("stop level", &s.hizStopLevel, 0, 12);

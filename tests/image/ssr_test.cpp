@@ -310,6 +310,12 @@ TEST(SsrSettings, InvalidSettingsAreRejectedWithTheirName) {
     s = {};
     s.towardCameraFade = -0.5f;
     expectRejected(s, "towardCameraFade");
+    s = {};
+    s.linearBatch = 3;
+    expectRejected(s, "linearBatch");
+    s = {};
+    s.minTraceOccupancy = 129;
+    expectRejected(s, "minTraceOccupancy");
     EXPECT_NO_THROW(passes::validateSettings(passes::SsrSettings{}));
     EXPECT_NO_THROW(passes::validateSettings(passes::SsrSettings::article()));
     EXPECT_EQ(passes::parseTracer("linear-v1"), SsrTracer::LinearV1);
