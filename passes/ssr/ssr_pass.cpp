@@ -8,6 +8,7 @@
 #include "graph/pass_context.h"
 
 #include <cmath>
+#include <optional>
 
 namespace glint::passes {
 
@@ -31,6 +32,11 @@ struct SsrParams {
 
 constexpr VkDeviceSize kStatisticsBytes = sizeof(SsrStatistics);
 constexpr uint32_t kCompositeEnvironmentBinding = 7; // ssr_composite.comp's GLINT_ENVIRONMENT_BINDING
+
+// The images the trace pass writes.
+struct TraceTargets {
+    TextureHandle reflection, hits;
+};
 
 void dispatchFor(VkCommandBuffer cmd, Extent e, uint32_t groupWidth = 8, uint32_t groupHeight = 8) {
     vkCmdDispatch(cmd, (e.width + groupWidth - 1) / groupWidth, (e.height + groupHeight - 1) / groupHeight,
@@ -74,22 +80,30 @@ void validateSettings(const SsrSettings& s) {
         throw Error("SSR pass: glossy.jumpAngle must be within (0, 180] degrees");
     if (s.glossyView() && !g.enabled)
         throw Error(std::string("SSR pass: the '") + viewName(s.view) + "' view needs glossy reflections on");
+    if (s.linearBatch != 2 && s.linearBatch != 4)
+        throw Error("SSR pass: linearBatch must be 2 or 4 (got " + std::to_string(s.linearBatch) + ")");
+    if (s.minTraceOccupancy > 128)
+        throw Error("SSR pass: minTraceOccupancy must be within [0, 128] lanes (got " +
+                    std::to_string(s.minTraceOccupancy) + ")");
 }
 
-SsrPass::SsrPass(gpu::Context& context) : context_(context) {}
+SsrPass::SsrPass(gpu::Context& context) : context_(context), tiles_(context), upsampler_(context) {}
 SsrPass::~SsrPass() = default;
 
 const gpu::ComputePipeline& SsrPass::tracePipeline(const SsrSettings& settings, bool instrumented) {
     const uint32_t tracer = static_cast<uint32_t>(settings.tracer);
     const bool hiz = settings.tracer == SsrTracer::HiZ;
-    // Everything that makes a different pipeline is part of the cache key.
+    // Everything that makes a different pipeline is part of the cache key (workgroup sides
+    // <= 1024: 11 bits each; bits 61-63 are the other pipelines').
     const uint64_t key =
         uint64_t(tracer) | (instrumented ? 0x10u : 0u) | (settings.traceTowardCamera ? 0x20u : 0u) |
         (settings.thicknessMode == SsrThickness::ViewSpace ? 0x40u : 0u) |
-        (settings.rejectBackFaces ? 0x80u : 0u) | (settings.refineHits ? 1ull << 24 : 0ull) |
-        (settings.glossy.enabled ? 1ull << 25 : 0ull) |
+        (settings.rejectBackFaces ? 0x80u : 0u) | (settings.glossy.enabled ? 1ull << 59 : 0ull) |
         (hiz ? (uint64_t(settings.hizStartLevel) << 8 | uint64_t(settings.hizStopLevel) << 16) : 0ull) |
-        uint64_t(settings.workgroupWidth) << 32 | uint64_t(settings.workgroupHeight) << 48;
+        (settings.refineHits ? 1ull << 24 : 0ull) | (settings.classifyTiles ? 1ull << 25 : 0ull) |
+        (settings.linearBatch == 2 ? 1ull << 26 : 0ull) | (settings.halfResolution ? 1ull << 27 : 0ull) |
+        uint64_t(settings.minTraceOccupancy) << 28 | uint64_t(settings.workgroupWidth) << 36 |
+        uint64_t(settings.workgroupHeight) << 47 | (settings.crossingTest ? 1ull << 58 : 0ull);
     auto& slot = pipelines_[key];
     if (!slot) {
         std::vector<gpu::DescriptorBinding> bindings{
@@ -100,7 +114,10 @@ const gpu::ComputePipeline& SsrPass::tracePipeline(const SsrSettings& settings, 
             bindings.push_back({6, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE});
             bindings.push_back({7, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER});
         }
-        const std::string shader = instrumented ? "ssr_instrumented.comp" : "ssr.comp";
+        if (settings.classifyTiles)
+            bindings.push_back({9, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER});
+        const std::string shader = std::string(settings.classifyTiles ? "ssr_tiled" : "ssr") +
+                                   (instrumented ? "_instrumented.comp" : ".comp");
         slot = std::make_unique<gpu::ComputePipeline>(
             context_, shader, bindings, sizeof(SsrParams),
             std::vector<gpu::SpecializationConstant>{
@@ -113,7 +130,11 @@ const gpu::ComputePipeline& SsrPass::tracePipeline(const SsrSettings& settings, 
                 {6, settings.thicknessMode == SsrThickness::ViewSpace ? 1u : 0u},
                 {7, settings.rejectBackFaces ? 1u : 0u},
                 {8, settings.refineHits ? 1u : 0u},
-                {9, settings.glossy.enabled ? 1u : 0u}});
+                {9, settings.minTraceOccupancy},
+                {10, settings.linearBatch},
+                {11, settings.halfResolution ? 1u : 0u},
+                {12, settings.crossingTest ? 1u : 0u},
+                {13, settings.glossy.enabled ? 1u : 0u}});
     }
     return *slot;
 }
@@ -218,6 +239,28 @@ SsrTrace SsrPass::trace(RenderGraph& graph, const SsrInputs& inputs, const SsrSe
                 vkCmdFillBuffer(ctx.cmd(), ctx.buffer(statistics), 0, kStatisticsBytes, 0);
             });
     }
+    // What the trace writes: the outputs, or at half resolution half-size images that the
+    // upsample brings to the outputs.
+    const Extent screen = graph.desc().outputExtent;
+    const bool half = settings.halfResolution;
+    const Extent traceSize = half ? Extent{(screen.width + 1) / 2, (screen.height + 1) / 2} : screen;
+    TraceTargets target{out.reflection, out.hits};
+    if (half) {
+        const TextureSize size = TextureSize::absolute(traceSize.width, traceSize.height);
+        target.reflection = graph.createTexture("ssr-reflection-half", {kSceneColorFormat, size});
+        if (instrumented)
+            target.hits = graph.createTexture("ssr-hits-half", {VK_FORMAT_R32G32B32A32_SFLOAT, size});
+    }
+    std::optional<SsrTileList> tileList;
+    if (settings.classifyTiles) {
+        SsrTileClassification classification{
+            in.normalMask,           target.reflection,        target.hits,          traceSize, half,
+            settings.workgroupWidth, settings.workgroupHeight, settings.maxRoughness};
+        tileList = tiles_.addTo(graph, classification);
+        target.reflection = classification.reflection;
+        target.hits = classification.hits;
+        out.tiles = *tileList;
+    }
     const SsrParams params{settings.maxIterations, settings.maxThickness,     settings.minAdvance,
                            settings.maxRoughness,  settings.edgeFade,         settings.maxDistance,
                            settings.distanceFade,  settings.towardCameraFade, settings.glossy.mirrorRoughness,
@@ -230,14 +273,20 @@ SsrTrace SsrPass::trace(RenderGraph& graph, const SsrInputs& inputs, const SsrSe
             b.sample(in.normalMask);
             if (hiz)
                 b.sample(in.hiz);
-            out.reflection = b.writeStorage(out.reflection);
+            // Tiled, the trace writes the listed tiles only: the rest is the classification's.
+            target.reflection =
+                tileList ? b.readWriteStorage(target.reflection) : b.writeStorage(target.reflection);
             if (instrumented) {
-                out.hits = b.writeStorage(out.hits);
+                target.hits = tileList ? b.readWriteStorage(target.hits) : b.writeStorage(target.hits);
                 statistics = b.write(statistics, Access::StorageReadWrite);
             }
+            if (tileList) {
+                b.read(tileList->arguments, Access::IndirectRead);
+                b.read(tileList->tiles, Access::StorageRead);
+            }
         },
-        [&trace, in, out, statistics, params, camera, instrumented, hiz, groupW = settings.workgroupWidth,
-         groupH = settings.workgroupHeight](PassContext& ctx) {
+        [&trace, in, target, statistics, params, camera, instrumented, hiz, tileList,
+         groupW = settings.workgroupWidth, groupH = settings.workgroupHeight](PassContext& ctx) {
             const VkSampler nearest = ctx.gpu().sampler(gpu::SamplerKind::NearestClamp);
             const VkImageLayout ro = VK_IMAGE_LAYOUT_READ_ONLY_OPTIMAL;
             const UploadedRange cameraData = ctx.uploadUniform(camera);
@@ -246,19 +295,35 @@ SsrTrace SsrPass::trace(RenderGraph& graph, const SsrInputs& inputs, const SsrSe
                 .sampledImage(1, ctx.view(in.sceneColor), nearest, ro)
                 .sampledImage(2, ctx.view(in.depth), nearest, ro)
                 .sampledImage(3, ctx.view(in.normalMask), nearest, ro)
-                .storageImage(5, ctx.view(out.reflection))
+                .storageImage(5, ctx.view(target.reflection))
                 // Linear tracers never read binding 8; the depth buffer stands in for the pyramid.
                 .sampledImage(8, ctx.view(hiz ? in.hiz : in.depth), nearest, ro);
             if (instrumented)
-                w.storageImage(6, ctx.view(out.hits))
+                w.storageImage(6, ctx.view(target.hits))
                     .storageBuffer(7, ctx.buffer(statistics), 0, kStatisticsBytes);
+            if (tileList)
+                w.storageBuffer(9, ctx.buffer(tileList->tiles), 0, VK_WHOLE_SIZE);
             vkCmdBindPipeline(ctx.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, trace.handle());
             w.push(ctx.gpu(), ctx.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, trace.layout());
             vkCmdPushConstants(ctx.cmd(), trace.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params),
                                &params);
-            dispatchFor(ctx.cmd(), ctx.extent(out.reflection), groupW, groupH);
+            if (tileList)
+                vkCmdDispatchIndirect(ctx.cmd(), ctx.buffer(tileList->arguments), 0);
+            else
+                dispatchFor(ctx.cmd(), ctx.extent(target.reflection), groupW, groupH);
         });
-    return {out.reflection, out.hits, statistics, in.depth, camera};
+    if (half) {
+        SsrUpsample upsample{in.depth,       in.normalMask, target.reflection,     target.hits,
+                             out.reflection, out.hits,      settings.maxRoughness, camera};
+        upsampler_.addTo(graph, upsample);
+        out.reflection = upsample.reflection;
+        out.hits = upsample.hits;
+    } else {
+        out.reflection = target.reflection;
+        out.hits = target.hits;
+    }
+
+    return {out.reflection, out.hits, statistics, in.depth, camera, out.tiles};
 }
 
 TextureHandle SsrPass::composite(RenderGraph& graph, const SsrInputs& inputs, const SsrTrace& traced,
@@ -311,6 +376,7 @@ SsrOutputs SsrPass::present(RenderGraph& graph, const SsrInputs& inputs, const S
     const bool instrumented = settings.instrumented();
     BufferHandle statistics = traced.statistics;
     SsrOutputs out{color, reflection, traced.hits};
+    out.tiles = traced.tiles;
     if (instrumented && in.statisticsReadback.valid()) {
         BufferHandle readback = in.statisticsReadback;
         graph.addPass(

@@ -8,6 +8,8 @@
 #include "graph/render_graph.h"
 #include "ssr/ssr_camera.h"
 #include "ssr/ssr_settings.h"
+#include "ssr/ssr_tiles.h"
+#include "ssr/ssr_upsample.h"
 
 #include <map>
 #include <memory>
@@ -37,6 +39,7 @@ struct SsrOutputs {
     graph::TextureHandle color;      // what settings.view asks for (the composited scene by default)
     graph::TextureHandle reflection; // RGBA16F: reflection colour (environment on a miss), confidence
     graph::TextureHandle hits;       // RGBA32F: hit uv, status, samples (instrumented only)
+    SsrTileList tiles;               // with classifyTiles: the traced tiles and their dispatch arguments
 };
 
 // What the tracing pass made: the inputs of the composite, the temporal and denoise passes.
@@ -46,6 +49,7 @@ struct SsrTrace {
     graph::BufferHandle statistics;  // instrumented only
     graph::TextureHandle depth;      // the depth the tracer compared (standard convention)
     SsrCameraUniforms camera;        // the standard-convention camera it traced with
+    SsrTileList tiles;               // with classifyTiles: the traced tiles and their dispatch arguments
 };
 
 // Status values in SsrOutputs::hits.z.
@@ -89,6 +93,8 @@ private:
 
     gpu::Context& context_;
     std::map<uint64_t, std::unique_ptr<gpu::ComputePipeline>> pipelines_;
+    SsrTileClassifier tiles_;
+    SsrUpsampler upsampler_;
 };
 
 void validateSettings(const SsrSettings& settings);

@@ -67,7 +67,11 @@ struct SsrSettings {
     bool rejectBackFaces = true;   // a hit whose normal faces the way the ray goes is behind an object
     bool traceTowardCamera = true; // off: such rays are not traced (the article)
     bool refineHits = true;        // linear tracers: bisect the last step for the crossing (the article: off)
-    float maxRoughness = 0.6f;     // rougher surfaces are not traced (their environment term stays)
+    // Linear tracers: also test where the ray leaves each sample's texel against that
+    // texel's depth, so a surface one pixel tall along the ray is not stepped over
+    // (issue #10; the article: off). No extra depth fetch.
+    bool crossingTest = true;
+    float maxRoughness = 0.6f; // rougher surfaces are not traced (their environment term stays)
     // Fades of the confidence (0: off).
     float edgeFade = 0.05f;        // fraction of the screen at its border
     float maxDistance = 30.0f;     // view-space units from the ray's start where hits have faded out...
@@ -91,6 +95,22 @@ struct SsrSettings {
     // every tracer on an H100 at 3840x2160 (docs/PERFORMANCE.md).
     uint32_t workgroupWidth = 8;
     uint32_t workgroupHeight = 16;
+
+    // Performance (issue #12). Tile classification: a pass lists the workgroup-sized tiles
+    // that hold a pixel to trace and the trace dispatches indirectly over that list; the
+    // classification pass writes the output of every other tile (the image is the same).
+    bool classifyTiles = true;
+    // Wave-level early exit (FidelityFX SSSR's minimum traversal occupancy): when fewer
+    // than this many lanes of a subgroup are still tracing, the rest stop and miss (they
+    // get the environment). 0: off. In lanes, so it depends on the subgroup size (32 on
+    // NVIDIA, 8 on lavapipe).
+    uint32_t minTraceOccupancy = 0;
+    // Samples per batch of the batched linear tracers (v1, v2): 4 (the article) or 2
+    // (fewer live registers). Same samples, same hits.
+    uint32_t linearBatch = 4;
+    // Half-resolution tracing: one ray per 2x2 pixels (the top-left one's depth and normal),
+    // then a depth- and normal-aware upsample to full resolution (ssr_upsample.comp).
+    bool halfResolution = false;
 
     // The article's tracer and composite: clip-space thickness 0.001, no guards, rays
     // toward the camera not traced, no fades, colour + reflection.

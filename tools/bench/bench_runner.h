@@ -23,9 +23,11 @@ struct ConfigResult {
     int hizStartLevel = 2;
     passes::HiZBuild hizBuildKind = passes::HiZBuild::SingleDispatch;
     bool glossy = false;
+    SsrVariant variant;
+    passes::SsrSettings settings;         // what the SSR pass ran with (SSR on)
     std::map<std::string, Spread> passes; // by pass name
     Spread hizBuild;                      // all hiz-mip passes
-    Spread ssr;                           // the ssr pass
+    Spread ssr;                           // the trace: tile classification + ssr + upsample passes
     Spread ssrWithHiZ;                    // Hi-Z build + SSR
     Spread glossyChain;                   // glossy: trace + temporal + denoise (the ssr pass alone otherwise)
     Spread frame;                         // whole frame
@@ -51,6 +53,7 @@ public:
         int hizStartLevel = 2;
         passes::HiZBuild hizBuild = passes::HiZBuild::SingleDispatch;
         bool glossy = false;
+        SsrVariant variant;
     };
     ConfigResult run(const Config& config, uint32_t warmup, uint32_t frames, bool countSteps);
 

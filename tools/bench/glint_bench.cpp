@@ -51,11 +51,13 @@ int main(int argc, char** argv) {
                     for (auto workgroup : options.workgroups)
                         for (int hizStart : options.hizStartLevels)
                             for (passes::HiZBuild build : options.hizBuilds)
+                                for (const bench::SsrVariant& variant : options.variants)
                                 for (bool glossy : options.glossy) {
                                     // SSR off depends on none of these; linear tracers not on the Hi-Z level.
                                     const bool first = iterations == options.iterations.front() &&
                                                        workgroup == options.workgroups.front();
-                                    if ((!tracer && !first) ||
+                                    if ((!tracer &&
+                                         (!first || variant.label != options.variants.front().label)) ||
                                         (!tracer && hizStart != options.hizStartLevels.front()) ||
                                         (tracer != passes::SsrTracer::HiZ &&
                                          (hizStart != options.hizStartLevels.front() ||
@@ -63,12 +65,13 @@ int main(int argc, char** argv) {
                                         continue;
                                     if (!tracer && glossy != options.glossy.front())
                                         continue; // SSR off has no glossy chain
-                                    std::fprintf(stderr, "glint-bench: %ux%u %s%s %d %ux%u %d\n", w, h,
+                                    std::fprintf(stderr, "glint-bench: %ux%u %s%s %d %ux%u %d %s\n", w, h,
                                                  tracer ? passes::tracerName(*tracer) : "off",
                                                  glossy && tracer ? " glossy" : "", iterations,
-                                                 workgroup.first, workgroup.second, hizStart);
+                                                 workgroup.first, workgroup.second, hizStart,
+                                                 variant.label.c_str());
                                     results.push_back(runner.run({w, h, tracer, iterations, workgroup,
-                                                                  hizStart, build, glossy && tracer},
+                                                                  hizStart, build, glossy && tracer, variant},
                                                                  options.warmup, options.frames,
                                                                  options.countSteps));
                                 }
