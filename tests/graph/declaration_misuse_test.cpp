@@ -86,8 +86,8 @@ TEST(DeclarationMisuse, HandBuiltDescWithAnUnreachableVersionIsRejectedByTheComp
             desc.passes.push_back(p);
             const std::string e =
                 errorOf([&] { (void)compileGraph(desc, {}, glint::testing::fakeRequirements); });
-            EXPECT_MENTIONS(e, "pass 'writer'", "resource 'hand-made'", std::to_string(version).c_str(),
-                            "cannot exist");
+            const std::string versionText = std::to_string(version); // outlives the mention loop
+            EXPECT_MENTIONS(e, "pass 'writer'", "resource 'hand-made'", versionText.c_str(), "cannot exist");
         }
 }
 
