@@ -7,7 +7,7 @@
 # rewritten to <glint/...>. The target gets that folder as its public include directory
 # in the build tree, `include` once installed, and `cmake --install` installs exactly
 # these headers: internal ones stay out of the consumer's include path.
-set(GLINT_HEADER_FOLDERS "core|gpu|graph|io|scene|common|composite|forward|gbuffer|hiz|lighting|normal_mask|ssr")
+set(GLINT_HEADER_FOLDERS "core|gpu|graph|io|scene|common|composite|forward|gbuffer|hiz|lighting|normal_mask|ssr|vignette")
 set(GLINT_PUBLIC_INCLUDE_DIR "${PROJECT_BINARY_DIR}/include")
 
 function(glint_public_headers target)

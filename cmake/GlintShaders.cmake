@@ -7,7 +7,9 @@
 # Every library has a registry of its own, glint::embedded::<target>() (declared in the
 # generated header <target>_shaders.h, on the target's include path), so a second library
 # never replaces another's shaders. Wrap it in a glint::gpu::ShaderLibrary to look shaders
-# up by name, or pass a span to the pipelines directly. glslangValidator writes a depfile,
+# up by name, or pass a span to the pipelines directly. The SPIR-V keeps its names (no
+# -g0): pipelines reflect their bindings from it and passes bind by those names
+# (engine/gpu/shader_reflection.h). glslangValidator writes a depfile,
 # so editing an #include rebuilds its users. A compile error fails the build and prints the
 # compiler's message.
 function(glint_add_shader_library target)
@@ -32,7 +34,7 @@ function(glint_add_shader_library target)
     set(header "${gen_dir}/${name}.h")
     add_custom_command(
       OUTPUT "${header}"
-      COMMAND ${GLSLANG_VALIDATOR} --quiet --target-env vulkan1.3 -g0
+      COMMAND ${GLSLANG_VALIDATOR} --quiet --target-env vulkan1.3
               ${include_flags} --vn ${symbol} --depfile "${header}.d"
               -o "${header}" "${abs}"
       MAIN_DEPENDENCY "${abs}"

@@ -1,8 +1,18 @@
 find_library(GLINT_STB_LIBRARY stb REQUIRED)
 find_package(nlohmann_json REQUIRED)
+# SPIR-V reflection (gpu/shader_reflection.cpp): SPIRV-Cross's C API, Debian 12's
+# libspirv-cross-c-shared-dev. The full path keeps the installed package's link line
+# self-contained (no find_dependency for it in glintConfig.cmake).
+find_path(GLINT_SPIRV_CROSS_INCLUDE_DIR spirv_cross_c.h PATH_SUFFIXES spirv_cross)
+find_library(GLINT_SPIRV_CROSS_LIBRARY spirv-cross-c-shared)
+if(NOT GLINT_SPIRV_CROSS_INCLUDE_DIR OR NOT GLINT_SPIRV_CROSS_LIBRARY)
+  message(FATAL_ERROR "glint needs SPIRV-Cross's C API for shader reflection: on Debian/Ubuntu "
+                      "apt-get install libspirv-cross-c-shared-dev (scripts/install-deps.sh does)")
+endif()
 
 add_library(glint_engine
   core/log.cpp
+  gpu/barrier.cpp
   gpu/buffer.cpp
   gpu/context.cpp
   gpu/debug_name.cpp
@@ -16,9 +26,11 @@ add_library(glint_engine
   gpu/pipeline.cpp
   gpu/readback.cpp
   gpu/shader_library.cpp
+  gpu/shader_reflection.cpp
   gpu/validation_log.cpp
   gpu/vk_check.cpp
   graph/access_info.cpp
+  graph/blackboard.cpp
   graph/compile_barriers.cpp
   graph/compile_cull_order.cpp
   graph/compile_lifetimes.cpp
@@ -32,6 +44,7 @@ add_library(glint_engine
   graph/executor.cpp
   graph/executor_checks.cpp
   graph/frame_slot.cpp
+  graph/pass_bindings.cpp
   graph/graph_export.cpp
   graph/pass_context.cpp
   graph/render_graph.cpp
@@ -61,15 +74,18 @@ add_library(glint::engine ALIAS glint_engine)
 target_include_directories(glint_engine PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
 glint_public_headers(glint_engine BASE_DIR ${CMAKE_CURRENT_SOURCE_DIR} HEADERS
   core/error.h core/log.h
-  gpu/buffer.h gpu/context.h gpu/format.h gpu/gpu_timer.h gpu/host_device.h gpu/image.h gpu/memory.h
-  gpu/pipeline.h gpu/readback.h gpu/shader_library.h gpu/validation_log.h
-  graph/compiled_graph.h graph/compiler.h graph/executor.h graph/frame_slot.h graph/graph_desc.h
-  graph/graph_export.h graph/graph_types.h graph/pass_context.h graph/render_graph.h
+  gpu/barrier.h gpu/buffer.h gpu/context.h gpu/format.h gpu/gpu_timer.h gpu/host_device.h gpu/image.h gpu/memory.h
+  gpu/pipeline.h gpu/readback.h gpu/shader_library.h gpu/shader_reflection.h gpu/validation_log.h
+  graph/blackboard.h graph/compiled_graph.h graph/compiler.h graph/executor.h graph/frame_slot.h graph/graph_desc.h
+  graph/graph_export.h graph/graph_types.h graph/pass_bindings.h graph/pass_context.h
+  graph/render_graph.h
   io/hdr_image.h io/image_convert.h io/png.h
   scene/builtin_scenes.h scene/frame_uniforms.h scene/gltf_loader.h scene/mesh_builders.h scene/scene.h
   scene/scene_gpu.h)
 set_target_properties(glint_engine PROPERTIES EXPORT_NAME engine)
 target_link_libraries(glint_engine
   PUBLIC Vulkan::Vulkan glm::glm spdlog::spdlog TinyGLTF::TinyGLTF
-  PRIVATE glint_warnings glint_shaders nlohmann_json::nlohmann_json ${GLINT_STB_LIBRARY})
+  PRIVATE glint_warnings glint_shaders nlohmann_json::nlohmann_json ${GLINT_STB_LIBRARY}
+          ${GLINT_SPIRV_CROSS_LIBRARY})
+target_include_directories(glint_engine PRIVATE ${GLINT_SPIRV_CROSS_INCLUDE_DIR})
 install(TARGETS glint_engine EXPORT glintTargets ARCHIVE DESTINATION lib)

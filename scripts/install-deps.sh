@@ -9,6 +9,8 @@ packages=(
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers vulkan-tools
   glslang-tools libglm-dev libtinygltf-dev nlohmann-json3-dev libspdlog-dev libfmt-dev
   libgtest-dev libgmock-dev libstb-dev libcli11-dev libbenchmark-dev
+  # SPIR-V reflection of every shader's bindings (engine/gpu/shader_reflection.cpp)
+  libspirv-cross-c-shared-dev
   # The asan preset (CI): clang 14, its sanitizer and libFuzzer runtimes, llvm-symbolizer.
   clang-14 libclang-rt-14-dev llvm-14
   # glint-view: window, panel, and its CTests under a virtual X server

@@ -14,7 +14,7 @@ file(GLOB glint_test_shader_sources CONFIGURE_DEPENDS shaders/*.comp shaders/*.f
 glint_add_shader_library(glint_test_shaders INCLUDE_DIR "${PROJECT_SOURCE_DIR}/shaders/include"
   SOURCES ${glint_test_shader_sources})
 
-add_library(glint_test_support STATIC support/gpu_test.cpp)
+add_library(glint_test_support STATIC support/gpu_test.cpp support/test_passes.cpp)
 target_include_directories(glint_test_support PUBLIC support)
 target_link_libraries(glint_test_support PUBLIC glint::engine GTest::gtest glint_test_shaders PRIVATE glint_warnings)
 

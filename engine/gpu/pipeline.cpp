@@ -51,31 +51,63 @@ struct Specialization {
     VkSpecializationInfo info{};
 };
 
+// The shader's SPIR-V, glint's embedded one when the caller gave none.
+std::span<const uint32_t> spirvOf(const std::string& name, std::span<const uint32_t> code) {
+    return code.empty() ? embeddedShader(name) : code;
+}
+
+VkPipelineShaderStageCreateInfo stageInfo(VkShaderStageFlagBits stage, VkShaderModule module,
+                                          const VkSpecializationInfo* spec) {
+    return {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, stage, module, "main", spec};
+}
+
+VkPipelineColorBlendAttachmentState blendState(BlendMode mode) {
+    VkPipelineColorBlendAttachmentState b{};
+    b.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT |
+                       VK_COLOR_COMPONENT_A_BIT;
+    if (mode == BlendMode::Alpha) {
+        // Colour blends by source alpha, alpha accumulates (Dear ImGui's convention).
+        b.blendEnable = VK_TRUE;
+        b.srcColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA;
+        b.dstColorBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
+        b.colorBlendOp = VK_BLEND_OP_ADD;
+        b.srcAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
+        b.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
+        b.alphaBlendOp = VK_BLEND_OP_ADD;
+    }
+    return b;
+}
+
+ShaderInterface graphicsInterface(const GraphicsPipelineDesc& desc) {
+    return mergeInterfaces(
+        reflectShader(spirvOf(desc.vertexShader, desc.vertexSpirv), desc.vertexShader),
+        reflectShader(spirvOf(desc.fragmentShader, desc.fragmentSpirv), desc.fragmentShader));
+}
+
 } // namespace
 
-PipelineLayout::PipelineLayout(Context& context, const std::vector<DescriptorBinding>& bindings,
-                               VkShaderStageFlags stages, uint32_t pushConstantBytes)
+PipelineLayout::PipelineLayout(Context& context, const ShaderInterface& shaders, VkShaderStageFlags stages)
     : device_(context.device()), stages_(stages) {
     std::vector<VkDescriptorSetLayoutBinding> vkBindings;
-    for (const auto& b : bindings)
+    for (const ShaderBinding& b : shaders.bindings)
         vkBindings.push_back({b.binding, b.type, b.count, stages, nullptr});
     VkDescriptorSetLayoutCreateInfo setInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
     setInfo.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
     setInfo.bindingCount = static_cast<uint32_t>(vkBindings.size());
     setInfo.pBindings = vkBindings.data();
     check(vkCreateDescriptorSetLayout(device_, &setInfo, nullptr, &setLayout_),
-          "vkCreateDescriptorSetLayout");
+          "vkCreateDescriptorSetLayout(" + shaders.shader + ")");
 
-    VkPushConstantRange range{stages, 0, pushConstantBytes};
+    VkPushConstantRange range{stages, 0, shaders.pushConstantBytes};
     VkPipelineLayoutCreateInfo info{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
     info.setLayoutCount = 1;
     info.pSetLayouts = &setLayout_;
-    info.pushConstantRangeCount = pushConstantBytes > 0 ? 1 : 0;
+    info.pushConstantRangeCount = shaders.pushConstantBytes > 0 ? 1 : 0;
     info.pPushConstantRanges = &range;
     const VkResult r = vkCreatePipelineLayout(device_, &info, nullptr, &layout_);
     if (r != VK_SUCCESS) {
         vkDestroyDescriptorSetLayout(device_, setLayout_, nullptr);
-        check(r, "vkCreatePipelineLayout");
+        check(r, "vkCreatePipelineLayout(" + shaders.shader + ")");
     }
 }
 
@@ -84,56 +116,49 @@ PipelineLayout::~PipelineLayout() {
     vkDestroyDescriptorSetLayout(device_, setLayout_, nullptr);
 }
 
-ComputePipeline::ComputePipeline(Context& context, const std::string& shader,
-                                 const std::vector<DescriptorBinding>& bindings, uint32_t pushConstantBytes,
-                                 const std::vector<SpecializationConstant>& constants)
-    : ComputePipeline(context, std::span<const uint32_t>{}, bindings, pushConstantBytes, constants, shader) {}
+Pipeline::Pipeline(Context& context, ShaderInterface shaders, VkShaderStageFlags stages,
+                   VkPipelineBindPoint bindPoint)
+    : device_(context.device()), interface_(std::move(shaders)), layout_(context, interface_, stages),
+      bindPoint_(bindPoint) {}
 
-ComputePipeline::ComputePipeline(Context& context, std::span<const uint32_t> spirv,
-                                 const std::vector<DescriptorBinding>& bindings, uint32_t pushConstantBytes,
-                                 const std::vector<SpecializationConstant>& constants,
-                                 const std::string& shader)
-    : device_(context.device()), layout_(context, bindings, VK_SHADER_STAGE_COMPUTE_BIT, pushConstantBytes) {
-    ShaderModule module(device_, shader, spirv);
-    Specialization spec(constants);
-    VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
-    info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
-    info.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
-    info.stage.module = module.handle();
-    info.stage.pName = "main";
-    info.stage.pSpecializationInfo = spec.get();
-    info.layout = layout_.handle();
-    check(vkCreateComputePipelines(device_, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline_),
-          "vkCreateComputePipelines(" + shader + ")");
-    setDebugName(context, VK_OBJECT_TYPE_PIPELINE, reinterpret_cast<uint64_t>(pipeline_), shader);
-}
-
-ComputePipeline::~ComputePipeline() {
+Pipeline::~Pipeline() {
     vkDestroyPipeline(device_, pipeline_, nullptr);
 }
 
+void Pipeline::adopt(Context& context, VkPipeline pipeline) {
+    pipeline_ = pipeline;
+    setDebugName(context, VK_OBJECT_TYPE_PIPELINE, reinterpret_cast<uint64_t>(pipeline_), interface_.shader);
+}
+
+ComputePipeline::ComputePipeline(Context& context, const std::string& shader,
+                                 const std::vector<SpecializationConstant>& constants)
+    : ComputePipeline(context, std::span<const uint32_t>{}, constants, shader) {}
+
+ComputePipeline::ComputePipeline(Context& context, std::span<const uint32_t> spirv,
+                                 const std::vector<SpecializationConstant>& constants,
+                                 const std::string& shader)
+    : Pipeline(context, reflectShader(spirvOf(shader, spirv), shader), VK_SHADER_STAGE_COMPUTE_BIT,
+               VK_PIPELINE_BIND_POINT_COMPUTE) {
+    ShaderModule module(context.device(), shader, spirv);
+    Specialization spec(constants);
+    VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
+    info.stage = stageInfo(VK_SHADER_STAGE_COMPUTE_BIT, module.handle(), spec.get());
+    info.layout = layout();
+    VkPipeline pipeline = VK_NULL_HANDLE;
+    check(vkCreateComputePipelines(context.device(), VK_NULL_HANDLE, 1, &info, nullptr, &pipeline),
+          "vkCreateComputePipelines(" + shader + ")");
+    adopt(context, pipeline);
+}
+
 GraphicsPipeline::GraphicsPipeline(Context& context, const GraphicsPipelineDesc& desc)
-    : device_(context.device()),
-      layout_(context, desc.bindings, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT,
-              desc.pushConstantBytes) {
-    ShaderModule vertex(device_, desc.vertexShader, desc.vertexSpirv);
-    ShaderModule fragment(device_, desc.fragmentShader, desc.fragmentSpirv);
+    : Pipeline(context, graphicsInterface(desc), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT,
+               VK_PIPELINE_BIND_POINT_GRAPHICS) {
+    ShaderModule vertex(context.device(), desc.vertexShader, desc.vertexSpirv);
+    ShaderModule fragment(context.device(), desc.fragmentShader, desc.fragmentSpirv);
     Specialization spec(desc.constants);
-    VkPipelineShaderStageCreateInfo stages[2]{};
-    stages[0] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
-                 nullptr,
-                 0,
-                 VK_SHADER_STAGE_VERTEX_BIT,
-                 vertex.handle(),
-                 "main",
-                 spec.get()};
-    stages[1] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
-                 nullptr,
-                 0,
-                 VK_SHADER_STAGE_FRAGMENT_BIT,
-                 fragment.handle(),
-                 "main",
-                 spec.get()};
+    const VkPipelineShaderStageCreateInfo stages[2] = {
+        stageInfo(VK_SHADER_STAGE_VERTEX_BIT, vertex.handle(), spec.get()),
+        stageInfo(VK_SHADER_STAGE_FRAGMENT_BIT, fragment.handle(), spec.get())};
 
     VkPipelineVertexInputStateCreateInfo vertexInput{
         VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
@@ -160,10 +185,8 @@ GraphicsPipeline::GraphicsPipeline(Context& context, const GraphicsPipelineDesc&
     depth.depthTestEnable = desc.depthTest;
     depth.depthWriteEnable = desc.depthWrite;
     depth.depthCompareOp = desc.depthCompare;
-    std::vector<VkPipelineColorBlendAttachmentState> blends(desc.colorFormats.size());
-    for (auto& b : blends)
-        b.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT |
-                           VK_COLOR_COMPONENT_A_BIT;
+    const std::vector<VkPipelineColorBlendAttachmentState> blends(desc.colorFormats.size(),
+                                                                  blendState(desc.blend));
     VkPipelineColorBlendStateCreateInfo blend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
     blend.attachmentCount = static_cast<uint32_t>(blends.size());
     blend.pAttachments = blends.data();
@@ -188,15 +211,11 @@ GraphicsPipeline::GraphicsPipeline(Context& context, const GraphicsPipelineDesc&
     info.pDepthStencilState = &depth;
     info.pColorBlendState = &blend;
     info.pDynamicState = &dynamic;
-    info.layout = layout_.handle();
-    check(vkCreateGraphicsPipelines(device_, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline_),
+    info.layout = layout();
+    VkPipeline pipeline = VK_NULL_HANDLE;
+    check(vkCreateGraphicsPipelines(context.device(), VK_NULL_HANDLE, 1, &info, nullptr, &pipeline),
           "vkCreateGraphicsPipelines(" + desc.vertexShader + ", " + desc.fragmentShader + ")");
-    setDebugName(context, VK_OBJECT_TYPE_PIPELINE, reinterpret_cast<uint64_t>(pipeline_),
-                 desc.fragmentShader);
-}
-
-GraphicsPipeline::~GraphicsPipeline() {
-    vkDestroyPipeline(device_, pipeline_, nullptr);
+    adopt(context, pipeline);
 }
 
 DescriptorWriter& DescriptorWriter::add(uint32_t binding, VkDescriptorType type) {

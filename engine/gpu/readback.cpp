@@ -1,5 +1,6 @@
 #include "gpu/readback.h"
 
+#include "gpu/barrier.h"
 #include "gpu/buffer.h"
 #include "gpu/context.h"
 #include "gpu/format.h"
@@ -23,19 +24,14 @@ HostImage readImage(Context& context, const Image& image, VkImageLayout layout, 
     const VkImageAspectFlags aspect = aspectFlags(out.format) & ~VK_IMAGE_ASPECT_STENCIL_BIT;
     const VkImageSubresourceRange range{aspectFlags(out.format), mip, 1, 0, 1};
     context.submitAndWait([&](VkCommandBuffer cmd) {
-        VkImageMemoryBarrier2 toCopy{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
-        toCopy.srcStageMask = stage;
-        toCopy.srcAccessMask = access;
-        toCopy.dstStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
-        toCopy.dstAccessMask = VK_ACCESS_2_TRANSFER_READ_BIT;
-        toCopy.oldLayout = layout;
-        toCopy.newLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
-        toCopy.image = image.handle();
-        toCopy.subresourceRange = range;
-        VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-        dep.imageMemoryBarrierCount = 1;
-        dep.pImageMemoryBarriers = &toCopy;
-        vkCmdPipelineBarrier2(cmd, &dep);
+        cmdBarrier(cmd, ImageBarrierDesc{.image = image.handle(),
+                                         .range = range,
+                                         .srcStage = stage,
+                                         .srcAccess = access,
+                                         .dstStage = VK_PIPELINE_STAGE_2_COPY_BIT,
+                                         .dstAccess = VK_ACCESS_2_TRANSFER_READ_BIT,
+                                         .oldLayout = layout,
+                                         .newLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL});
 
         VkBufferImageCopy region{};
         region.imageSubresource = {aspect, mip, 0, 1};
@@ -43,24 +39,19 @@ HostImage readImage(Context& context, const Image& image, VkImageLayout layout, 
         vkCmdCopyImageToBuffer(cmd, image.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, staging.handle(), 1,
                                &region);
 
-        VkImageMemoryBarrier2 back = toCopy;
-        back.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
-        back.srcAccessMask = 0;
-        back.dstStageMask = stage;
-        back.dstAccessMask = access;
-        back.oldLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
-        back.newLayout = layout;
-        VkBufferMemoryBarrier2 host{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER_2};
-        host.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
-        host.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-        host.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
-        host.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
-        host.buffer = staging.handle();
-        host.size = VK_WHOLE_SIZE;
-        dep.pImageMemoryBarriers = &back;
-        dep.bufferMemoryBarrierCount = 1;
-        dep.pBufferMemoryBarriers = &host;
-        vkCmdPipelineBarrier2(cmd, &dep);
+        const VkImageMemoryBarrier2 back = imageBarrier({.image = image.handle(),
+                                                         .range = range,
+                                                         .srcStage = VK_PIPELINE_STAGE_2_COPY_BIT,
+                                                         .dstStage = stage,
+                                                         .dstAccess = access,
+                                                         .oldLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                                                         .newLayout = layout});
+        const VkBufferMemoryBarrier2 host = bufferBarrier({.buffer = staging.handle(),
+                                                           .srcStage = VK_PIPELINE_STAGE_2_COPY_BIT,
+                                                           .srcAccess = VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                                                           .dstStage = VK_PIPELINE_STAGE_2_HOST_BIT,
+                                                           .dstAccess = VK_ACCESS_2_HOST_READ_BIT});
+        cmdBarriers(cmd, {&back, 1}, {&host, 1});
     });
     out.bytes.resize(bytes);
     std::memcpy(out.bytes.data(), staging.mapped(), bytes);

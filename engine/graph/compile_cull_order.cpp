@@ -140,7 +140,6 @@ void order(const GraphDesc& desc, Workspace& ws, const std::vector<bool>& culled
             graph.passes.emplace_back();
         PassPlan& plan = graph.passes[count++];
         plan.pass = p;
-        plan.queue = desc.passes[p].queue;
         plan.barriers.images.clear();
         plan.barriers.buffers.clear();
         plan.attachments.clear();

@@ -53,7 +53,6 @@ struct PassPlan {
     BarrierBatch barriers; // recorded as one vkCmdPipelineBarrier2 before the pass
     std::vector<AttachmentPlan> attachments;
     Extent renderExtent; // for graphics passes with attachments
-    uint32_t queue = 0;
     bool operator==(const PassPlan&) const = default;
 };
 

@@ -1,7 +1,10 @@
 #pragma once
 // The graph compiler: plain data in (GraphDesc), plan out (CompiledGraph), no Vulkan
-// calls. Its phases run in this order, each in its own file:
-//   validate -> cull -> order -> lifetimes -> barrier plan -> memory plan
+// calls. Its phases run in this order:
+//   validate (compile_validate.cpp; its declaration and content checks in
+//   compile_declarations.cpp and compile_content.cpp) -> cull and order (both in
+//   compile_cull_order.cpp) -> lifetimes (compile_lifetimes.cpp) -> barrier plan
+//   (compile_barriers.cpp) -> memory plan (compile_memory.cpp)
 #include "core/error.h"
 #include "graph/compiled_graph.h"
 #include "graph/graph_desc.h"

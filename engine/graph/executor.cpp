@@ -1,6 +1,7 @@
 #include "graph/executor.h"
 
 #include "core/log.h"
+#include "gpu/barrier.h"
 #include "gpu/buffer.h"
 #include "gpu/context.h"
 #include "gpu/format.h"
@@ -25,35 +26,22 @@ void recordBarriers(VkCommandBuffer cmd, const BarrierBatch& batch,
     std::vector<VkBufferMemoryBarrier2> buffers;
     for (const ImageBarrier& b : batch.images) {
         const gpu::Image& image = *physical[b.resource].image;
-        VkImageMemoryBarrier2 v{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
-        v.srcStageMask = b.srcStage;
-        v.srcAccessMask = b.srcAccess;
-        v.dstStageMask = b.dstStage;
-        v.dstAccessMask = b.dstAccess;
-        v.oldLayout = b.oldLayout;
-        v.newLayout = b.newLayout;
-        v.srcQueueFamilyIndex = v.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-        v.image = image.handle();
-        v.subresourceRange = rangeOf(image, b.baseMip, b.mipCount);
-        images.push_back(v);
+        images.push_back(gpu::imageBarrier({.image = image.handle(),
+                                            .range = rangeOf(image, b.baseMip, b.mipCount),
+                                            .srcStage = b.srcStage,
+                                            .srcAccess = b.srcAccess,
+                                            .dstStage = b.dstStage,
+                                            .dstAccess = b.dstAccess,
+                                            .oldLayout = b.oldLayout,
+                                            .newLayout = b.newLayout}));
     }
-    for (const BufferBarrier& b : batch.buffers) {
-        VkBufferMemoryBarrier2 v{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER_2};
-        v.srcStageMask = b.srcStage;
-        v.srcAccessMask = b.srcAccess;
-        v.dstStageMask = b.dstStage;
-        v.dstAccessMask = b.dstAccess;
-        v.srcQueueFamilyIndex = v.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-        v.buffer = physical[b.resource].buffer->handle();
-        v.size = VK_WHOLE_SIZE;
-        buffers.push_back(v);
-    }
-    VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-    dep.imageMemoryBarrierCount = static_cast<uint32_t>(images.size());
-    dep.pImageMemoryBarriers = images.data();
-    dep.bufferMemoryBarrierCount = static_cast<uint32_t>(buffers.size());
-    dep.pBufferMemoryBarriers = buffers.data();
-    vkCmdPipelineBarrier2(cmd, &dep);
+    for (const BufferBarrier& b : batch.buffers)
+        buffers.push_back(gpu::bufferBarrier({.buffer = physical[b.resource].buffer->handle(),
+                                              .srcStage = b.srcStage,
+                                              .srcAccess = b.srcAccess,
+                                              .dstStage = b.dstStage,
+                                              .dstAccess = b.dstAccess}));
+    gpu::cmdBarriers(cmd, images, buffers);
 }
 
 // A history's identity across frames: its name (unique per graph) and its shape. Usage
@@ -139,16 +127,11 @@ void GraphExecutor::bindHistories(const RenderGraph& graph, VkCommandBuffer cmd)
         // First frame: the history holds zeros, in the layout the plan expects it in.
         gpu::Image& image = *pair.images[1];
         const VkImageSubresourceRange range = image.fullRange();
-        VkImageMemoryBarrier2 toClear{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
-        toClear.dstStageMask = VK_PIPELINE_STAGE_2_CLEAR_BIT;
-        toClear.dstAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-        toClear.newLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
-        toClear.image = image.handle();
-        toClear.subresourceRange = range;
-        VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-        dep.imageMemoryBarrierCount = 1;
-        dep.pImageMemoryBarriers = &toClear;
-        vkCmdPipelineBarrier2(cmd, &dep);
+        gpu::cmdBarrier(cmd, {.image = image.handle(),
+                              .range = range,
+                              .dstStage = VK_PIPELINE_STAGE_2_CLEAR_BIT,
+                              .dstAccess = VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                              .newLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL});
         if (gpu::isDepthFormat(image.desc().format)) {
             VkClearDepthStencilValue zero{0.0f, 0};
             vkCmdClearDepthStencilImage(cmd, image.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &zero, 1,
@@ -157,15 +140,14 @@ void GraphExecutor::bindHistories(const RenderGraph& graph, VkCommandBuffer cmd)
             VkClearColorValue zero{};
             vkCmdClearColorImage(cmd, image.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &zero, 1, &range);
         }
-        VkImageMemoryBarrier2 toHistory = toClear;
-        toHistory.srcStageMask = VK_PIPELINE_STAGE_2_CLEAR_BIT;
-        toHistory.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-        toHistory.dstStageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
-        toHistory.dstAccessMask = VK_ACCESS_2_MEMORY_READ_BIT;
-        toHistory.oldLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
-        toHistory.newLayout = decl.historyLayout;
-        dep.pImageMemoryBarriers = &toHistory;
-        vkCmdPipelineBarrier2(cmd, &dep);
+        gpu::cmdBarrier(cmd, {.image = image.handle(),
+                              .range = range,
+                              .srcStage = VK_PIPELINE_STAGE_2_CLEAR_BIT,
+                              .srcAccess = VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                              .dstStage = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
+                              .dstAccess = VK_ACCESS_2_MEMORY_READ_BIT,
+                              .oldLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                              .newLayout = decl.historyLayout});
         pair.initialized = true;
     }
 }
@@ -226,7 +208,7 @@ void GraphExecutor::recordCommands(const RenderGraph& graph, VkCommandBuffer cmd
             vkCmdSetViewport(cmd, 0, 1, &viewport);
             vkCmdSetScissor(cmd, 0, 1, &scissor);
         }
-        PassContext ctx(context_, cmd, physical_, pass, plan.renderExtent, &uploads);
+        PassContext ctx(context_, cmd, physical_, pass, &uploads);
         if (const ExecuteFn& fn = graph.executeFn(plan.pass))
             fn(ctx);
         if (rendering)
@@ -297,9 +279,7 @@ bool GraphExecutor::readTimings(FrameSlot& slot, bool wait) {
     slot.timingsPending = false;
     timings_.clear();
     frameMilliseconds_ = regions->front().milliseconds; // region 0 spans the frame
-    for (std::size_t i = 1; i < regions->size(); ++i)
-        timings_.push_back({(*regions)[i].name, (*regions)[i].milliseconds, (*regions)[i].beginTicks,
-                            (*regions)[i].endTicks});
+    timings_.assign(regions->begin() + 1, regions->end());
     return true;
 }
 

@@ -30,12 +30,8 @@ struct ExecuteOptions {
     bool aliasing = true; // off: every transient resource gets memory of its own (debugging)
 };
 
-struct PassTiming {
-    std::string name;
-    double milliseconds = 0.0;
-    uint64_t beginTicks = 0;
-    uint64_t endTicks = 0;
-};
+// One pass's GPU time: the timer's region, named after the pass.
+using PassTiming = gpu::TimedRegion;
 
 constexpr uint32_t kDefaultFramesInFlight = 2;
 

@@ -40,7 +40,6 @@ struct PassDecl {
     PassKind kind = PassKind::Compute;
     std::vector<AccessDecl> accesses;
     bool sideEffect = false; // never culled (e.g. writes outside the graph, readbacks)
-    uint32_t queue = 0;      // one queue today; kept in the plan for async compute later
 };
 
 struct OutputDecl {

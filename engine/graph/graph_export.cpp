@@ -165,7 +165,6 @@ std::string exportJson(const GraphDesc& desc, const CompiledGraph& graph) {
         nlohmann::json j{{"name", pass.name},
                          {"kind", kindName(pass.kind)},
                          {"culled", bool(graph.culled[p])},
-                         {"queue", pass.queue},
                          {"sideEffect", pass.sideEffect}};
         for (const AccessDecl& a : pass.accesses)
             j["accesses"].push_back(

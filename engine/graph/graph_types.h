@@ -75,7 +75,6 @@ struct SubresourceRange {
     uint32_t baseMip = 0;
     uint32_t mipCount = kAllMips;
     static SubresourceRange mip(uint32_t level) { return {level, 1}; }
-    static SubresourceRange all() { return {}; }
 };
 
 // The state an imported resource arrives in and must be left in at the end of the graph.

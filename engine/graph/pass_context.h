@@ -1,6 +1,7 @@
 #pragma once
 // What a pass's execute step sees: the command buffer and the physical resources behind
 // its handles. Barriers and render pass begin/end are already recorded by the graph.
+#include "graph/pass_bindings.h"
 #include "graph/render_graph.h"
 
 #include <string>
@@ -35,15 +36,14 @@ struct PhysicalResource {
 class PassContext {
 public:
     PassContext(gpu::Context& gpu, VkCommandBuffer cmd, const std::vector<PhysicalResource>& resources,
-                const PassDecl& pass, Extent renderExtent, FrameUploads* uploads = nullptr)
-        : gpu_(gpu), cmd_(cmd), resources_(resources), pass_(pass), renderExtent_(renderExtent),
-          uploads_(uploads) {}
+                const PassDecl& pass, FrameUploads* uploads = nullptr)
+        : gpu_(gpu), cmd_(cmd), resources_(resources), pass_(pass), uploads_(uploads) {}
 
     gpu::Context& gpu() const { return gpu_; }
     VkCommandBuffer cmd() const { return cmd_; }
-    const std::string& passName() const { return pass_.name; }
-    // Size of the attachments of a graphics pass (the viewport the graph set).
-    Extent renderExtent() const { return renderExtent_; }
+    // Binds `pipeline` and returns its bindings, filled by the shader's names
+    // (graph/pass_bindings.h) and pushed by commit().
+    PassBindings bindPipeline(const gpu::Pipeline& pipeline) const { return PassBindings(*this, pipeline); }
 
     gpu::Image& image(TextureHandle texture) const;
     VkImageView view(TextureHandle texture) const;
@@ -58,12 +58,12 @@ public:
     }
 
 private:
+    friend class PassBindings;
     const PhysicalResource& physical(ResourceId id, const char* what) const;
     gpu::Context& gpu_;
     VkCommandBuffer cmd_;
     const std::vector<PhysicalResource>& resources_;
     const PassDecl& pass_;
-    Extent renderExtent_;
     FrameUploads* uploads_;
 };
 

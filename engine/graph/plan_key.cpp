@@ -104,7 +104,7 @@ uint64_t planKey(const GraphDesc& desc, const CompileOptions& options) {
     h.add(uint64_t(desc.passes.size()));
     for (const PassDecl& p : desc.passes) {
         h.add(p.name);
-        h.add2(uint32_t(p.kind) | uint32_t(p.sideEffect) << 8, p.queue);
+        h.add(uint64_t(uint32_t(p.kind) | uint32_t(p.sideEffect) << 8));
         h.add(uint64_t(p.accesses.size()));
         for (const AccessDecl& a : p.accesses)
             addAccess(h, a);

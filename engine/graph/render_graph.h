@@ -110,15 +110,6 @@ public:
     HistoryTexture createHistoryTexture(std::string name, const TextureDesc& desc,
                                         VkImageLayout historyLayout = VK_IMAGE_LAYOUT_READ_ONLY_OPTIMAL);
 
-    // Data holds the pass's handles: filled by setup, read by execute.
-    template <class Data, class Setup, class Execute>
-    const Data& addPass(std::string name, PassKind kind, Setup&& setup, Execute&& execute) {
-        auto data = std::make_shared<Data>();
-        addPass(
-            std::move(name), kind, [&](PassBuilder& builder) { setup(builder, *data); },
-            [data, exec = std::forward<Execute>(execute)](PassContext& ctx) { exec(*data, ctx); });
-        return *data;
-    }
     PassId addPass(std::string name, PassKind kind, const std::function<void(PassBuilder&)>& setup,
                    ExecuteFn execute);
 

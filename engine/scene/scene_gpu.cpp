@@ -1,6 +1,7 @@
 #include "scene/scene_gpu.h"
 
 #include "core/error.h"
+#include "gpu/barrier.h"
 #include "gpu/context.h"
 
 #include <cstring>
@@ -17,17 +18,14 @@ std::unique_ptr<gpu::Buffer> deviceBuffer(gpu::Context& ctx, const void* data, V
     ctx.submitAndWait([&](VkCommandBuffer cmd) {
         const VkBufferCopy region{0, 0, bytes};
         vkCmdCopyBuffer(cmd, staging.handle(), buffer->handle(), 1, &region);
-        VkBufferMemoryBarrier2 b{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER_2};
-        b.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
-        b.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-        b.dstStageMask = VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT | VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT;
-        b.dstAccessMask = VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT | VK_ACCESS_2_INDEX_READ_BIT;
-        b.buffer = buffer->handle();
-        b.size = VK_WHOLE_SIZE;
-        VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-        dep.bufferMemoryBarrierCount = 1;
-        dep.pBufferMemoryBarriers = &b;
-        vkCmdPipelineBarrier2(cmd, &dep);
+        gpu::cmdBarrier(cmd,
+                        gpu::BufferBarrierDesc{.buffer = buffer->handle(),
+                                               .srcStage = VK_PIPELINE_STAGE_2_COPY_BIT,
+                                               .srcAccess = VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                                               .dstStage = VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT |
+                                                           VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT,
+                                               .dstAccess = VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT |
+                                                            VK_ACCESS_2_INDEX_READ_BIT});
     });
     return buffer;
 }
@@ -52,29 +50,25 @@ std::unique_ptr<gpu::Image> uploadTexture(gpu::Context& ctx, const TextureData& 
     gpu::Buffer staging(ctx, t.rgba8.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT, gpu::MemoryUsage::Upload);
     staging.upload(t.rgba8.data(), t.rgba8.size());
     ctx.submitAndWait([&](VkCommandBuffer cmd) {
-        VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
-        b.dstStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
-        b.dstAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-        b.newLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
-        b.image = image->handle();
-        b.subresourceRange = image->fullRange();
-        VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-        dep.imageMemoryBarrierCount = 1;
-        dep.pImageMemoryBarriers = &b;
-        vkCmdPipelineBarrier2(cmd, &dep);
+        gpu::cmdBarrier(cmd, gpu::ImageBarrierDesc{.image = image->handle(),
+                                                   .range = image->fullRange(),
+                                                   .dstStage = VK_PIPELINE_STAGE_2_COPY_BIT,
+                                                   .dstAccess = VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                                                   .newLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL});
         VkBufferImageCopy region{};
         region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
         region.imageExtent = {t.width, t.height, 1};
         vkCmdCopyBufferToImage(cmd, staging.handle(), image->handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                                1, &region);
         // From here on the texture is read-only, in the layout every scene shader samples it in.
-        b.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
-        b.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-        b.dstStageMask = VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT;
-        b.dstAccessMask = VK_ACCESS_2_SHADER_SAMPLED_READ_BIT;
-        b.oldLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
-        b.newLayout = VK_IMAGE_LAYOUT_READ_ONLY_OPTIMAL;
-        vkCmdPipelineBarrier2(cmd, &dep);
+        gpu::cmdBarrier(cmd, gpu::ImageBarrierDesc{.image = image->handle(),
+                                                   .range = image->fullRange(),
+                                                   .srcStage = VK_PIPELINE_STAGE_2_COPY_BIT,
+                                                   .srcAccess = VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                                                   .dstStage = VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                                                   .dstAccess = VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,
+                                                   .oldLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                                                   .newLayout = VK_IMAGE_LAYOUT_READ_ONLY_OPTIMAL});
     });
     return image;
 }

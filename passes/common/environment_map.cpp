@@ -115,15 +115,9 @@ void EnvironmentMap::bake(gpu::Context& context, const io::HdrImage& image) {
     gpu::Buffer staging(context, texels.size() * sizeof(uint16_t), VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
                         gpu::MemoryUsage::Upload);
     staging.upload(texels.data(), texels.size() * sizeof(uint16_t));
-    const gpu::ComputePipeline downsample(
-        context, "environment_downsample.comp",
-        {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}, {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}}, 0);
-    const std::vector<gpu::DescriptorBinding> prefilterBindings{
-        {0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}};
-    const gpu::ComputePipeline specularFilter(context, "environment_prefilter.comp", prefilterBindings,
-                                              sizeof(PrefilterParams), {{0, 0u}});
-    const gpu::ComputePipeline irradianceFilter(context, "environment_prefilter.comp", prefilterBindings,
-                                                sizeof(PrefilterParams), {{0, 1u}});
+    const gpu::ComputePipeline downsample(context, "environment_downsample.comp");
+    const gpu::ComputePipeline specularFilter(context, "environment_prefilter.comp", {{0, 0u}});
+    const gpu::ComputePipeline irradianceFilter(context, "environment_prefilter.comp", {{0, 1u}});
 
     RenderGraph graph({irradiance_->desc().width, irradiance_->desc().height});
     BufferHandle upload = graph.importBuffer("environment-upload", staging, ImportedState::hostWritten());
@@ -152,11 +146,10 @@ void EnvironmentMap::bake(gpu::Context& context, const io::HdrImage& image) {
                 radiance = b.writeStorage(radiance, SubresourceRange::mip(mip));
             },
             [&downsample, radiance, mip](PassContext& ctx) {
-                vkCmdBindPipeline(ctx.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, downsample.handle());
-                gpu::DescriptorWriter()
-                    .storageImage(0, ctx.mipView(radiance, mip - 1))
-                    .storageImage(1, ctx.mipView(radiance, mip))
-                    .push(ctx.gpu(), ctx.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, downsample.layout());
+                ctx.bindPipeline(downsample)
+                    .bindMip("sourceImage", radiance, mip - 1)
+                    .bindMip("destinationImage", radiance, mip)
+                    .commit();
                 dispatchFor(ctx.cmd(), ctx.extent(radiance, mip));
             });
     auto prefilter = [&](const std::string& name, const gpu::ComputePipeline& pipeline, TextureHandle& target,
@@ -168,13 +161,13 @@ void EnvironmentMap::bake(gpu::Context& context, const io::HdrImage& image) {
                 target = b.writeStorage(target, SubresourceRange::mip(mip));
             },
             [this, &pipeline, radiance, target, mip, params](PassContext& ctx) {
-                vkCmdBindPipeline(ctx.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.handle());
-                gpu::DescriptorWriter()
-                    .sampledImage(0, ctx.view(radiance), sampler_, VK_IMAGE_LAYOUT_READ_ONLY_OPTIMAL)
-                    .storageImage(1, ctx.mipView(target, mip))
-                    .push(ctx.gpu(), ctx.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.layout());
-                vkCmdPushConstants(ctx.cmd(), pipeline.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0,
-                                   sizeof(params), &params);
+                // The environment's own sampler (linear mips, repeating around the horizon).
+                ctx.bindPipeline(pipeline)
+                    .bindExternal("radianceTexture", ctx.view(radiance), VK_IMAGE_LAYOUT_READ_ONLY_OPTIMAL,
+                                  sampler_)
+                    .bindMip("destinationImage", target, mip)
+                    .pushConstants(params)
+                    .commit();
                 dispatchFor(ctx.cmd(), ctx.extent(target, mip));
             });
     };
@@ -188,27 +181,19 @@ void EnvironmentMap::bake(gpu::Context& context, const io::HdrImage& image) {
     executor.execute(graph);
 }
 
-std::vector<gpu::DescriptorBinding> environmentBindings(uint32_t first) {
-    return {{first, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
-            {first + 1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
-            {first + 2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}};
-}
-
 gpu::SpecializationConstant environmentConstant(const EnvironmentMap* map) {
     return {kEnvironmentConstantId, map ? 1u : 0u};
 }
 
-void bindEnvironment(gpu::DescriptorWriter& writer, uint32_t first, const EnvironmentMap* map,
-                     VkImageView standIn, VkSampler standInSampler) {
+void bindEnvironment(graph::PassBindings& bindings, const EnvironmentMap* map, VkImageView standIn,
+                     VkSampler standInSampler) {
     const VkImageLayout ro = VK_IMAGE_LAYOUT_READ_ONLY_OPTIMAL;
-    if (!map) {
-        for (uint32_t i = 0; i < 3; ++i)
-            writer.sampledImage(first + i, standIn, standInSampler, ro);
-        return;
-    }
-    writer.sampledImage(first, map->radiance().view(), map->sampler(), ro)
-        .sampledImage(first + 1, map->specular().view(), map->sampler(), ro)
-        .sampledImage(first + 2, map->irradiance().view(), map->sampler(), ro);
+    const char* names[3] = {"environmentRadianceMap", "environmentSpecularMap", "environmentIrradianceMap"};
+    const gpu::Image* images[3] = {map ? &map->radiance() : nullptr, map ? &map->specular() : nullptr,
+                                   map ? &map->irradiance() : nullptr};
+    for (int i = 0; i < 3; ++i)
+        bindings.bindExternal(names[i], map ? images[i]->view() : standIn, ro,
+                              map ? map->sampler() : standInSampler);
 }
 
 } // namespace glint::passes

@@ -9,6 +9,7 @@
 // shaders/include/environment.glsl.
 #include "gpu/image.h"
 #include "gpu/pipeline.h"
+#include "graph/pass_bindings.h"
 #include "io/hdr_image.h"
 
 #include <memory>
@@ -58,15 +59,15 @@ private:
     VkSampler sampler_ = VK_NULL_HANDLE;
 };
 
-// What a pass that shades with the environment adds to its pipeline and descriptors
-// (shaders define GLINT_ENVIRONMENT_BINDING = `first`, see environment.glsl).
-std::vector<gpu::DescriptorBinding> environmentBindings(uint32_t first);
+// What a pass that shades with the environment adds to its pipeline and bindings (its
+// shaders define GLINT_ENVIRONMENT_BINDING, see environment.glsl; the layout comes from
+// their reflection).
 // Specialization constant 64 (kEnvironmentMap): on when `map` is given.
 gpu::SpecializationConstant environmentConstant(const EnvironmentMap* map);
-// Binds the map at first..first+2. Without a map the shader never reads those bindings
+// Binds environment.glsl's three maps by name. Without a map the shader never reads them
 // (kEnvironmentMap is off), but every binding of the pipeline needs a valid descriptor:
 // `standIn`, any sampled view the pass already reads in READ_ONLY_OPTIMAL, fills them.
-void bindEnvironment(gpu::DescriptorWriter& writer, uint32_t first, const EnvironmentMap* map,
-                     VkImageView standIn, VkSampler standInSampler);
+void bindEnvironment(graph::PassBindings& bindings, const EnvironmentMap* map, VkImageView standIn,
+                     VkSampler standInSampler);
 
 } // namespace glint::passes

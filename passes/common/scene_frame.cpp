@@ -1,43 +1,60 @@
 #include "common/scene_frame.h"
 
+#include "common/frame_entries.h"
+
 namespace glint::passes {
+
+using namespace graph;
 
 SceneFrame::SceneFrame(gpu::Context& context)
     : gbuffer_(context), lighting_(context), forward_(context), normalMask_(context), hiz_(context),
-      ssr_(context), composite_(context) {}
+      ssr_(context), vignette_(context), composite_(context) {}
 
-SceneFrameTargets SceneFrame::addTo(graph::RenderGraph& graph, const SceneInputs& inputs,
-                                    const SceneFrameRequest& request, graph::TextureHandle output) {
-    SceneFrameTargets t;
+SceneFrame::Outputs SceneFrame::addTo(RenderGraph& graph, const Inputs& in,
+                                      const SceneFrameRequest& request) const {
+    Blackboard bb;
+    bb.put(kScene, in.scene, "frame");
+    bb.put(kFrameUniforms, in.frameUniforms, "frame");
+    bb.put(kOutput, in.output, "frame");
+    return addTo(graph, bb, request, in.comparison);
+}
+
+SceneFrame::Outputs SceneFrame::addTo(RenderGraph& graph, Blackboard& bb, const SceneFrameRequest& request,
+                                      TextureHandle comparison) const {
+    bb.put(kEnvironment, request.environment, "frame");
     if (request.pipeline == PipelineKind::Deferred) {
-        const auto g = gbuffer_.addTo(graph, inputs);
-        const auto lit = lighting_.addTo(
-            graph, {g.albedo, g.material, g.normalMask, g.depth, inputs.frameUniforms, request.environment});
-        t.sceneColor = lit.color;
-        t.specular = lit.specular;
-        t.depth = g.depth;
-        t.normalMask = g.normalMask;
+        gbuffer_.addTo(graph, bb);
+        lighting_.addTo(graph, bb);
     } else {
-        const auto f = forward_.addTo(graph, inputs, request.environment);
-        t.sceneColor = f.color;
-        t.specular = f.specular;
-        t.depth = f.depth;
-        if (request.ssr || request.needNormals)
-            t.normalMask = normalMask_.addTo(graph, inputs, f.depth);
+        forward_.addTo(graph, bb);
+        if (request.ssr || request.needNormals) // forward pays for SSR with the normal/mask pre-pass
+            normalMask_.addTo(graph, bb);
     }
-    t.shown = t.sceneColor;
+    Outputs out;
     if (request.ssr) {
+        bb.put(kSsrCamera, request.camera, "frame");
+        if (request.ssrStatisticsReadback.valid())
+            bb.put(kSsrStatisticsReadback, request.ssrStatisticsReadback, "frame");
         if (request.ssr->tracer == SsrTracer::HiZ)
-            t.hiz = hiz_.addTo(graph, t.depth, request.camera.depth, request.hizBuild);
-        t.chain = ssr_.addTo(graph,
-                             {t.sceneColor, t.depth, t.normalMask, request.camera,
-                              request.ssrStatisticsReadback, t.hiz, t.specular, request.environment},
-                             *request.ssr);
-        t.ssr = t.chain.ssr;
-        t.shown = t.ssr.color;
+            hiz_.addTo(graph, bb, {.convention = request.camera.depth, .build = request.hizBuild});
+        out.chain = ssr_.addTo(graph, bb, *request.ssr);
+        out.ssr = out.chain.ssr;
     }
-    composite_.addTo(graph, t.shown, output);
-    return t;
+    if (request.vignette)
+        vignette_.addTo(graph, bb, *request.vignette);
+    out.shown = bb.get(kColor, "composite");
+    out.output = composite_.addTo(graph, bb).target;
+    if (comparison.valid())
+        composite_.addTo(graph, {.color = bb.get(kSceneColor, "composite-no-ssr"), .target = comparison}, {},
+                         "composite-no-ssr");
+    out.sceneColor = bb.get(kSceneColor, "frame");
+    out.specular = bb.get(kSpecular, "frame");
+    out.depth = bb.get(kDepth, "frame");
+    const TextureHandle* normalMask = bb.find(kNormalMask);
+    const TextureHandle* hiz = bb.find(kHiZ);
+    out.normalMask = normalMask ? *normalMask : TextureHandle{};
+    out.hiz = hiz ? *hiz : TextureHandle{};
+    return out;
 }
 
 SsrCamera ssrCamera(const scene::FrameUniforms& uniforms) {

@@ -10,20 +10,17 @@
 
 namespace glint::passes {
 
-// What scene passes need from the frame: the uploaded scene and the frame uniforms.
-struct SceneInputs {
-    const scene::SceneGpu& scene;
-    graph::BufferHandle frameUniforms;
-};
-
 gpu::GraphicsPipelineDesc scenePipelineDesc(const std::string& fragmentShader,
                                             std::vector<VkFormat> colorFormats);
 
-// Adds a pass's own bindings (beyond the uniforms and base colour) to each material's descriptors.
-using ExtraBindings = std::function<void(gpu::DescriptorWriter&)>;
+// Adds a pass's own bindings (beyond the uniforms and base colour) to each draw's.
+using ExtraBindings = std::function<void(graph::PassBindings&)>;
 
 // Binds the pipeline and draws every instance, pushing per-draw constants and textures.
 void drawScene(graph::PassContext& ctx, const scene::SceneGpu& scene, const gpu::GraphicsPipeline& pipeline,
-               VkBuffer frameUniforms, const ExtraBindings& extraBindings = {});
+               graph::BufferHandle frameUniforms, const ExtraBindings& extraBindings = {});
+
+// The scene a scene pass draws; throws glint::Error naming the pass when it is missing.
+const scene::SceneGpu& requireScene(const scene::SceneGpu* scene, const char* pass);
 
 } // namespace glint::passes

@@ -1,7 +1,7 @@
 #include "composite/composite_pass.h"
 
 #include "common/formats.h"
-#include "gpu/context.h"
+#include "common/frame_entries.h"
 #include "graph/pass_context.h"
 
 namespace glint::passes {
@@ -13,8 +13,6 @@ gpu::GraphicsPipelineDesc compositePipeline() {
     gpu::GraphicsPipelineDesc d;
     d.vertexShader = "fullscreen.vert";
     d.fragmentShader = "composite.frag";
-    d.bindings = {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}};
-    d.pushConstantBytes = sizeof(CompositeSettings);
     d.colorFormats = {kOutputFormat};
     return d;
 }
@@ -22,26 +20,29 @@ gpu::GraphicsPipelineDesc compositePipeline() {
 
 CompositePass::CompositePass(gpu::Context& context) : pipeline_(context, compositePipeline()) {}
 
-TextureHandle CompositePass::addTo(RenderGraph& graph, TextureHandle hdr, TextureHandle output,
-                                   const CompositeSettings& settings, const std::string& name) const {
+CompositePass::Outputs CompositePass::addTo(RenderGraph& graph, const Inputs& in,
+                                            const CompositeSettings& settings,
+                                            const std::string& name) const {
+    Outputs out{.target = in.target};
     graph.addPass(
         name, PassKind::Graphics,
         [&](PassBuilder& b) {
-            b.sample(hdr);
-            output = b.colorAttachment(output);
+            b.sample(in.color);
+            out.target = b.colorAttachment(out.target);
         },
-        [this, hdr, settings](PassContext& ctx) {
-            vkCmdBindPipeline(ctx.cmd(), VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
-            gpu::DescriptorWriter()
-                .sampledImage(0, ctx.view(hdr), ctx.gpu().sampler(gpu::SamplerKind::NearestClamp),
-                              VK_IMAGE_LAYOUT_READ_ONLY_OPTIMAL)
-                .push(ctx.gpu(), ctx.cmd(), VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.layout());
-            vkCmdPushConstants(ctx.cmd(), pipeline_.layout(),
-                               VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(settings),
-                               &settings);
+        [this, color = in.color, settings](PassContext& ctx) {
+            ctx.bindPipeline(pipeline_).bind("hdrTexture", color).pushConstants(settings).commit();
             vkCmdDraw(ctx.cmd(), 3, 1, 0, 0);
         });
-    return output;
+    return out;
+}
+
+CompositePass::Outputs CompositePass::addTo(RenderGraph& graph, Blackboard& bb,
+                                            const CompositeSettings& settings) const {
+    const Outputs out = addTo(
+        graph, {.color = bb.get(kColor, "composite"), .target = bb.get(kOutput, "composite")}, settings);
+    bb.put(kOutput, out.target, "composite");
+    return out;
 }
 
 } // namespace glint::passes

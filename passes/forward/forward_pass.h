@@ -4,6 +4,7 @@
 // roughness (for SSR's composite) and depth. SSR additionally needs the NormalMask
 // pre-pass.
 #include "common/scene_geometry.h"
+#include "graph/blackboard.h"
 
 #include <memory>
 
@@ -13,6 +14,13 @@ class EnvironmentMap;
 
 class ForwardPass {
 public:
+    struct Inputs {
+        const scene::SceneGpu* scene = nullptr;
+        graph::BufferHandle frameUniforms;
+        // Shaded with and shown as background; nullptr: the procedural sky. Must outlive
+        // the graph's execution.
+        const EnvironmentMap* environment = nullptr;
+    };
     struct Outputs {
         graph::TextureHandle color;
         graph::TextureHandle specular; // kSpecularFormat
@@ -20,10 +28,10 @@ public:
     };
 
     explicit ForwardPass(gpu::Context& context);
-    // `environment`: shaded with and shown as background; nullptr: the procedural sky. It
-    // must outlive the graph's execution.
-    Outputs addTo(graph::RenderGraph& graph, const SceneInputs& inputs,
-                  const EnvironmentMap* environment = nullptr) const;
+    Outputs addTo(graph::RenderGraph& graph, const Inputs& inputs) const;
+    // Inputs kScene, kFrameUniforms (kEnvironment if published); publishes kSceneColor,
+    // kColor, kSpecular, kDepth.
+    Outputs addTo(graph::RenderGraph& graph, graph::Blackboard& blackboard) const;
 
 private:
     // The sky and the scene pipeline for the procedural sky, or for an environment map.

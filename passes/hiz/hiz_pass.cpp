@@ -1,6 +1,7 @@
 #include "hiz/hiz_pass.h"
 
 #include "common/depth_input.h"
+#include "common/frame_entries.h"
 #include "core/error.h"
 #include "gpu/context.h"
 #include "graph/compiler.h"
@@ -33,35 +34,27 @@ const char* hiZBuildName(HiZBuild build) {
 }
 
 HiZPass::HiZPass(gpu::Context& context)
-    : singlePass_(context, "hiz_single_pass.comp",
-                  {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
-                   {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, kMaxLevels},
-                   {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER}},
-                  sizeof(SinglePassParams)),
-      singlePassReversed_(context, "hiz_single_pass.comp",
-                          {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
-                           {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, kMaxLevels},
-                           {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER}},
-                          sizeof(SinglePassParams), {{0, 1u}}),
-      copy_(context, "hiz_copy.comp",
-            {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}}, 0),
-      copyReversed_(context, "hiz_copy.comp",
-                    {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}},
-                    0, {{0, 1u}}),
-      reduce_(context, "hiz_reduce.comp",
-              {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}, {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}}, 0) {}
+    : singlePass_(context, "hiz_single_pass.comp"),
+      singlePassReversed_(context, "hiz_single_pass.comp", {{0, 1u}}), copy_(context, "hiz_copy.comp"),
+      copyReversed_(context, "hiz_copy.comp", {{0, 1u}}), reduce_(context, "hiz_reduce.comp") {}
 
-TextureHandle HiZPass::addTo(RenderGraph& graph, TextureHandle depth, DepthConvention convention,
-                             HiZBuild build) const {
-    checkDepthInput(graph, depth, "Hi-Z pass");
-    const bool reversed = convention == DepthConvention::Reversed;
+HiZPass::Outputs HiZPass::addTo(RenderGraph& graph, const Inputs& in, const HiZSettings& settings) const {
+    checkDepthInput(graph, in.depth, "Hi-Z pass");
+    const bool reversed = settings.convention == DepthConvention::Reversed;
     TextureHandle hiz = graph.createTexture("hiz", {kHiZFormat, TextureSize::relative(), kAllMips});
     const uint32_t levels = textureMips(graph.desc(), graph.desc().resources[hiz.id]);
     if (levels > kMaxLevels)
         throw Error("Hi-Z pass: a pyramid of " + std::to_string(levels) + " levels is more than the " +
                     std::to_string(kMaxLevels) + " the shader supports");
-    return build == HiZBuild::SingleDispatch ? addSingleDispatch(graph, depth, hiz, levels, reversed)
-                                             : addPerLevel(graph, depth, hiz, levels, reversed);
+    return {.pyramid = settings.build == HiZBuild::SingleDispatch
+                           ? addSingleDispatch(graph, in.depth, hiz, levels, reversed)
+                           : addPerLevel(graph, in.depth, hiz, levels, reversed)};
+}
+
+HiZPass::Outputs HiZPass::addTo(RenderGraph& graph, Blackboard& bb, const HiZSettings& settings) const {
+    const Outputs out = addTo(graph, {.depth = bb.get(kDepth, "hiz")}, settings);
+    bb.put(kHiZ, out.pyramid, "hiz");
+    return out;
 }
 
 TextureHandle HiZPass::addSingleDispatch(RenderGraph& graph, TextureHandle depth, TextureHandle hiz,
@@ -86,22 +79,14 @@ TextureHandle HiZPass::addSingleDispatch(RenderGraph& graph, TextureHandle depth
             const Extent size = ctx.extent(hiz, 0);
             const uint32_t groupsX = (size.width + kTile - 1) / kTile;
             const uint32_t groupsY = (size.height + kTile - 1) / kTile;
-            gpu::DescriptorWriter w;
-            w.sampledImage(0, ctx.view(depth), ctx.gpu().sampler(gpu::SamplerKind::NearestClamp),
-                           VK_IMAGE_LAYOUT_READ_ONLY_OPTIMAL);
-            // Array elements past the last level are never touched; they repeat the last
-            // level so that every element of the binding is a valid descriptor.
-            VkImageView views[kMaxLevels];
-            for (uint32_t i = 0; i < kMaxLevels; ++i)
-                views[i] = ctx.mipView(hiz, std::min(i, levels - 1));
-            w.storageImageArray(1, views, kMaxLevels);
-            w.storageBuffer(2, ctx.buffer(counter), 0, kCounterBytes);
-            vkCmdBindPipeline(ctx.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.handle());
-            w.push(ctx.gpu(), ctx.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.layout());
             const SinglePassParams params{int32_t(size.width), int32_t(size.height), int32_t(levels),
                                           groupsX * groupsY};
-            vkCmdPushConstants(ctx.cmd(), pipeline.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params),
-                               &params);
+            ctx.bindPipeline(pipeline)
+                .bind("depthTexture", depth)
+                .bindMipChain("levels", hiz)
+                .bind("Counter", counter)
+                .pushConstants(params)
+                .commit();
             vkCmdDispatch(ctx.cmd(), groupsX, groupsY, 1);
         });
     return hiz;
@@ -120,12 +105,7 @@ TextureHandle HiZPass::addPerLevel(RenderGraph& graph, TextureHandle depth, Text
             hiz = b.writeStorage(hiz, SubresourceRange::mip(0));
         },
         [&copy, depth, hiz, dispatch](PassContext& ctx) {
-            vkCmdBindPipeline(ctx.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, copy.handle());
-            gpu::DescriptorWriter()
-                .sampledImage(0, ctx.view(depth), ctx.gpu().sampler(gpu::SamplerKind::NearestClamp),
-                              VK_IMAGE_LAYOUT_READ_ONLY_OPTIMAL)
-                .storageImage(1, ctx.mipView(hiz, 0))
-                .push(ctx.gpu(), ctx.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, copy.layout());
+            ctx.bindPipeline(copy).bind("depthTexture", depth).bindMip("level0", hiz, 0).commit();
             dispatch(ctx.cmd(), ctx.extent(hiz, 0));
         });
     for (uint32_t mip = 1; mip < levels; ++mip) {
@@ -136,11 +116,7 @@ TextureHandle HiZPass::addPerLevel(RenderGraph& graph, TextureHandle depth, Text
                 hiz = b.writeStorage(hiz, SubresourceRange::mip(mip));
             },
             [this, hiz, mip, dispatch](PassContext& ctx) {
-                vkCmdBindPipeline(ctx.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, reduce_.handle());
-                gpu::DescriptorWriter()
-                    .storageImage(0, ctx.mipView(hiz, mip - 1))
-                    .storageImage(1, ctx.mipView(hiz, mip))
-                    .push(ctx.gpu(), ctx.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, reduce_.layout());
+                ctx.bindPipeline(reduce_).bindMip("below", hiz, mip - 1).bindMip("level", hiz, mip).commit();
                 dispatch(ctx.cmd(), ctx.extent(hiz, mip));
             });
     }

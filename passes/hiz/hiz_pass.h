@@ -5,6 +5,7 @@
 // graph per mip) stays for comparison and as the reference the single pass must match.
 #include "common/depth_input.h"
 #include "gpu/pipeline.h"
+#include "graph/blackboard.h"
 #include "graph/render_graph.h"
 
 namespace glint::passes {
@@ -15,16 +16,28 @@ enum class HiZBuild { SingleDispatch, PerLevel };
 
 const char* hiZBuildName(HiZBuild build);
 
+struct HiZSettings {
+    DepthConvention convention = DepthConvention::Standard; // of the depth input
+    HiZBuild build = HiZBuild::SingleDispatch;
+};
+
 class HiZPass {
 public:
+    struct Inputs {
+        // D32, D24S8 or D16 (or R32F), sampled through a depth-only view.
+        graph::TextureHandle depth;
+    };
+    struct Outputs {
+        // Every mip written, always in the standard depth convention (near 0, far 1; a
+        // reversed-Z depth buffer is flipped into level 0), as the SSR tracers expect.
+        graph::TextureHandle pyramid;
+    };
+
     explicit HiZPass(gpu::Context& context);
-    // Returns the pyramid (all mips written), always in the standard depth convention
-    // (near 0, far 1; a reversed-Z depth buffer is flipped into level 0), as the SSR
-    // tracers expect. `depth` is D32, D24S8 or D16 (or R32F), sampled through a
-    // depth-only view.
-    graph::TextureHandle addTo(graph::RenderGraph& graph, graph::TextureHandle depth,
-                               DepthConvention convention = DepthConvention::Standard,
-                               HiZBuild build = HiZBuild::SingleDispatch) const;
+    Outputs addTo(graph::RenderGraph& graph, const Inputs& inputs, const HiZSettings& settings = {}) const;
+    // Inputs kDepth; publishes kHiZ.
+    Outputs addTo(graph::RenderGraph& graph, graph::Blackboard& blackboard,
+                  const HiZSettings& settings = {}) const;
 
 private:
     graph::TextureHandle addSingleDispatch(graph::RenderGraph& graph, graph::TextureHandle depth,

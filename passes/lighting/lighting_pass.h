@@ -2,6 +2,7 @@
 // Deferred lighting: reads the G-buffer and depth, writes linear HDR scene color and the
 // environment specular weight + roughness that SSR's composite needs.
 #include "gpu/pipeline.h"
+#include "graph/blackboard.h"
 #include "graph/render_graph.h"
 
 #include <memory>
@@ -22,7 +23,6 @@ public:
         // Must outlive the graph's execution.
         const EnvironmentMap* environment = nullptr;
     };
-
     struct Outputs {
         graph::TextureHandle color;
         graph::TextureHandle specular; // kSpecularFormat
@@ -30,6 +30,9 @@ public:
 
     explicit LightingPass(gpu::Context& context);
     Outputs addTo(graph::RenderGraph& graph, const Inputs& inputs) const;
+    // Inputs kAlbedo, kMaterial, kNormalMask, kDepth, kFrameUniforms; publishes
+    // kSceneColor, kColor and kSpecular.
+    Outputs addTo(graph::RenderGraph& graph, graph::Blackboard& blackboard) const;
 
 private:
     const gpu::GraphicsPipeline& pipelineFor(const EnvironmentMap* environment) const;

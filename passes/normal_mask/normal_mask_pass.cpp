@@ -1,12 +1,15 @@
 #include "normal_mask/normal_mask_pass.h"
 
 #include "common/formats.h"
+#include "common/frame_entries.h"
 
 namespace glint::passes {
 
 using namespace graph;
 
 namespace {
+constexpr const char* kName = "normal-mask";
+
 gpu::GraphicsPipelineDesc normalMaskPipeline() {
     gpu::GraphicsPipelineDesc d = scenePipelineDesc("normal_mask.frag", {kNormalMaskFormat});
     d.depthWrite = false;
@@ -17,20 +20,29 @@ gpu::GraphicsPipelineDesc normalMaskPipeline() {
 
 NormalMaskPass::NormalMaskPass(gpu::Context& context) : pipeline_(context, normalMaskPipeline()) {}
 
-TextureHandle NormalMaskPass::addTo(RenderGraph& graph, const SceneInputs& inputs,
-                                    TextureHandle depth) const {
-    TextureHandle normalMask = graph.createTexture("normal-mask", {kNormalMaskFormat});
+NormalMaskPass::Outputs NormalMaskPass::addTo(RenderGraph& graph, const Inputs& in) const {
+    const scene::SceneGpu& scene = requireScene(in.scene, "Normal/mask");
+    Outputs out{.normalMask = graph.createTexture("normal-mask", {kNormalMaskFormat})};
     graph.addPass(
-        "normal-mask", PassKind::Graphics,
+        kName, PassKind::Graphics,
         [&](PassBuilder& b) {
-            b.read(inputs.frameUniforms, Access::UniformRead);
-            b.depthReadOnly(depth);
-            normalMask = b.colorAttachment(normalMask, ClearValue::rgba(0, 0, 0, 0)); // mask 0: no SSR
+            b.read(in.frameUniforms, Access::UniformRead);
+            b.depthReadOnly(in.depth);
+            out.normalMask =
+                b.colorAttachment(out.normalMask, ClearValue::rgba(0, 0, 0, 0)); // mask 0: no SSR
         },
-        [this, &scene = inputs.scene, uniforms = inputs.frameUniforms](PassContext& ctx) {
-            drawScene(ctx, scene, pipeline_, ctx.buffer(uniforms));
+        [this, &scene, uniforms = in.frameUniforms](PassContext& ctx) {
+            drawScene(ctx, scene, pipeline_, uniforms);
         });
-    return normalMask;
+    return out;
+}
+
+NormalMaskPass::Outputs NormalMaskPass::addTo(RenderGraph& graph, Blackboard& bb) const {
+    const Outputs out = addTo(graph, {.scene = bb.get(kScene, kName),
+                                      .frameUniforms = bb.get(kFrameUniforms, kName),
+                                      .depth = bb.get(kDepth, kName)});
+    bb.put(kNormalMask, out.normalMask, kName);
+    return out;
 }
 
 } // namespace glint::passes

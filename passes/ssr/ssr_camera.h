@@ -19,7 +19,7 @@ struct SsrCamera {
     // The sun of the procedural environment (environment.glsl), which SSR evaluates twice:
     // the trace returns it for misses and the composite subtracts the environment term the
     // shading added. It must be the light the scene was shaded with; zero light when not set.
-    // With SsrInputs::environment set the composite uses that map instead (the trace has
+    // With SsrPass::Inputs::environment set the composite uses that map instead (the trace has
     // no map binding: its miss colour stays the procedural sky's).
     // (Shading's ambient and background colour are no SSR input: no SSR shader reads them.)
     glm::vec4 lightDirection{0.0f, -1.0f, 0.0f, 0.0f}; // xyz: the way light travels

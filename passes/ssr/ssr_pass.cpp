@@ -3,6 +3,7 @@
 #include "common/depth_input.h"
 #include "common/environment_map.h"
 #include "common/formats.h"
+#include "common/frame_entries.h"
 #include "core/error.h"
 #include "gpu/context.h"
 #include "graph/pass_context.h"
@@ -31,7 +32,6 @@ struct SsrParams {
 };
 
 constexpr VkDeviceSize kStatisticsBytes = sizeof(SsrStatistics);
-constexpr uint32_t kCompositeEnvironmentBinding = 7; // ssr_composite.comp's GLINT_ENVIRONMENT_BINDING
 
 // The images the trace pass writes.
 struct TraceTargets {
@@ -90,7 +90,7 @@ void validateSettings(const SsrSettings& s) {
 SsrPass::SsrPass(gpu::Context& context) : context_(context), tiles_(context), upsampler_(context) {}
 SsrPass::~SsrPass() = default;
 
-const gpu::ComputePipeline& SsrPass::tracePipeline(const SsrSettings& settings, bool instrumented) {
+const gpu::ComputePipeline& SsrPass::tracePipeline(const SsrSettings& settings, bool instrumented) const {
     const uint32_t tracer = static_cast<uint32_t>(settings.tracer);
     const bool hiz = settings.tracer == SsrTracer::HiZ;
     // Everything that makes a different pipeline is part of the cache key (workgroup sides
@@ -106,20 +106,10 @@ const gpu::ComputePipeline& SsrPass::tracePipeline(const SsrSettings& settings, 
         uint64_t(settings.workgroupHeight) << 47 | (settings.crossingTest ? 1ull << 58 : 0ull);
     auto& slot = pipelines_[key];
     if (!slot) {
-        std::vector<gpu::DescriptorBinding> bindings{
-            {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER},         {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
-            {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
-            {5, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},          {8, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}};
-        if (instrumented) {
-            bindings.push_back({6, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE});
-            bindings.push_back({7, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER});
-        }
-        if (settings.classifyTiles)
-            bindings.push_back({9, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER});
         const std::string shader = std::string(settings.classifyTiles ? "ssr_tiled" : "ssr") +
                                    (instrumented ? "_instrumented.comp" : ".comp");
         slot = std::make_unique<gpu::ComputePipeline>(
-            context_, shader, bindings, sizeof(SsrParams),
+            context_, shader,
             std::vector<gpu::SpecializationConstant>{
                 {0, tracer},
                 {1, uint32_t(settings.hizStartLevel)},
@@ -139,62 +129,48 @@ const gpu::ComputePipeline& SsrPass::tracePipeline(const SsrSettings& settings, 
     return *slot;
 }
 
-const gpu::ComputePipeline& SsrPass::compositePipeline(SsrComposite mode, const EnvironmentMap* environment) {
+const gpu::ComputePipeline& SsrPass::compositePipeline(SsrComposite mode,
+                                                       const EnvironmentMap* environment) const {
     auto& slot = pipelines_[(1ull << 63) | (environment ? 1ull << 32 : 0) | static_cast<uint64_t>(mode)];
-    if (!slot) {
-        std::vector<gpu::DescriptorBinding> bindings{
-            {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER},         {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
-            {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
-            {4, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, {5, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},
-            {6, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}};
-        for (const gpu::DescriptorBinding& b : environmentBindings(kCompositeEnvironmentBinding))
-            bindings.push_back(b);
+    if (!slot)
         slot = std::make_unique<gpu::ComputePipeline>(
-            context_, "ssr_composite.comp", bindings, 0,
+            context_, "ssr_composite.comp",
             std::vector<gpu::SpecializationConstant>{{0, mode == SsrComposite::ArticleAdd ? 1u : 0u},
                                                      environmentConstant(environment)});
-    }
     return *slot;
 }
 
-const gpu::ComputePipeline& SsrPass::debugViewPipeline(SsrView view) {
+const gpu::ComputePipeline& SsrPass::debugViewPipeline(SsrView view) const {
     auto& slot = pipelines_[(1ull << 62) | static_cast<uint64_t>(view)];
     if (!slot)
         slot = std::make_unique<gpu::ComputePipeline>(
             context_, "ssr_debug_view.comp",
-            std::vector<gpu::DescriptorBinding>{{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
-                                                {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},
-                                                {2, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},
-                                                {3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER}},
-            0, std::vector<gpu::SpecializationConstant>{{0, view == SsrView::HitMask ? 1u : 2u}});
+            std::vector<gpu::SpecializationConstant>{{0, view == SsrView::HitMask ? 1u : 2u}});
     return *slot;
 }
 
-const gpu::ComputePipeline& SsrPass::depthConversionPipeline() {
+const gpu::ComputePipeline& SsrPass::depthConversionPipeline() const {
     auto& slot = pipelines_[0x200u];
     if (!slot) // the Hi-Z level-0 shader with its reversed-Z constant: stores 1 - depth
-        slot = std::make_unique<gpu::ComputePipeline>(
-            context_, "hiz_copy.comp",
-            std::vector<gpu::DescriptorBinding>{{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
-                                                {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}},
-            0, std::vector<gpu::SpecializationConstant>{{0, 1u}});
+        slot = std::make_unique<gpu::ComputePipeline>(context_, "hiz_copy.comp",
+                                                      std::vector<gpu::SpecializationConstant>{{0, 1u}});
     return *slot;
 }
 
-SsrOutputs SsrPass::addTo(RenderGraph& graph, const SsrInputs& inputs, const SsrSettings& settings) {
+SsrPass::Outputs SsrPass::addTo(RenderGraph& graph, const Inputs& inputs, const SsrSettings& settings) const {
     if (settings.glossyView())
         throw Error(std::string("SSR pass: the '") + viewName(settings.view) +
                     "' view is the glossy chain's: use SsrChain (common/ssr_chain.h)");
-    const SsrTrace traced = trace(graph, inputs, settings);
+    const Trace traced = trace(graph, inputs, settings);
     const TextureHandle color = composite(graph, inputs, traced, traced.reflection, settings);
     return present(graph, inputs, traced, traced.reflection, color, settings);
 }
 
-SsrTrace SsrPass::trace(RenderGraph& graph, const SsrInputs& inputs, const SsrSettings& settings) {
+SsrPass::Trace SsrPass::trace(RenderGraph& graph, const Inputs& inputs, const SsrSettings& settings) const {
     validateSettings(settings);
     checkDepthInput(graph, inputs.depth, "SSR pass");
     const SsrCameraUniforms camera = ssrCameraUniforms(inputs.camera);
-    SsrInputs in = inputs;
+    Inputs in = inputs;
     if (in.camera.depth == DepthConvention::Reversed) {
         // The tracers compare depths in the standard convention only: trace a flipped copy.
         const gpu::ComputePipeline& convert = depthConversionPipeline();
@@ -206,27 +182,21 @@ SsrTrace SsrPass::trace(RenderGraph& graph, const SsrInputs& inputs, const SsrSe
                 standard = b.writeStorage(standard);
             },
             [&convert, depth = in.depth, standard](PassContext& ctx) {
-                vkCmdBindPipeline(ctx.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, convert.handle());
-                gpu::DescriptorWriter()
-                    .sampledImage(0, ctx.view(depth), ctx.gpu().sampler(gpu::SamplerKind::NearestClamp),
-                                  VK_IMAGE_LAYOUT_READ_ONLY_OPTIMAL)
-                    .storageImage(1, ctx.view(standard))
-                    .push(ctx.gpu(), ctx.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, convert.layout());
+                ctx.bindPipeline(convert).bind("depthTexture", depth).bind("level0", standard).commit();
                 dispatchFor(ctx.cmd(), ctx.extent(standard));
             });
         in.depth = standard;
     }
     const bool hiz = settings.tracer == SsrTracer::HiZ;
     if (hiz && !in.hiz.valid())
-        throw Error("SSR pass: the 'hiz' tracer needs SsrInputs::hiz (add the Hi-Z pass: HiZPass::addTo)");
+        throw Error("SSR pass: the 'hiz' tracer needs Inputs::hiz (add the Hi-Z pass: HiZPass::addTo)");
     if (settings.composite == SsrComposite::Fresnel && !in.specular.valid())
-        throw Error(
-            "SSR pass: the Fresnel composite needs SsrInputs::specular (the lighting or forward pass's "
-            "specular output)");
+        throw Error("SSR pass: the Fresnel composite needs Inputs::specular (the lighting or forward pass's "
+                    "specular output)");
     const bool instrumented = settings.instrumented();
     const gpu::ComputePipeline& trace = tracePipeline(settings, instrumented);
 
-    SsrOutputs out;
+    Outputs out;
     out.reflection = graph.createTexture("ssr-reflection", {kSceneColorFormat});
     BufferHandle statistics;
     if (instrumented) {
@@ -253,12 +223,18 @@ SsrTrace SsrPass::trace(RenderGraph& graph, const SsrInputs& inputs, const SsrSe
     }
     std::optional<SsrTileList> tileList;
     if (settings.classifyTiles) {
-        SsrTileClassification classification{
-            in.normalMask,           target.reflection,        target.hits,          traceSize, half,
-            settings.workgroupWidth, settings.workgroupHeight, settings.maxRoughness};
-        tileList = tiles_.addTo(graph, classification);
-        target.reflection = classification.reflection;
-        target.hits = classification.hits;
+        const SsrTileClassifier::Outputs classified =
+            tiles_.addTo(graph, {.normalMask = in.normalMask,
+                                 .reflection = target.reflection,
+                                 .hits = target.hits,
+                                 .size = traceSize,
+                                 .halfResolution = half,
+                                 .tileWidth = settings.workgroupWidth,
+                                 .tileHeight = settings.workgroupHeight,
+                                 .maxRoughness = settings.maxRoughness});
+        tileList = classified.tiles;
+        target.reflection = classified.reflection;
+        target.hits = classified.hits;
         out.tiles = *tileList;
     }
     const SsrParams params{settings.maxIterations, settings.maxThickness,     settings.minAdvance,
@@ -287,37 +263,35 @@ SsrTrace SsrPass::trace(RenderGraph& graph, const SsrInputs& inputs, const SsrSe
         },
         [&trace, in, target, statistics, params, camera, instrumented, hiz, tileList,
          groupW = settings.workgroupWidth, groupH = settings.workgroupHeight](PassContext& ctx) {
-            const VkSampler nearest = ctx.gpu().sampler(gpu::SamplerKind::NearestClamp);
-            const VkImageLayout ro = VK_IMAGE_LAYOUT_READ_ONLY_OPTIMAL;
-            const UploadedRange cameraData = ctx.uploadUniform(camera);
-            gpu::DescriptorWriter w;
-            w.uniformBuffer(0, cameraData.buffer, cameraData.offset, cameraData.size)
-                .sampledImage(1, ctx.view(in.sceneColor), nearest, ro)
-                .sampledImage(2, ctx.view(in.depth), nearest, ro)
-                .sampledImage(3, ctx.view(in.normalMask), nearest, ro)
-                .storageImage(5, ctx.view(target.reflection))
-                // Linear tracers never read binding 8; the depth buffer stands in for the pyramid.
-                .sampledImage(8, ctx.view(hiz ? in.hiz : in.depth), nearest, ro);
+            PassBindings bindings = ctx.bindPipeline(trace);
+            bindings.bind("FrameUniforms", ctx.uploadUniform(camera))
+                .bind("sceneColorTexture", in.sceneColor)
+                .bind("depthTexture", in.depth)
+                .bind("normalMaskTexture", in.normalMask)
+                .bind("reflectionImage", target.reflection)
+                // Linear tracers never read the pyramid; the depth buffer stands in for it.
+                .bind("hizTexture", hiz ? in.hiz : in.depth);
             if (instrumented)
-                w.storageImage(6, ctx.view(target.hits))
-                    .storageBuffer(7, ctx.buffer(statistics), 0, kStatisticsBytes);
+                bindings.bind("hitImage", target.hits).bind("SsrStatistics", statistics);
             if (tileList)
-                w.storageBuffer(9, ctx.buffer(tileList->tiles), 0, VK_WHOLE_SIZE);
-            vkCmdBindPipeline(ctx.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, trace.handle());
-            w.push(ctx.gpu(), ctx.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, trace.layout());
-            vkCmdPushConstants(ctx.cmd(), trace.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params),
-                               &params);
+                bindings.bind("SsrTileList", tileList->tiles);
+            bindings.pushConstants(params).commit();
             if (tileList)
                 vkCmdDispatchIndirect(ctx.cmd(), ctx.buffer(tileList->arguments), 0);
             else
                 dispatchFor(ctx.cmd(), ctx.extent(target.reflection), groupW, groupH);
         });
     if (half) {
-        SsrUpsample upsample{in.depth,       in.normalMask, target.reflection,     target.hits,
-                             out.reflection, out.hits,      settings.maxRoughness, camera};
-        upsampler_.addTo(graph, upsample);
-        out.reflection = upsample.reflection;
-        out.hits = upsample.hits;
+        const SsrUpsampler::Outputs upsampled = upsampler_.addTo(graph, {.depth = in.depth,
+                                                                         .normalMask = in.normalMask,
+                                                                         .halfReflection = target.reflection,
+                                                                         .halfHits = target.hits,
+                                                                         .reflection = out.reflection,
+                                                                         .hits = out.hits,
+                                                                         .maxRoughness = settings.maxRoughness,
+                                                                         .camera = camera});
+        out.reflection = upsampled.reflection;
+        out.hits = upsampled.hits;
     } else {
         out.reflection = target.reflection;
         out.hits = target.hits;
@@ -326,13 +300,13 @@ SsrTrace SsrPass::trace(RenderGraph& graph, const SsrInputs& inputs, const SsrSe
     return {out.reflection, out.hits, statistics, in.depth, camera, out.tiles};
 }
 
-TextureHandle SsrPass::composite(RenderGraph& graph, const SsrInputs& inputs, const SsrTrace& traced,
-                                 TextureHandle reflection, const SsrSettings& settings) {
+TextureHandle SsrPass::composite(RenderGraph& graph, const Inputs& inputs, const Trace& traced,
+                                 TextureHandle reflection, const SsrSettings& settings) const {
     const bool fresnel = settings.composite == SsrComposite::Fresnel;
-    SsrInputs in = inputs;
+    Inputs in = inputs;
     in.depth = traced.depth;
     const SsrCameraUniforms camera = traced.camera;
-    SsrOutputs out;
+    Outputs out;
     out.reflection = reflection;
     const gpu::ComputePipeline& composite = compositePipeline(settings.composite, in.environment);
     out.color = graph.createTexture("ssr-color", {kSceneColorFormat});
@@ -348,34 +322,31 @@ TextureHandle SsrPass::composite(RenderGraph& graph, const SsrInputs& inputs, co
             out.color = b.writeStorage(out.color);
         },
         [&composite, in, out, fresnel, camera](PassContext& ctx) {
-            const UploadedRange cameraData = ctx.uploadUniform(camera);
-            const VkSampler nearest = ctx.gpu().sampler(gpu::SamplerKind::NearestClamp);
-            const VkImageLayout ro = VK_IMAGE_LAYOUT_READ_ONLY_OPTIMAL;
-            vkCmdBindPipeline(ctx.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, composite.handle());
-            gpu::DescriptorWriter w;
-            w.uniformBuffer(0, cameraData.buffer, cameraData.offset, cameraData.size)
-                .sampledImage(1, ctx.view(in.sceneColor), nearest, ro)
-                .sampledImage(2, ctx.view(in.depth), nearest, ro)
-                .sampledImage(3, ctx.view(in.normalMask), nearest, ro)
-                // The article's composite never reads the specular weight; scene colour stands in.
-                .sampledImage(4, ctx.view(fresnel ? in.specular : in.sceneColor), nearest, ro)
-                .storageImage(5, ctx.view(out.reflection))
-                .storageImage(6, ctx.view(out.color));
+            PassBindings bindings = ctx.bindPipeline(composite);
             // Without a map the composite never reads these bindings; scene colour stands in.
-            bindEnvironment(w, kCompositeEnvironmentBinding, in.environment, ctx.view(in.sceneColor),
-                            nearest);
-            w.push(ctx.gpu(), ctx.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, composite.layout());
+            bindEnvironment(bindings, in.environment, ctx.view(in.sceneColor),
+                            ctx.gpu().sampler(gpu::SamplerKind::NearestClamp));
+            bindings.bind("FrameUniforms", ctx.uploadUniform(camera))
+                .bind("sceneColorTexture", in.sceneColor)
+                .bind("depthTexture", in.depth)
+                .bind("normalMaskTexture", in.normalMask)
+                // The article's composite never reads the specular weight; scene colour stands in.
+                .bind("specularTexture", fresnel ? in.specular : in.sceneColor)
+                .bind("reflectionImage", out.reflection)
+                .bind("outputImage", out.color)
+                .commit();
             dispatchFor(ctx.cmd(), ctx.extent(out.color));
         });
     return out.color;
 }
 
-SsrOutputs SsrPass::present(RenderGraph& graph, const SsrInputs& inputs, const SsrTrace& traced,
-                            TextureHandle reflection, TextureHandle color, const SsrSettings& settings) {
-    const SsrInputs& in = inputs;
+SsrPass::Outputs SsrPass::present(RenderGraph& graph, const Inputs& inputs, const Trace& traced,
+                                   TextureHandle reflection, TextureHandle color,
+                                   const SsrSettings& settings) const {
+    const Inputs& in = inputs;
     const bool instrumented = settings.instrumented();
     BufferHandle statistics = traced.statistics;
-    SsrOutputs out{color, reflection, traced.hits};
+    Outputs out{color, reflection, traced.hits};
     out.tiles = traced.tiles;
     if (instrumented && in.statisticsReadback.valid()) {
         BufferHandle readback = in.statisticsReadback;
@@ -406,19 +377,51 @@ SsrOutputs SsrPass::present(RenderGraph& graph, const SsrInputs& inputs, const S
                 shown = b.writeStorage(shown);
             },
             [&view, in, out, statistics, shown](PassContext& ctx) {
-                vkCmdBindPipeline(ctx.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, view.handle());
-                gpu::DescriptorWriter()
-                    .sampledImage(0, ctx.view(in.sceneColor),
-                                  ctx.gpu().sampler(gpu::SamplerKind::NearestClamp),
-                                  VK_IMAGE_LAYOUT_READ_ONLY_OPTIMAL)
-                    .storageImage(1, ctx.view(out.hits))
-                    .storageImage(2, ctx.view(shown))
-                    .storageBuffer(3, ctx.buffer(statistics), 0, kStatisticsBytes)
-                    .push(ctx.gpu(), ctx.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, view.layout());
+                ctx.bindPipeline(view)
+                    .bind("sceneColorTexture", in.sceneColor)
+                    .bind("hitImage", out.hits)
+                    .bind("outputImage", shown)
+                    .bind("SsrStatistics", statistics)
+                    .commit();
                 dispatchFor(ctx.cmd(), ctx.extent(shown));
             });
         out.color = shown;
     }
+    return out;
+}
+
+SsrPass::Inputs SsrPass::inputsFrom(const Blackboard& bb, const SsrSettings& settings) {
+    constexpr const char* kName = "ssr";
+    const TextureHandle* specular = bb.find(kSpecular);
+    const TextureHandle* pyramid = bb.find(kHiZ);
+    const BufferHandle* readback = bb.find(kSsrStatisticsReadback);
+    return {.sceneColor = bb.get(kSceneColor, kName),
+            .depth = bb.get(kDepth, kName),
+            .normalMask = bb.get(kNormalMask, kName),
+            .camera = bb.get(kSsrCamera, kName),
+            // Required only by some settings: asked for by name then, so a missing one is
+            // reported as the blackboard entry it is.
+            .specular = settings.composite == SsrComposite::Fresnel ? bb.get(kSpecular, kName)
+                        : specular                                  ? *specular
+                                                                    : TextureHandle{},
+            .hiz = settings.tracer == SsrTracer::HiZ ? bb.get(kHiZ, kName)
+                   : pyramid                         ? *pyramid
+                                                     : TextureHandle{},
+            .statisticsReadback = readback ? *readback : BufferHandle{},
+            .environment = environmentOf(bb)};
+}
+
+void SsrPass::publish(Blackboard& bb, const Outputs& out) {
+    constexpr const char* kName = "ssr";
+    bb.put(kColor, out.color, kName);
+    bb.put(kSsrReflection, out.reflection, kName);
+    if (out.hits.valid())
+        bb.put(kSsrHits, out.hits, kName);
+}
+
+SsrPass::Outputs SsrPass::addTo(RenderGraph& graph, Blackboard& bb, const SsrSettings& settings) const {
+    const Outputs out = addTo(graph, inputsFrom(bb, settings), settings);
+    publish(bb, out);
     return out;
 }
 

@@ -25,32 +25,25 @@ uint32_t tilesAcross(uint32_t pixels, uint32_t tile) {
 } // namespace
 
 const gpu::ComputePipeline& SsrTileClassifier::pipeline(uint32_t tileWidth, uint32_t tileHeight,
-                                                        bool instrumented, bool half) {
+                                                        bool instrumented, bool half) const {
     auto& slot = pipelines_[uint64_t(tileWidth) | uint64_t(tileHeight) << 16 |
                             (instrumented ? 1ull << 32 : 0) | (half ? 1ull << 33 : 0)];
-    if (!slot) {
-        std::vector<gpu::DescriptorBinding> bindings{{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
-                                                     {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
-                                                     {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
-                                                     {3, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}};
-        if (instrumented)
-            bindings.push_back({4, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE});
+    if (!slot)
         slot = std::make_unique<gpu::ComputePipeline>(
             context_, instrumented ? "ssr_classify_tiles_instrumented.comp" : "ssr_classify_tiles.comp",
-            bindings, sizeof(ClassifyParams),
             std::vector<gpu::SpecializationConstant>{{0, tileWidth}, {1, tileHeight}, {2, half ? 1u : 0u}});
-    }
     return *slot;
 }
 
-SsrTileList SsrTileClassifier::addTo(RenderGraph& graph, SsrTileClassification& in) {
+SsrTileClassifier::Outputs SsrTileClassifier::addTo(RenderGraph& graph, const Inputs& in) const {
     const bool instrumented = in.hits.valid();
     const gpu::ComputePipeline& classify =
         pipeline(in.tileWidth, in.tileHeight, instrumented, in.halfResolution);
     const Extent size = in.size, screen = graph.desc().outputExtent; // the SSR images are output-sized
     const uint32_t across = tilesAcross(size.width, in.tileWidth),
                    down = tilesAcross(size.height, in.tileHeight);
-    SsrTileList list;
+    Outputs out{.reflection = in.reflection, .hits = in.hits};
+    SsrTileList& list = out.tiles;
     list.arguments = graph.createBuffer("ssr-tile-arguments", {kArgumentBytes});
     list.tiles = graph.createBuffer("ssr-tiles", {VkDeviceSize(across) * down * sizeof(uint32_t)});
     graph.addPass(
@@ -68,26 +61,22 @@ SsrTileList SsrTileClassifier::addTo(RenderGraph& graph, SsrTileClassification& 
             b.sample(in.normalMask);
             list.arguments = b.write(list.arguments, Access::StorageReadWrite);
             list.tiles = b.write(list.tiles, Access::StorageWrite);
-            in.reflection = b.writeStorage(in.reflection);
+            out.reflection = b.writeStorage(out.reflection);
             if (instrumented)
-                in.hits = b.writeStorage(in.hits);
+                out.hits = b.writeStorage(out.hits);
         },
-        [&classify, in, list, params, across, down, instrumented](PassContext& ctx) {
-            gpu::DescriptorWriter w;
-            w.sampledImage(0, ctx.view(in.normalMask), ctx.gpu().sampler(gpu::SamplerKind::NearestClamp),
-                           VK_IMAGE_LAYOUT_READ_ONLY_OPTIMAL)
-                .storageBuffer(1, ctx.buffer(list.arguments), 0, kArgumentBytes)
-                .storageBuffer(2, ctx.buffer(list.tiles), 0, VK_WHOLE_SIZE)
-                .storageImage(3, ctx.view(in.reflection));
+        [&classify, normalMask = in.normalMask, out, params, across, down, instrumented](PassContext& ctx) {
+            PassBindings bindings = ctx.bindPipeline(classify);
+            bindings.bind("normalMaskTexture", normalMask)
+                .bind("DispatchArguments", out.tiles.arguments)
+                .bind("TileList", out.tiles.tiles)
+                .bind("reflectionImage", out.reflection);
             if (instrumented)
-                w.storageImage(4, ctx.view(in.hits));
-            vkCmdBindPipeline(ctx.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, classify.handle());
-            w.push(ctx.gpu(), ctx.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, classify.layout());
-            vkCmdPushConstants(ctx.cmd(), classify.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params),
-                               &params);
+                bindings.bind("hitImage", out.hits);
+            bindings.pushConstants(params).commit();
             vkCmdDispatch(ctx.cmd(), across, down, 1);
         });
-    return list;
+    return out;
 }
 
 } // namespace glint::passes

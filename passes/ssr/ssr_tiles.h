@@ -17,29 +17,34 @@ struct SsrTileList {
     graph::BufferHandle tiles;     // uint per listed tile: x | y << 16
 };
 
-struct SsrTileClassification {
-    graph::TextureHandle normalMask; // what decides whether a pixel traces
-    graph::TextureHandle reflection; // written for the tiles not listed
-    graph::TextureHandle hits;       // likewise, instrumented runs only (else invalid)
-    graph::Extent size;              // of the traced images (half the screen at half resolution)
-    bool halfResolution = false;     // a texel is a 2x2 quad, tracing if any of its pixels does
-    uint32_t tileWidth = 8, tileHeight = 16;
-    float maxRoughness = 1.0f;
-};
-
 class SsrTileClassifier {
 public:
+    struct Inputs {
+        graph::TextureHandle normalMask; // what decides whether a pixel traces
+        graph::TextureHandle reflection; // written for the tiles not listed
+        graph::TextureHandle hits;       // likewise, instrumented runs only (else invalid)
+        graph::Extent size;              // of the traced images (half the screen at half resolution)
+        bool halfResolution = false;     // a texel is a 2x2 quad, tracing if any of its pixels does
+        uint32_t tileWidth = 8, tileHeight = 16;
+        float maxRoughness = 1.0f;
+    };
+    struct Outputs {
+        SsrTileList tiles;
+        graph::TextureHandle reflection; // the versions of Inputs::reflection / hits the classification wrote
+        graph::TextureHandle hits;
+    };
+
     explicit SsrTileClassifier(gpu::Context& context) : context_(context) {}
 
-    // Adds the argument reset and classification passes; `in.reflection`/`in.hits` are
-    // replaced by the versions the classification wrote.
-    SsrTileList addTo(graph::RenderGraph& graph, SsrTileClassification& in);
+    // Adds the argument reset and classification passes.
+    Outputs addTo(graph::RenderGraph& graph, const Inputs& in) const;
 
 private:
     const gpu::ComputePipeline& pipeline(uint32_t tileWidth, uint32_t tileHeight, bool instrumented,
-                                         bool half);
+                                         bool half) const;
     gpu::Context& context_;
-    std::map<uint64_t, std::unique_ptr<gpu::ComputePipeline>> pipelines_;
+    // Made on first use; addTo stays const for its callers (one thread builds a graph at a time).
+    mutable std::map<uint64_t, std::unique_ptr<gpu::ComputePipeline>> pipelines_;
 };
 
 } // namespace glint::passes

@@ -7,59 +7,44 @@ namespace glint::passes {
 
 using namespace graph;
 
-const gpu::ComputePipeline& SsrUpsampler::pipeline(bool instrumented) {
+const gpu::ComputePipeline& SsrUpsampler::pipeline(bool instrumented) const {
     auto& slot = pipelines_[instrumented ? 1 : 0];
-    if (!slot) {
-        std::vector<gpu::DescriptorBinding> bindings{{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER},
-                                                     {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
-                                                     {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
-                                                     {4, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
-                                                     {5, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}};
-        if (instrumented) {
-            bindings.push_back({6, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER});
-            bindings.push_back({7, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE});
-        }
+    if (!slot)
         slot = std::make_unique<gpu::ComputePipeline>(
-            context_, instrumented ? "ssr_upsample_instrumented.comp" : "ssr_upsample.comp", bindings,
-            sizeof(float));
-    }
+            context_, instrumented ? "ssr_upsample_instrumented.comp" : "ssr_upsample.comp");
     return *slot;
 }
 
-void SsrUpsampler::addTo(RenderGraph& graph, SsrUpsample& in) {
+SsrUpsampler::Outputs SsrUpsampler::addTo(RenderGraph& graph, const Inputs& in) const {
     const bool instrumented = in.hits.valid();
     const gpu::ComputePipeline& upsample = pipeline(instrumented);
+    Outputs out{.reflection = in.reflection, .hits = in.hits};
     graph.addPass(
         "ssr-upsample", PassKind::Compute,
         [&](PassBuilder& b) {
             b.sample(in.depth);
             b.sample(in.normalMask);
             b.sample(in.halfReflection);
-            in.reflection = b.writeStorage(in.reflection);
+            out.reflection = b.writeStorage(out.reflection);
             if (instrumented) {
                 b.sample(in.halfHits);
-                in.hits = b.writeStorage(in.hits);
+                out.hits = b.writeStorage(out.hits);
             }
         },
-        [&upsample, in, instrumented](PassContext& ctx) {
-            const VkSampler nearest = ctx.gpu().sampler(gpu::SamplerKind::NearestClamp);
-            const VkImageLayout ro = VK_IMAGE_LAYOUT_READ_ONLY_OPTIMAL;
-            const UploadedRange cameraData = ctx.uploadUniform(in.camera);
-            gpu::DescriptorWriter w;
-            w.uniformBuffer(0, cameraData.buffer, cameraData.offset, cameraData.size)
-                .sampledImage(2, ctx.view(in.depth), nearest, ro)
-                .sampledImage(3, ctx.view(in.normalMask), nearest, ro)
-                .sampledImage(4, ctx.view(in.halfReflection), nearest, ro)
-                .storageImage(5, ctx.view(in.reflection));
+        [&upsample, in, out, instrumented](PassContext& ctx) {
+            PassBindings bindings = ctx.bindPipeline(upsample);
+            bindings.bind("FrameUniforms", ctx.uploadUniform(in.camera))
+                .bind("depthTexture", in.depth)
+                .bind("normalMaskTexture", in.normalMask)
+                .bind("halfReflection", in.halfReflection)
+                .bind("reflectionImage", out.reflection);
             if (instrumented)
-                w.sampledImage(6, ctx.view(in.halfHits), nearest, ro).storageImage(7, ctx.view(in.hits));
-            vkCmdBindPipeline(ctx.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, upsample.handle());
-            w.push(ctx.gpu(), ctx.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, upsample.layout());
-            vkCmdPushConstants(ctx.cmd(), upsample.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(float),
-                               &in.maxRoughness);
-            const Extent e = ctx.extent(in.reflection);
+                bindings.bind("halfHits", in.halfHits).bind("hitImage", out.hits);
+            bindings.pushConstants(in.maxRoughness).commit();
+            const Extent e = ctx.extent(out.reflection);
             vkCmdDispatch(ctx.cmd(), (e.width + 7) / 8, (e.height + 7) / 8, 1);
         });
+    return out;
 }
 
 } // namespace glint::passes

@@ -10,25 +10,30 @@
 
 namespace glint::passes {
 
-struct SsrUpsample {
-    graph::TextureHandle depth, normalMask; // full resolution, standard depth convention
-    graph::TextureHandle halfReflection;    // the trace's output
-    graph::TextureHandle halfHits;          // instrumented runs only (else invalid)
-    graph::TextureHandle reflection;        // full-resolution outputs; replaced by the written versions
-    graph::TextureHandle hits;              // instrumented runs only
-    float maxRoughness = 1.0f;
-    SsrCameraUniforms camera;
-};
-
 class SsrUpsampler {
 public:
+    struct Inputs {
+        graph::TextureHandle depth, normalMask; // full resolution, standard depth convention
+        graph::TextureHandle halfReflection;    // the trace's output
+        graph::TextureHandle halfHits;          // instrumented runs only (else invalid)
+        graph::TextureHandle reflection;        // the full-resolution images the pass writes
+        graph::TextureHandle hits;              // instrumented runs only
+        float maxRoughness = 1.0f;
+        SsrCameraUniforms camera;
+    };
+    struct Outputs {
+        graph::TextureHandle reflection; // the written versions of Inputs::reflection / hits
+        graph::TextureHandle hits;
+    };
+
     explicit SsrUpsampler(gpu::Context& context) : context_(context) {}
-    void addTo(graph::RenderGraph& graph, SsrUpsample& in);
+    Outputs addTo(graph::RenderGraph& graph, const Inputs& in) const;
 
 private:
-    const gpu::ComputePipeline& pipeline(bool instrumented);
+    const gpu::ComputePipeline& pipeline(bool instrumented) const;
     gpu::Context& context_;
-    std::unique_ptr<gpu::ComputePipeline> pipelines_[2];
+    // Made on first use; addTo stays const for its callers (one thread builds a graph at a time).
+    mutable std::unique_ptr<gpu::ComputePipeline> pipelines_[2];
 };
 
 } // namespace glint::passes

@@ -6,14 +6,9 @@
 #include "gpu/pipeline.h"
 #include "graph/render_graph.h"
 
-namespace glint::passes {
+#include <string>
 
-struct SsrDenoiseInputs {
-    graph::TextureHandle raw;         // this frame's reflection (mirrors and untraced pixels pass through)
-    graph::TextureHandle accumulated; // premultiplied, from SsrTemporalPass
-    graph::TextureHandle info;        // frames accumulated, moments, view distance (SsrTemporalPass)
-    graph::TextureHandle normalMask;
-};
+namespace glint::passes {
 
 struct SsrDenoiseSettings {
     float maxRadius = 6.0f;        // pixels, roughest pixels with one frame; 0: only un-premultiply
@@ -23,10 +18,19 @@ struct SsrDenoiseSettings {
 
 class SsrDenoisePass {
 public:
+    struct Inputs {
+        graph::TextureHandle raw;         // this frame's reflection (mirrors and untraced pixels pass through)
+        graph::TextureHandle accumulated; // premultiplied, from SsrTemporalPass
+        graph::TextureHandle info;        // frames accumulated, moments, view distance (SsrTemporalPass)
+        graph::TextureHandle normalMask;
+    };
+    struct Outputs {
+        graph::TextureHandle color; // RGBA16F: reflection colour, confidence
+    };
+
     explicit SsrDenoisePass(gpu::Context& context);
-    graph::TextureHandle addTo(graph::RenderGraph& graph, const SsrDenoiseInputs& inputs,
-                               const SsrDenoiseSettings& settings,
-                               const std::string& name = "ssr-denoise") const;
+    Outputs addTo(graph::RenderGraph& graph, const Inputs& inputs, const SsrDenoiseSettings& settings,
+                  const std::string& name = "ssr-denoise") const;
 
 private:
     gpu::ComputePipeline pipeline_;

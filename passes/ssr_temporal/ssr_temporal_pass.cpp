@@ -27,24 +27,10 @@ void dispatch8x8(VkCommandBuffer cmd, Extent e) {
 } // namespace
 
 SsrTemporalPass::SsrTemporalPass(gpu::Context& context)
-    : temporal_(context, "ssr_temporal.comp",
-                {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER},
-                 {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
-                 {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
-                 {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
-                 {4, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
-                 {5, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
-                 {6, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
-                 {7, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},
-                 {8, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},
-                 {9, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}},
-                0),
-      view_(context, "ssr_history_view.comp",
-            {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}},
-            sizeof(float)) {}
+    : temporal_(context, "ssr_temporal.comp"), view_(context, "ssr_history_view.comp") {}
 
-SsrTemporalOutputs SsrTemporalPass::addTo(RenderGraph& graph, const SsrTemporalInputs& in,
-                                          const SsrTemporalSettings& settings) const {
+SsrTemporalPass::Outputs SsrTemporalPass::addTo(RenderGraph& graph, const Inputs& in,
+                                                const SsrTemporalSettings& settings) const {
     if (!in.raw.valid() || !in.depth.valid() || !in.normalMask.valid())
         throw Error("SSR temporal pass: needs the raw reflection, depth and normal/mask textures");
     if (settings.maxHistory < 1 || settings.maxHistory > 255)
@@ -62,7 +48,6 @@ SsrTemporalOutputs SsrTemporalPass::addTo(RenderGraph& graph, const SsrTemporalI
     u.parameters = {settings.mirrorRoughness, float(settings.maxHistory), settings.clampSigma,
                     in.resetHistory ? 1.0f : 0.0f};
     u.maxRoughness = {settings.maxRoughness, 0.0f, 0.0f, 0.0f};
-    SsrTemporalOutputs out;
     graph.addPass(
         "ssr-temporal", PassKind::Compute,
         [&](PassBuilder& b) {
@@ -77,27 +62,21 @@ SsrTemporalOutputs SsrTemporalPass::addTo(RenderGraph& graph, const SsrTemporalI
             normal.current = b.writeStorage(normal.current);
         },
         [this, in, color, info, normal, u](PassContext& ctx) {
-            const VkSampler nearest = ctx.gpu().sampler(gpu::SamplerKind::NearestClamp);
-            const VkImageLayout ro = VK_IMAGE_LAYOUT_READ_ONLY_OPTIMAL;
-            const UploadedRange data = ctx.uploadUniform(u);
-            vkCmdBindPipeline(ctx.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, temporal_.handle());
-            gpu::DescriptorWriter()
-                .uniformBuffer(0, data.buffer, data.offset, data.size)
-                .sampledImage(1, ctx.view(in.raw), nearest, ro)
-                .sampledImage(2, ctx.view(in.depth), nearest, ro)
-                .sampledImage(3, ctx.view(in.normalMask), nearest, ro)
-                .sampledImage(4, ctx.view(color.previous), nearest, ro)
-                .sampledImage(5, ctx.view(info.previous), nearest, ro)
-                .sampledImage(6, ctx.view(normal.previous), nearest, ro)
-                .storageImage(7, ctx.view(color.current))
-                .storageImage(8, ctx.view(info.current))
-                .storageImage(9, ctx.view(normal.current))
-                .push(ctx.gpu(), ctx.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, temporal_.layout());
+            ctx.bindPipeline(temporal_)
+                .bind("TemporalUniforms", ctx.uploadUniform(u))
+                .bind("rawTexture", in.raw)
+                .bind("depthTexture", in.depth)
+                .bind("normalMaskTexture", in.normalMask)
+                .bind("previousColor", color.previous)
+                .bind("previousInfo", info.previous)
+                .bind("previousNormal", normal.previous)
+                .bind("colorOut", color.current)
+                .bind("infoOut", info.current)
+                .bind("normalOut", normal.current)
+                .commit();
             dispatch8x8(ctx.cmd(), ctx.extent(color.current));
         });
-    out.accumulated = color.current;
-    out.info = info.current;
-    return out;
+    return {.accumulated = color.current, .info = info.current};
 }
 
 TextureHandle SsrTemporalPass::addConfidenceView(RenderGraph& graph, TextureHandle info,
@@ -111,14 +90,11 @@ TextureHandle SsrTemporalPass::addConfidenceView(RenderGraph& graph, TextureHand
             shown = b.writeStorage(shown);
         },
         [this, info, shown, frames](PassContext& ctx) {
-            vkCmdBindPipeline(ctx.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, view_.handle());
-            gpu::DescriptorWriter()
-                .sampledImage(0, ctx.view(info), ctx.gpu().sampler(gpu::SamplerKind::NearestClamp),
-                              VK_IMAGE_LAYOUT_READ_ONLY_OPTIMAL)
-                .storageImage(1, ctx.view(shown))
-                .push(ctx.gpu(), ctx.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, view_.layout());
-            vkCmdPushConstants(ctx.cmd(), view_.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(frames),
-                               &frames);
+            ctx.bindPipeline(view_)
+                .bind("infoTexture", info)
+                .bind("outputImage", shown)
+                .pushConstants(frames)
+                .commit();
             dispatch8x8(ctx.cmd(), ctx.extent(shown));
         });
     return shown;

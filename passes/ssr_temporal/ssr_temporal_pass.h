@@ -11,15 +11,6 @@
 
 namespace glint::passes {
 
-struct SsrTemporalInputs {
-    graph::TextureHandle raw;        // RGBA16F: this frame's reflection colour, confidence
-    graph::TextureHandle depth;      // standard convention (near 0, far 1), sampled
-    graph::TextureHandle normalMask; // world normal xyz, smoothness w
-    glm::mat4 viewProjection{1.0f};  // this frame's, standard depth
-    glm::mat4 previousViewProjection{1.0f};
-    bool resetHistory = false; // first frame or a camera cut: ignore the history
-};
-
 struct SsrTemporalSettings {
     float mirrorRoughness = 0.02f; // at or below: passed through
     float maxRoughness = 0.6f;     // above: not traced, passed through
@@ -27,16 +18,23 @@ struct SsrTemporalSettings {
     float clampSigma = 1.5f;       // neighbourhood clamp box in standard deviations
 };
 
-struct SsrTemporalOutputs {
-    graph::TextureHandle accumulated; // RGBA16F, premultiplied: rgb * confidence, confidence
-    graph::TextureHandle info;        // RGBA32F: frames accumulated, luminance moments, view distance
-};
-
 class SsrTemporalPass {
 public:
+    struct Inputs {
+        graph::TextureHandle raw;        // RGBA16F: this frame's reflection colour, confidence
+        graph::TextureHandle depth;      // standard convention (near 0, far 1), sampled
+        graph::TextureHandle normalMask; // world normal xyz, smoothness w
+        glm::mat4 viewProjection{1.0f};  // this frame's, standard depth
+        glm::mat4 previousViewProjection{1.0f};
+        bool resetHistory = false; // first frame or a camera cut: ignore the history
+    };
+    struct Outputs {
+        graph::TextureHandle accumulated; // RGBA16F, premultiplied: rgb * confidence, confidence
+        graph::TextureHandle info;        // RGBA32F: frames accumulated, luminance moments, view distance
+    };
+
     explicit SsrTemporalPass(gpu::Context& context);
-    SsrTemporalOutputs addTo(graph::RenderGraph& graph, const SsrTemporalInputs& inputs,
-                             const SsrTemporalSettings& settings) const;
+    Outputs addTo(graph::RenderGraph& graph, const Inputs& inputs, const SsrTemporalSettings& settings) const;
     // The history-confidence view of `info` (RGBA16F).
     graph::TextureHandle addConfidenceView(graph::RenderGraph& graph, graph::TextureHandle info,
                                            uint32_t maxHistory) const;

@@ -55,7 +55,12 @@ SampleApp::SampleApp(const SampleOptions& options) : options_(options) {
     executor_ = std::make_unique<graph::GraphExecutor>(*context_);
 }
 
-void SampleApp::run(const std::function<void(graph::RenderGraph&, const FrameInputs&)>& buildFrame) {
+void SampleApp::run(passes::PipelineKind pipeline) {
+    const passes::SceneFrame sceneFrame(*context_);
+    passes::SceneFrameRequest request;
+    request.pipeline = pipeline;
+    request.ssr = options_.ssr;
+    request.environment = environment_.get();
     graph::ExecuteOptions executeOptions;
     executeOptions.aliasing = !options_.noAliasing;
     std::unique_ptr<graph::RenderGraph> last;
@@ -67,21 +72,21 @@ void SampleApp::run(const std::function<void(graph::RenderGraph&, const FrameInp
             scene::makeFrameUniforms(moving, options_.width, options_.height);
         uniforms_->upload(&uniforms, sizeof(uniforms)); // the previous frame has completed
         auto graph = std::make_unique<graph::RenderGraph>(graph::Extent{options_.width, options_.height});
-        FrameInputs inputs{
-            graph->importBuffer("frame-uniforms", *uniforms_, graph::ImportedState::hostWritten()),
-            graph->importTexture("output", *output_, graph::ImportedState::leftForTransferRead()),
-            {},
-            {},
-            uniforms,
-            frame > 0 ? previous : uniforms,
-            frame};
+        // SSR's camera in the pass library's own terms, from this frame's uniforms and the
+        // previous frame's (glossy SSR's temporal accumulation reprojects with them).
+        request.camera = ssrCameraOf(uniforms, frame > 0 ? previous : uniforms, frame);
+        passes::SceneFrame::Inputs inputs{
+            .scene = scene_.get(),
+            .frameUniforms =
+                graph->importBuffer("frame-uniforms", *uniforms_, graph::ImportedState::hostWritten()),
+            .output = graph->importTexture("output", *output_, graph::ImportedState::leftForTransferRead())};
         if (statistics_)
-            inputs.ssrStatistics =
+            request.ssrStatisticsReadback =
                 graph->importBuffer("ssr-statistics-out", *statistics_, graph::ImportedState::readByHost());
         if (comparison_)
             inputs.comparison =
                 graph->importTexture("comparison", *comparison_, graph::ImportedState::leftForTransferRead());
-        buildFrame(*graph, inputs);
+        sceneFrame.addTo(*graph, inputs, request);
         executor_->execute(*graph, executeOptions);
         last = std::move(graph);
         previous = uniforms;
@@ -148,12 +153,13 @@ void SampleApp::run(const std::function<void(graph::RenderGraph&, const FrameInp
     std::printf("wrote %s\n", options_.out.c_str());
 }
 
-passes::SsrCamera ssrCameraOf(const FrameInputs& frame) {
-    passes::SsrCamera camera = passes::ssrCamera(frame.uniforms);
-    camera.previousView = frame.previousUniforms.view;
-    camera.previousProjection = frame.previousUniforms.projection;
-    camera.hasPrevious = frame.index > 0;
-    camera.frameIndex = frame.index;
+passes::SsrCamera ssrCameraOf(const scene::FrameUniforms& uniforms, const scene::FrameUniforms& previous,
+                              uint32_t index) {
+    passes::SsrCamera camera = passes::ssrCamera(uniforms);
+    camera.previousView = previous.view;
+    camera.previousProjection = previous.projection;
+    camera.hasPrevious = index > 0;
+    camera.frameIndex = index;
     return camera;
 }
 

@@ -2,7 +2,7 @@
 // What both samples share around their graph: device, scene loading and upload, the
 // frame uniforms and output image imported into each frame's graph, running frames,
 // writing the PNG and graph exports, and the report (device, per-pass GPU time, memory).
-#include "common/environment_map.h"
+#include "common/scene_frame.h"
 #include "gpu/buffer.h"
 #include "gpu/context.h"
 #include "gpu/image.h"
@@ -18,22 +18,10 @@
 
 namespace glint::samples {
 
-// The handles a frame's graph starts from.
-struct FrameInputs {
-    graph::BufferHandle frameUniforms;
-    graph::TextureHandle output;     // R8G8B8A8_SRGB, what the PNG is made of
-    graph::TextureHandle comparison; // with --compare: the right half (SSR off); else invalid
-    // With --view hitmask|steps: receives the SSR statistics (SsrInputs::statisticsReadback).
-    graph::BufferHandle ssrStatistics;
-    // This frame's uniforms (the camera on --camera-path) and the previous frame's.
-    scene::FrameUniforms uniforms{};
-    scene::FrameUniforms previousUniforms{};
-    uint32_t index = 0; // 0 for the first frame (no previous)
-};
-
-// SSR's camera for the frame, with the previous frame's matrices and the frame index for
-// glossy SSR's temporal accumulation.
-passes::SsrCamera ssrCameraOf(const FrameInputs& frame);
+// SSR's camera for a frame, with the previous frame's matrices and the frame index for
+// glossy SSR's temporal accumulation (index 0: no previous frame).
+passes::SsrCamera ssrCameraOf(const scene::FrameUniforms& uniforms, const scene::FrameUniforms& previous,
+                              uint32_t index);
 
 class SampleApp {
 public:
@@ -44,9 +32,9 @@ public:
     // The --environment map, or nullptr (the procedural sky).
     const passes::EnvironmentMap* environment() const { return environment_.get(); }
 
-    // Renders options.frames frames, each graph built by `buildFrame` (which must write
-    // FrameInputs::output), then writes the PNG and exports and prints the report.
-    void run(const std::function<void(graph::RenderGraph&, const FrameInputs&)>& buildFrame);
+    // Renders options.frames frames of `pipeline` (passes::SceneFrame), then writes the PNG
+    // and exports and prints the report.
+    void run(passes::PipelineKind pipeline);
 
     // After run(): 0, or cli::kExitValidation (3, with a summary on stderr) when the
     // validation layer reported an error.

@@ -1,10 +1,7 @@
 // glint-deferred: G-buffer -> deferred lighting -> SSR -> composite, rendered to a PNG.
+// The pipeline is passes::SceneFrame's (passes/common/scene_frame.cpp), the one
+// composition every program renders through.
 #include "common/scene_frame.h"
-#include "common/ssr_chain.h"
-#include "composite/composite_pass.h"
-#include "gbuffer/gbuffer_pass.h"
-#include "hiz/hiz_pass.h"
-#include "lighting/lighting_pass.h"
 #include "sample_app.h"
 
 using namespace glint;
@@ -16,31 +13,7 @@ int main(int argc, char** argv) {
         return *exitCode;
     return samples::guardedMain("glint-deferred", [&] {
         samples::SampleApp app(options);
-        const passes::GBufferPass gbuffer(app.context());
-        const passes::LightingPass lighting(app.context());
-        const passes::HiZPass hiz(app.context());
-        passes::SsrChain ssr(app.context()); // SSR, with the glossy chain when asked for
-        const passes::CompositePass composite(app.context());
-        app.run([&](graph::RenderGraph& graph, const samples::FrameInputs& frame) {
-            // SSR's camera in the pass library's own terms, from the frame's uniforms.
-            const passes::SsrCamera camera = samples::ssrCameraOf(frame);
-            const auto g = gbuffer.addTo(graph, {app.scene(), frame.frameUniforms});
-            const auto lit = lighting.addTo(
-                graph, {g.albedo, g.material, g.normalMask, g.depth, frame.frameUniforms, app.environment()});
-            auto shown = lit.color;
-            if (options.ssr) { // SSR is one call (two with the Hi-Z tracer's pyramid)
-                const auto pyramid = options.ssr->tracer == passes::SsrTracer::HiZ ? hiz.addTo(graph, g.depth)
-                                                                                   : graph::TextureHandle{};
-                shown = ssr.addTo(graph,
-                                  {lit.color, g.depth, g.normalMask, camera, frame.ssrStatistics, pyramid,
-                                   lit.specular, app.environment()},
-                                  *options.ssr)
-                            .ssr.color;
-            }
-            composite.addTo(graph, shown, frame.output);
-            if (frame.comparison.valid())
-                composite.addTo(graph, lit.color, frame.comparison, {}, "composite-no-ssr");
-        });
+        app.run(passes::PipelineKind::Deferred);
         return app.exitCode("glint-deferred");
     });
 }

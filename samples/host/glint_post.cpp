@@ -1,5 +1,8 @@
 #include "glint_post.h"
 
+#include "common/frame_entries.h"
+#include "graph/blackboard.h"
+
 namespace glint::host {
 namespace {
 
@@ -66,11 +69,19 @@ void GlintPost::record(VkCommandBuffer cmd, uint32_t slot, const HostTargets& ta
                                                      VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT));
     const auto output = g.importTexture("host-output", external(targets.output), outputState());
 
-    const auto pyramid = settings.tracer == passes::SsrTracer::HiZ ? hiz_.addTo(g, depth, camera.depth)
-                                                                   : graph::TextureHandle{};
-    const auto reflected =
-        ssr_.addTo(g, {color, depth, normalMask, camera, {}, pyramid, specular}, settings).color;
-    composite_.addTo(g, reflected, output);
+    // The host publishes its own targets under the keys glint's passes look up
+    // (common/frame_entries.h); each pass then finds its inputs by name, whoever made them.
+    graph::Blackboard bb;
+    bb.put(passes::kSceneColor, color, "host");
+    bb.put(passes::kSpecular, specular, "host");
+    bb.put(passes::kNormalMask, normalMask, "host");
+    bb.put(passes::kDepth, depth, "host");
+    bb.put(passes::kOutput, output, "host");
+    bb.put(passes::kSsrCamera, camera, "host");
+    if (settings.tracer == passes::SsrTracer::HiZ)
+        hiz_.addTo(g, bb, {.convention = camera.depth});
+    ssr_.addTo(g, bb, settings);
+    composite_.addTo(g, bb);
 
     executor_.record(g, cmd); // barriers, passes, timestamps: no GPU wait
     graphs_[slot] = std::move(graph);

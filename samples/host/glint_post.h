@@ -28,9 +28,9 @@ public:
 
 private:
     graph::GraphExecutor executor_;
-    passes::HiZPass hiz_;
-    passes::SsrPass ssr_;
-    passes::CompositePass composite_;
+    const passes::HiZPass hiz_;
+    const passes::SsrPass ssr_;
+    const passes::CompositePass composite_;
     // Each slot's graph stays alive until the slot is recorded again (its frame has completed).
     std::vector<std::unique_ptr<graph::RenderGraph>> graphs_;
 };

@@ -11,7 +11,7 @@ target_include_directories(glint_view_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(glint_view_core PUBLIC glint::engine glint::passes glint_cli PRIVATE glint_warnings)
 
 add_executable(glint-view
-  main.cpp window.cpp vulkan_device.cpp swapchain.cpp frame_sync.cpp scene_passes.cpp present_passes.cpp
+  main.cpp window.cpp vulkan_device.cpp swapchain.cpp frame_sync.cpp present_passes.cpp
   imgui_pipeline.cpp imgui_pass.cpp panel.cpp view_app.cpp)
 target_include_directories(glint-view SYSTEM PRIVATE "${GLINT_IMGUI_INCLUDE_DIR}"
                                                      "${GLINT_IMGUI_INCLUDE_DIR}/backends")

@@ -41,7 +41,7 @@ struct DrawCommand {
 
 ImGuiPass::ImGuiPass(gpu::Context& context, GraphExecutor& executor, VkFormat targetFormat,
                      uint32_t framesInFlight)
-    : context_(context), pipeline_(context, targetFormat), slots_(framesInFlight) {
+    : context_(context), pipeline_(context, imguiPipelineDesc(targetFormat)), slots_(framesInFlight) {
     uploadFont(executor);
 }
 
@@ -150,14 +150,10 @@ TextureHandle ImGuiPass::addTo(RenderGraph& graph, TextureHandle target, const I
         },
         [this, vertexHandle, indexHandle, font, transform, commands = std::move(commands)](PassContext& ctx) {
             VkCommandBuffer cmd = ctx.cmd();
-            vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
-            gpu::DescriptorWriter()
-                .sampledImage(0, ctx.view(font), ctx.gpu().sampler(gpu::SamplerKind::LinearClamp),
-                              VK_IMAGE_LAYOUT_READ_ONLY_OPTIMAL)
-                .push(ctx.gpu(), cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.layout());
-            vkCmdPushConstants(cmd, pipeline_.layout(),
-                               VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
-                               sizeof(transform), &transform);
+            ctx.bindPipeline(pipeline_)
+                .bind("fontAtlas", font, gpu::SamplerKind::LinearClamp)
+                .pushConstants(transform)
+                .commit();
             const VkBuffer vb = ctx.buffer(vertexHandle);
             const VkDeviceSize offset = 0;
             vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);

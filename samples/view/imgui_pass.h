@@ -39,7 +39,7 @@ private:
     gpu::Buffer& ensure(std::unique_ptr<gpu::Buffer>& buffer, VkDeviceSize bytes, VkBufferUsageFlags usage);
 
     gpu::Context& context_;
-    ImGuiPipeline pipeline_;
+    gpu::GraphicsPipeline pipeline_;
     std::unique_ptr<gpu::Image> font_;
     std::vector<SlotBuffers> slots_;
 };

@@ -56,7 +56,7 @@ ViewApp::ViewApp(const ViewOptions& options)
     sync_ = std::make_unique<FrameSync>(device_.device(), device_.queueFamily(), kFramesInFlight);
     sync_->resizeImageSemaphores(swapchain_->imageCount());
     executor_ = std::make_unique<GraphExecutor>(context, kFramesInFlight);
-    scenePasses_ = std::make_unique<ScenePasses>(context);
+    sceneFrame_ = std::make_unique<passes::SceneFrame>(context);
     imgui_ = std::make_unique<ImGuiSession>(window_.handle());
     imguiPass_ = std::make_unique<ImGuiPass>(context, *executor_, swapchain_->format(), kFramesInFlight);
     slots_.resize(kFramesInFlight);
@@ -224,8 +224,15 @@ ViewApp::FrameResult ViewApp::frame(bool last) {
         problem = e.what(); // a half-edited setting: show it and render without SSR
         ssr.reset();
     }
-    const auto shown = scenePasses_->addTo(graph, {*scene_, uniformHandle}, panel_.pipeline, ssr,
-                                           passes::ssrCamera(uniforms), output, environment_.get());
+    passes::SceneFrameRequest request;
+    request.pipeline = panel_.pipeline;
+    request.ssr = ssr;
+    request.camera = passes::ssrCamera(uniforms);
+    request.environment = environment_.get();
+    const auto shown =
+        sceneFrame_
+            ->addTo(graph, {.scene = scene_.get(), .frameUniforms = uniformHandle, .output = output}, request)
+            .output;
     target = addPresentBlit(graph, shown, target);
     // Saved frames show the rendering without the panel (copied before the ImGui pass),
     // except the --screenshot-panel picture.

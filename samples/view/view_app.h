@@ -4,13 +4,13 @@
 // a screenshot copy when asked), records it with GraphExecutor::record into the slot's
 // command buffer, submits and presents. Two frames are in flight.
 #include "camera.h"
+#include "common/scene_frame.h"
 #include "frame_sync.h"
 #include "gpu/buffer.h"
 #include "graph/executor.h"
 #include "imgui_pass.h"
 #include "panel.h"
 #include "scene/scene_gpu.h"
-#include "scene_passes.h"
 #include "swapchain.h"
 #include "view_options.h"
 #include "vulkan_device.h"
@@ -57,7 +57,7 @@ private:
     std::unique_ptr<Swapchain> swapchain_;
     std::unique_ptr<FrameSync> sync_;
     std::unique_ptr<graph::GraphExecutor> executor_;
-    std::unique_ptr<ScenePasses> scenePasses_;
+    std::unique_ptr<passes::SceneFrame> sceneFrame_;
     std::unique_ptr<ImGuiSession> imgui_;
     std::unique_ptr<ImGuiPass> imguiPass_;
     std::vector<Slot> slots_;

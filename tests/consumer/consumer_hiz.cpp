@@ -71,7 +71,7 @@ int main() {
                 vkCmdCopyBufferToImage(pc.cmd(), pc.buffer(source), pc.image(d).handle(),
                                        VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
             });
-        const TextureHandle pyramid = hiz.addTo(g, d);
+        const TextureHandle pyramid = hiz.addTo(g, {.depth = d}).pyramid;
         const uint32_t levels = textureMips(g.desc(), g.desc().resources[pyramid.id]);
         auto out0 = g.importTexture("level0", level0, ImportedState::leftForTransferRead());
         auto outTop = g.importTexture("top", top, ImportedState::leftForTransferRead());

@@ -23,8 +23,7 @@ int main() {
     auto context = makeValidatedContext();
     gpu::Context& ctx = *context;
     const gpu::ShaderLibrary mine("consumer_shaders", embedded::consumer_shaders());
-    gpu::ComputePipeline gradient(ctx, mine.find("gradient.comp"), {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}}, 0,
-                                  {}, "gradient.comp");
+    gpu::ComputePipeline gradient(ctx, mine.find("gradient.comp"), {}, "gradient.comp");
     const passes::CompositePass composite(ctx); // glint's fullscreen.vert + composite.frag
     gpu::Image output(ctx, {"output", passes::kOutputFormat, kW, kH, 1, 1,
                             VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT});
@@ -34,14 +33,11 @@ int main() {
         g.addPass(
             "gradient", PassKind::Compute, [&](PassBuilder& b) { hdr = b.writeStorage(hdr); },
             [&, hdr](PassContext& pc) {
-                vkCmdBindPipeline(pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, gradient.handle());
-                gpu::DescriptorWriter()
-                    .storageImage(0, pc.view(hdr))
-                    .push(ctx, pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, gradient.layout());
+                pc.bindPipeline(gradient).bind("target", hdr).commit();
                 vkCmdDispatch(pc.cmd(), (kW + 7) / 8, (kH + 7) / 8, 1);
             });
         auto out = g.importTexture("output", output, ImportedState::leftForTransferRead());
-        composite.addTo(g, hdr, out);
+        composite.addTo(g, {.color = hdr, .target = out});
         GraphExecutor executor(ctx);
         executor.execute(g);
     }

@@ -10,6 +10,7 @@
 #include "gpu/readback.h"
 #include "gpu_test.h"
 #include "graph/executor.h"
+#include "test_passes.h"
 
 #include <algorithm>
 
@@ -34,23 +35,11 @@ VkImageCopy wholeCopy(uint32_t width, uint32_t height, int32_t dstX) {
     return region;
 }
 
-std::size_t wrongPatternTexels(const gpu::HostImage& img) {
-    std::size_t wrong = 0;
-    for (uint32_t y = 0; y < img.height; ++y)
-        for (uint32_t x = 0; x < img.width; ++x) {
-            const uint8_t* t = img.texel<uint8_t>(x, y);
-            wrong += t[0] != uint8_t((x * 7 + 5) & 255) || t[1] != uint8_t((y * 13) & 255) ||
-                     t[2] != uint8_t((x ^ y) & 255) || t[3] != 255;
-        }
-    return wrong;
-}
-
 } // namespace
 
 TEST_F(GpuTest, MergedSlotTakeoverWaitsForEveryEarlierReaderOfItsBytes) {
     auto& ctx = context();
-    gpu::ComputePipeline pattern(ctx, glint::testing::testShader("test_pattern.comp"),
-                                 {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}}, 12);
+    gpu::ComputePipeline pattern(ctx, glint::testing::testShader("test_pattern.comp"));
     gpu::Image sinkImage(ctx, {"sink", VK_FORMAT_R8G8B8A8_UNORM, 2 * kW, kH, 1, 1,
                                VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT});
     gpu::Image outImage(ctx, {"out", VK_FORMAT_R8G8B8A8_UNORM, kW, 2 * kH, 1, 1,
@@ -146,7 +135,7 @@ TEST_F(GpuTest, MergedSlotTakeoverWaitsForEveryEarlierReaderOfItsBytes) {
         const auto pixels =
             gpu::readImage(ctx, outImage, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                            VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
-        EXPECT_EQ(wrongPatternTexels(pixels), 0u);
+        EXPECT_EQ(glint::testing::wrongPatternTexels(pixels), 0u);
         const auto sinkPixels =
             gpu::readImage(ctx, sinkImage, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                            VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);

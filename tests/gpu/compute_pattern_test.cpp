@@ -1,3 +1,4 @@
+#include "gpu/barrier.h"
 #include "gpu/image.h"
 #include "gpu/pipeline.h"
 #include "gpu/readback.h"
@@ -17,19 +18,14 @@ struct PatternParams {
 void transition(VkCommandBuffer cmd, VkImage image, VkImageLayout from, VkImageLayout to,
                 VkPipelineStageFlags2 src, VkAccessFlags2 srcAccess, VkPipelineStageFlags2 dst,
                 VkAccessFlags2 dstAccess) {
-    VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
-    b.srcStageMask = src;
-    b.srcAccessMask = srcAccess;
-    b.dstStageMask = dst;
-    b.dstAccessMask = dstAccess;
-    b.oldLayout = from;
-    b.newLayout = to;
-    b.image = image;
-    b.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-    VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-    dep.imageMemoryBarrierCount = 1;
-    dep.pImageMemoryBarriers = &b;
-    vkCmdPipelineBarrier2(cmd, &dep);
+    cmdBarrier(cmd, ImageBarrierDesc{.image = image,
+                                     .range = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1},
+                                     .srcStage = src,
+                                     .srcAccess = srcAccess,
+                                     .dstStage = dst,
+                                     .dstAccess = dstAccess,
+                                     .oldLayout = from,
+                                     .newLayout = to});
 }
 
 } // namespace
@@ -39,8 +35,7 @@ TEST_F(GpuTest, ComputeShaderWritesExactPattern) {
     const PatternParams params{67, 45, 11}; // odd sizes: partial workgroups must be handled
     Image image(ctx, {"pattern", VK_FORMAT_R8G8B8A8_UNORM, params.width, params.height, 1, 1,
                       VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT});
-    ComputePipeline pipeline(ctx, glint::testing::testShader("test_pattern.comp"),
-                             {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}}, sizeof(PatternParams));
+    ComputePipeline pipeline(ctx, glint::testing::testShader("test_pattern.comp"));
     ctx.submitAndWait([&](VkCommandBuffer cmd) {
         transition(cmd, image.handle(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL,
                    VK_PIPELINE_STAGE_2_NONE, 0, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,

@@ -7,6 +7,7 @@
 #include "gpu/vk_check.h"
 #include "gpu_test.h"
 #include "graph/executor.h"
+#include "test_passes.h"
 
 #include <array>
 #include <set>
@@ -48,59 +49,24 @@ struct HostFrames {
     VkFence fence = VK_NULL_HANDLE;
 };
 
-struct Pipelines {
+struct Pipelines : glint::testing::TestPipelines {
     explicit Pipelines(gpu::Context& ctx)
-        : pattern(ctx, glint::testing::testShader("test_pattern.comp"),
-                  {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}}, 12),
-          invert(ctx, glint::testing::testShader("test_invert.comp"),
-                 {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}}, 0),
-          count(ctx, glint::testing::testShader("test_history.comp"),
-                {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}, {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}}, 0) {}
-    gpu::ComputePipeline pattern;
-    gpu::ComputePipeline invert;
+        : TestPipelines(ctx), count(ctx, glint::testing::testShader("test_history.comp")) {}
     gpu::ComputePipeline count;
 };
 
 // pattern(seed) -> invert -> invert into the frame's own output; a history counter
 // copied out into the frame's own counter image.
-RenderGraph buildFrame(gpu::Context& ctx, Pipelines& p, uint32_t seed, gpu::Image& output,
-                       gpu::Image& counter) {
+RenderGraph buildFrame(gpu::Context&, Pipelines& p, uint32_t seed, gpu::Image& output, gpu::Image& counter) {
     RenderGraph g({kW, kH});
     TextureDesc desc{VK_FORMAT_R8G8B8A8_UNORM};
     auto a = g.createTexture("pattern", desc);
     auto b = g.createTexture("inverted", desc);
     auto out = g.importTexture("output", output, ImportedState::leftForTransferRead());
-    g.addPass(
-        "pattern", PassKind::Compute, [&](PassBuilder& pb) { a = pb.writeStorage(a); },
-        [&ctx, &p, a, seed](PassContext& pc) {
-            const uint32_t params[3] = {kW, kH, seed};
-            vkCmdBindPipeline(pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, p.pattern.handle());
-            gpu::DescriptorWriter()
-                .storageImage(0, pc.view(a))
-                .push(ctx, pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, p.pattern.layout());
-            vkCmdPushConstants(pc.cmd(), p.pattern.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, 12, params);
-            dispatch2d(pc.cmd(), pc.extent(a));
-        });
-    auto invert = [&](const char* name, TextureHandle src, TextureHandle& dst) {
-        g.addPass(
-            name, PassKind::Compute,
-            [&](PassBuilder& pb) {
-                pb.sample(src);
-                dst = pb.writeStorage(dst);
-            },
-            [&ctx, &p, src, d = dst](PassContext& pc) {
-                vkCmdBindPipeline(pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, p.invert.handle());
-                gpu::DescriptorWriter()
-                    .sampledImage(0, pc.view(src), ctx.sampler(gpu::SamplerKind::NearestClamp),
-                                  VK_IMAGE_LAYOUT_READ_ONLY_OPTIMAL)
-                    .storageImage(1, pc.view(d))
-                    .push(ctx, pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, p.invert.layout());
-                dispatch2d(pc.cmd(), pc.extent(d));
-            });
-    };
-    invert("invert", a, b);
+    a = glint::testing::addPatternPass(g, p.pattern, a, seed);
+    b = glint::testing::addInvertPass(g, p.invert, a, b, "invert");
     // The second inversion writes a storage image: the output needs STORAGE usage.
-    invert("restore", b, out);
+    out = glint::testing::addInvertPass(g, p.invert, b, out, "restore");
 
     auto history = g.createHistoryTexture("counter", {VK_FORMAT_R32_UINT}, VK_IMAGE_LAYOUT_GENERAL);
     auto counterOut = g.importTexture("counter-out", counter, ImportedState::leftForTransferRead());
@@ -110,39 +76,15 @@ RenderGraph buildFrame(gpu::Context& ctx, Pipelines& p, uint32_t seed, gpu::Imag
             pb.readStorage(history.previous);
             history.current = pb.writeStorage(history.current);
         },
-        [&ctx, &p, history](PassContext& pc) {
-            vkCmdBindPipeline(pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, p.count.handle());
-            gpu::DescriptorWriter()
-                .storageImage(0, pc.view(history.previous))
-                .storageImage(1, pc.view(history.current))
-                .push(ctx, pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, p.count.layout());
+        [&p, history](PassContext& pc) {
+            pc.bindPipeline(p.count)
+                .bind("previous", history.previous)
+                .bind("current", history.current)
+                .commit();
             dispatch2d(pc.cmd(), pc.extent(history.current));
         });
-    g.addPass(
-        "export", PassKind::Transfer,
-        [&](PassBuilder& pb) {
-            pb.copySource(history.current);
-            counterOut = pb.copyDestination(counterOut);
-        },
-        [history, counterOut](PassContext& pc) {
-            VkImageCopy region{};
-            region.srcSubresource = region.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-            region.extent = {kW, kH, 1};
-            vkCmdCopyImage(pc.cmd(), pc.image(history.current).handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                           pc.image(counterOut).handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
-        });
+    glint::testing::addCopyOut(g, history.current, counterOut);
     return g;
-}
-
-std::size_t wrongPatternTexels(const gpu::HostImage& img, uint32_t seed) {
-    std::size_t wrong = 0;
-    for (uint32_t y = 0; y < img.height; ++y)
-        for (uint32_t x = 0; x < img.width; ++x) {
-            const uint8_t* t = img.texel<uint8_t>(x, y);
-            wrong += t[0] != uint8_t((x * 7 + seed) & 255) || t[1] != uint8_t((y * 13) & 255) ||
-                     t[2] != uint8_t((x ^ y) & 255) || t[3] != 255;
-        }
-    return wrong;
 }
 
 } // namespace
@@ -195,7 +137,7 @@ TEST_F(GpuTest, ThreeFramesRecordedBackToBackWithoutHostWaitAreCleanAndCorrect) 
         const auto pixels =
             gpu::readImage(ctx, *outputs[f], VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                            VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
-        EXPECT_EQ(wrongPatternTexels(pixels, seeds[f]), 0u);
+        EXPECT_EQ(glint::testing::wrongPatternTexels(pixels, seeds[f]), 0u);
         const auto count =
             gpu::readImage(ctx, *counters[f], VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                            VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);

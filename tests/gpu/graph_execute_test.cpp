@@ -6,6 +6,7 @@
 #include "gpu/readback.h"
 #include "gpu_test.h"
 #include "graph/executor.h"
+#include "test_passes.h"
 
 #include <algorithm>
 #include <cmath>
@@ -22,29 +23,22 @@ void dispatch2d(VkCommandBuffer cmd, Extent e) {
     vkCmdDispatch(cmd, (e.width + 7) / 8, (e.height + 7) / 8, 1);
 }
 
-struct Pipelines {
+struct Pipelines : glint::testing::TestPipelines {
     explicit Pipelines(gpu::Context& ctx)
-        : pattern(ctx, glint::testing::testShader("test_pattern.comp"),
-                  {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}}, 12),
-          invert(ctx, glint::testing::testShader("test_invert.comp"),
-                 {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}}, 0),
-          copy(ctx, [] {
+        : TestPipelines(ctx), copy(ctx, [] {
               gpu::GraphicsPipelineDesc d;
               d.vertexShader = "fullscreen.vert";
               d.fragmentShader = "test_copy.frag";
               d.fragmentSpirv = glint::testing::testShader("test_copy.frag");
-              d.bindings = {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}};
               d.colorFormats = {VK_FORMAT_R8G8B8A8_UNORM};
               return d;
           }()) {}
-    gpu::ComputePipeline pattern;
-    gpu::ComputePipeline invert;
     gpu::GraphicsPipeline copy;
 };
 
 // pattern -> invert -> invert -> copy (graphics) -> imported output. The first and
 // third textures never live at the same time, so with aliasing they share memory.
-const CompiledGraph& runChain(gpu::Context& ctx, GraphExecutor& executor, Pipelines& p, gpu::Image& output,
+const CompiledGraph& runChain(gpu::Context&, GraphExecutor& executor, Pipelines& p, gpu::Image& output,
                               bool aliasing) {
     RenderGraph g({kW, kH});
     TextureDesc desc{VK_FORMAT_R8G8B8A8_UNORM};
@@ -52,36 +46,9 @@ const CompiledGraph& runChain(gpu::Context& ctx, GraphExecutor& executor, Pipeli
     auto b = g.createTexture("inverted", desc);
     auto c = g.createTexture("restored", desc);
     auto out = g.importTexture("output", output, ImportedState::leftForTransferRead());
-    g.addPass(
-        "pattern", PassKind::Compute, [&](PassBuilder& pb) { a = pb.writeStorage(a); },
-        [&, a](PassContext& pc) {
-            const uint32_t params[3] = {kW, kH, 5};
-            vkCmdBindPipeline(pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, p.pattern.handle());
-            gpu::DescriptorWriter()
-                .storageImage(0, pc.view(a))
-                .push(ctx, pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, p.pattern.layout());
-            vkCmdPushConstants(pc.cmd(), p.pattern.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, 12, params);
-            dispatch2d(pc.cmd(), pc.extent(a));
-        });
-    auto invertPass = [&](const char* name, TextureHandle& src, TextureHandle& dst) {
-        g.addPass(
-            name, PassKind::Compute,
-            [&](PassBuilder& pb) {
-                pb.sample(src);
-                dst = pb.writeStorage(dst);
-            },
-            [&, s = src, d = dst](PassContext& pc) {
-                vkCmdBindPipeline(pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, p.invert.handle());
-                gpu::DescriptorWriter()
-                    .sampledImage(0, pc.view(s), ctx.sampler(gpu::SamplerKind::NearestClamp),
-                                  VK_IMAGE_LAYOUT_READ_ONLY_OPTIMAL)
-                    .storageImage(1, pc.view(d))
-                    .push(ctx, pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, p.invert.layout());
-                dispatch2d(pc.cmd(), pc.extent(d));
-            });
-    };
-    invertPass("invert", a, b);
-    invertPass("restore", b, c);
+    a = glint::testing::addPatternPass(g, p.pattern, a, 5);
+    b = glint::testing::addInvertPass(g, p.invert, a, b, "invert");
+    c = glint::testing::addInvertPass(g, p.invert, b, c, "restore");
     g.addPass(
         "copy", PassKind::Graphics,
         [&](PassBuilder& pb) {
@@ -89,27 +56,12 @@ const CompiledGraph& runChain(gpu::Context& ctx, GraphExecutor& executor, Pipeli
             out = pb.colorAttachment(out);
         },
         [&, c](PassContext& pc) {
-            vkCmdBindPipeline(pc.cmd(), VK_PIPELINE_BIND_POINT_GRAPHICS, p.copy.handle());
-            gpu::DescriptorWriter()
-                .sampledImage(0, pc.view(c), ctx.sampler(gpu::SamplerKind::NearestClamp),
-                              VK_IMAGE_LAYOUT_READ_ONLY_OPTIMAL)
-                .push(ctx, pc.cmd(), VK_PIPELINE_BIND_POINT_GRAPHICS, p.copy.layout());
+            pc.bindPipeline(p.copy).bind("source", c).commit();
             vkCmdDraw(pc.cmd(), 3, 1, 0, 0);
         });
     ExecuteOptions options;
     options.aliasing = aliasing;
     return executor.execute(g, options);
-}
-
-std::size_t wrongPatternTexels(const gpu::HostImage& img) {
-    std::size_t wrong = 0;
-    for (uint32_t y = 0; y < img.height; ++y)
-        for (uint32_t x = 0; x < img.width; ++x) {
-            const uint8_t* t = img.texel<uint8_t>(x, y);
-            wrong += t[0] != uint8_t((x * 7 + 5) & 255) || t[1] != uint8_t((y * 13) & 255) ||
-                     t[2] != uint8_t((x ^ y) & 255) || t[3] != 255;
-        }
-    return wrong;
 }
 
 } // namespace
@@ -131,7 +83,7 @@ TEST_F(GpuTest, GraphComputeThenGraphicsGivesExactPixelsWithAndWithoutAliasing) 
         const auto pixels =
             gpu::readImage(ctx, output, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                            VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
-        EXPECT_EQ(wrongPatternTexels(pixels), 0u);
+        EXPECT_EQ(glint::testing::wrongPatternTexels(pixels), 0u);
     }
 }
 
@@ -161,14 +113,14 @@ TEST_F(GpuTest, GraphReusesResourcesAndTimesEveryPassInOrder) {
     }
     auto pixels = gpu::readImage(ctx, output, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                                  VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
-    EXPECT_EQ(wrongPatternTexels(pixels), 0u);
+    EXPECT_EQ(glint::testing::wrongPatternTexels(pixels), 0u);
     // Other options, other key: compiled again (and still right).
     runChain(ctx, executor, pipelines, output, false);
     EXPECT_FALSE(executor.planReused());
     EXPECT_EQ(executor.compiledPlanCount(), 2u);
     pixels = gpu::readImage(ctx, output, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                             VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
-    EXPECT_EQ(wrongPatternTexels(pixels), 0u);
+    EXPECT_EQ(glint::testing::wrongPatternTexels(pixels), 0u);
 }
 
 TEST_F(GpuTest, GraphPlacesBarriersBetweenMipLevels) {
@@ -176,11 +128,8 @@ TEST_F(GpuTest, GraphPlacesBarriersBetweenMipLevels) {
     constexpr uint32_t size = 32, mips = 6;
     gpu::Image pyramid(ctx, {"pyramid", VK_FORMAT_R32_SFLOAT, size, size, mips, 1,
                              VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT});
-    gpu::ComputePipeline fill(ctx, glint::testing::testShader("test_fill_r32f.comp"),
-                              {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}}, 0);
-    gpu::ComputePipeline reduce(
-        ctx, glint::testing::testShader("test_min_reduce.comp"),
-        {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}, {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}}, 0);
+    gpu::ComputePipeline fill(ctx, glint::testing::testShader("test_fill_r32f.comp"));
+    gpu::ComputePipeline reduce(ctx, glint::testing::testShader("test_min_reduce.comp"));
     ImportedState state;
     state.hasContent = false;
     state.finalLayout = VK_IMAGE_LAYOUT_GENERAL;
@@ -240,9 +189,7 @@ TEST_F(GpuTest, GraphPlacesBarriersBetweenMipLevels) {
 
 TEST_F(GpuTest, HistoryTextureCarriesLastFramesValue) {
     auto& ctx = context();
-    gpu::ComputePipeline step(ctx, glint::testing::testShader("test_history.comp"),
-                              {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}, {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}},
-                              0);
+    gpu::ComputePipeline step(ctx, glint::testing::testShader("test_history.comp"));
     GraphExecutor executor(ctx);
     gpu::Image output(ctx, {"counter-out", VK_FORMAT_R32_UINT, 16, 8, 1, 1,
                             VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT});
@@ -293,9 +240,7 @@ TEST_F(GpuTest, HistoryTextureCarriesLastFramesValue) {
 // the fix both images were recreated and zeroed, so the counter restarted at 1.
 TEST_F(GpuTest, HistorySurvivesChangedAccessesAndUntouchedFrames) {
     auto& ctx = context();
-    gpu::ComputePipeline step(ctx, glint::testing::testShader("test_history.comp"),
-                              {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}, {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}},
-                              0);
+    gpu::ComputePipeline step(ctx, glint::testing::testShader("test_history.comp"));
     GraphExecutor executor(ctx);
     gpu::Image output(ctx, {"counter-out", VK_FORMAT_R32_UINT, 16, 8, 1, 1,
                             VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT});

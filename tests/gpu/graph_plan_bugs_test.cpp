@@ -6,6 +6,7 @@
 #include "gpu/readback.h"
 #include "gpu_test.h"
 #include "graph/executor.h"
+#include "test_passes.h"
 
 using glint::testing::GpuTest;
 using namespace glint;
@@ -18,23 +19,6 @@ constexpr uint32_t kSize = 8;
 gpu::Image makeOutput(gpu::Context& ctx) {
     return gpu::Image(ctx, {"out", VK_FORMAT_R8G8B8A8_UNORM, kSize, kSize, 1, 1,
                             VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT});
-}
-
-// A transfer pass copying mip 0 of `source` into the imported output.
-void addCopyOut(RenderGraph& g, TextureHandle source, TextureHandle& out, const char* name) {
-    g.addPass(
-        name, PassKind::Transfer,
-        [&](PassBuilder& b) {
-            b.copySource(source);
-            out = b.copyDestination(out);
-        },
-        [source, out](PassContext& pc) {
-            VkImageCopy region{};
-            region.srcSubresource = region.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-            region.extent = {kSize, kSize, 1};
-            vkCmdCopyImage(pc.cmd(), pc.image(source).handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                           pc.image(out).handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
-        });
 }
 
 uint32_t corner(gpu::Context& ctx, gpu::Image& out) {
@@ -62,7 +46,7 @@ TEST_F(GpuTest, ClearOfOneMipKeepsTheOtherMipOnTheGpu) {
         "mip1", PassKind::Graphics,
         [&](PassBuilder& b) { t = b.colorAttachment(t, ClearValue::rgba(0, 1, 0, 1), 1); },
         [](PassContext&) {});
-    addCopyOut(g, t, out, "read0");
+    out = glint::testing::addCopyOut(g, t, out, "read0");
     GraphExecutor executor(ctx);
     executor.execute(g);
     EXPECT_EQ(corner(ctx, output), kRed);
@@ -89,7 +73,7 @@ TEST_F(GpuTest, ReaderOfAnOldVersionRunsBeforeTheNextSurvivingWriter) {
             b.sideEffect();
         },
         [](PassContext&) {});
-    addCopyOut(g, v1, out, "read");
+    out = glint::testing::addCopyOut(g, v1, out, "read");
     GraphExecutor executor(ctx);
     executor.execute(g);
     EXPECT_EQ(corner(ctx, output), kRed) << "read must see P0's clear, not W2's";
@@ -101,15 +85,12 @@ TEST_F(GpuTest, ReaderOfAnOldVersionRunsBeforeTheNextSurvivingWriter) {
 // synchronization validation reports SYNC-HAZARD-READ-AFTER-WRITE.
 TEST_F(GpuTest, ReadAfterATransitionForAnotherStageWaitsForIt) {
     auto& ctx = context();
-    gpu::ComputePipeline invert(
-        ctx, glint::testing::testShader("test_invert.comp"),
-        {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}}, 0);
+    gpu::ComputePipeline invert(ctx, glint::testing::testShader("test_invert.comp"));
     gpu::GraphicsPipeline copy(ctx, [] {
         gpu::GraphicsPipelineDesc d;
         d.vertexShader = "fullscreen.vert";
         d.fragmentShader = "test_copy.frag";
         d.fragmentSpirv = glint::testing::testShader("test_copy.frag");
-        d.bindings = {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}};
         d.colorFormats = {VK_FORMAT_R8G8B8A8_UNORM};
         return d;
     }());

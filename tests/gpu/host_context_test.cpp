@@ -76,8 +76,7 @@ TEST_F(GpuTest, GraphRunsOnHostDeviceWithRawImageAndBufferImports) {
         gpu::Image hostImage(host, {"host-image", VK_FORMAT_R8G8B8A8_UNORM, w, h, 1, 1,
                                     VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT});
         gpu::Buffer hostBuffer(host, 256, VK_BUFFER_USAGE_TRANSFER_DST_BIT, gpu::MemoryUsage::Readback);
-        gpu::ComputePipeline pattern(host, glint::testing::testShader("test_pattern.comp"),
-                                     {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}}, 12);
+        gpu::ComputePipeline pattern(host, glint::testing::testShader("test_pattern.comp"));
 
         ExternalImage image;
         image.image = hostImage.handle();

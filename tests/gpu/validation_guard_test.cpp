@@ -1,5 +1,6 @@
 // The guard must itself be tested: these tests make Vulkan mistakes on purpose and check
 // that the validation layer (with synchronization validation) reports them.
+#include "gpu/barrier.h"
 #include "gpu/buffer.h"
 #include "gpu/image.h"
 #include "gpu/pipeline.h"
@@ -26,21 +27,14 @@ TEST_F(GpuTest, GuardCatchesMissingBarrierWithSynchronizationValidation) {
     Image image(ctx, {"hazard", VK_FORMAT_R8G8B8A8_UNORM, 16, 16, 1, 1,
                       VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT});
     Buffer staging(ctx, 16 * 16 * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUsage::Readback);
-    ComputePipeline pipeline(ctx, glint::testing::testShader("test_pattern.comp"),
-                             {{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}}, 12);
+    ComputePipeline pipeline(ctx, glint::testing::testShader("test_pattern.comp"));
     const uint32_t params[3] = {16, 16, 0};
     ctx.submitAndWait([&](VkCommandBuffer cmd) {
-        VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
-        b.dstStageMask = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
-        b.dstAccessMask = VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT;
-        b.oldLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-        b.newLayout = VK_IMAGE_LAYOUT_GENERAL;
-        b.image = image.handle();
-        b.subresourceRange = image.fullRange();
-        VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-        dep.imageMemoryBarrierCount = 1;
-        dep.pImageMemoryBarriers = &b;
-        vkCmdPipelineBarrier2(cmd, &dep);
+        cmdBarrier(cmd, ImageBarrierDesc{.image = image.handle(),
+                                         .range = image.fullRange(),
+                                         .dstStage = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                                         .dstAccess = VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                                         .newLayout = VK_IMAGE_LAYOUT_GENERAL});
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.handle());
         DescriptorWriter()
             .storageImage(0, image.view())

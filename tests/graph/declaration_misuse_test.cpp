@@ -176,24 +176,6 @@ TEST(DeclarationMisuse, ThrowingSetupLeavesTheGraphUnchanged) {
     EXPECT_NO_THROW(compile(g));
 }
 
-TEST(DeclarationMisuse, ThrowingTemplatedSetupLeavesTheGraphUnchanged) {
-    RenderGraph g({8, 8});
-    auto t = g.createTexture("t", rgba8());
-    struct Data {
-        TextureHandle out;
-    };
-    EXPECT_THROW(g.addPass<Data>(
-                     "throws", PassKind::Compute,
-                     [&](PassBuilder& b, Data& d) {
-                         d.out = b.writeStorage(t);
-                         b.sample(TextureHandle{t.id, 7}); // a GraphError of its own
-                     },
-                     [](const Data&, PassContext&) {}),
-                 GraphError);
-    EXPECT_TRUE(g.desc().passes.empty());
-    EXPECT_EQ(g.latestVersion(t.id), 0u);
-}
-
 TEST(DeclarationMisuse, BadRelativeSizesAreRejectedNamingTheResource) {
     const float nan = std::numeric_limits<float>::quiet_NaN();
     const float inf = std::numeric_limits<float>::infinity();

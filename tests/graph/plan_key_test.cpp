@@ -112,7 +112,6 @@ std::vector<Mutation> mutations() {
         pass("name", [](PassDecl& x) { x.name += "x"; });
         pass("kind", [](PassDecl& x) { x.kind = PassKind::Transfer; });
         pass("sideEffect", [](PassDecl& x) { x.sideEffect = !x.sideEffect; });
-        pass("queue", [](PassDecl& x) { x.queue += 1; });
         pass("accesses (one more)", [](PassDecl& x) { x.accesses.push_back(x.accesses.front()); });
         pass("accesses (one fewer)", [](PassDecl& x) { x.accesses.pop_back(); });
         for (std::size_t a = 0; a < base.passes[p].accesses.size(); ++a) {
@@ -167,9 +166,9 @@ TEST(PlanKey, ChangingAnyOneFieldOfAnyDeclarationChangesTheKey) {
         EXPECT_NE(key, base) << m.field << " changed, the key did not";
         seen.push_back(key);
     }
-    // 26 fields x 5 resources, 6 pass-level changes x 2 passes, 6 fields x 6 accesses, the 5 of
+    // 26 fields x 5 resources, 5 pass-level changes x 2 passes, 6 fields x 6 accesses, the 5 of
     // the one clear value, 5 of the graph and options.
-    EXPECT_EQ(all.size(), 26u * 5 + 6 * 2 + 6 * 6 + 5 + 5);
+    EXPECT_EQ(all.size(), 26u * 5 + 5 * 2 + 6 * 6 + 5 + 5);
 }
 
 // Names move between neighbouring fields without colliding (a length-prefixed encoding).

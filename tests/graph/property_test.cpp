@@ -83,7 +83,7 @@ RenderGraph randomGraph(uint32_t seed, Stats& stats) {
         }
     }
     auto rangeFor = [&](const Res& r) {
-        return r.mips > 1 && pick(2) ? SubresourceRange::mip(pick(r.mips)) : SubresourceRange::all();
+        return r.mips > 1 && pick(2) ? SubresourceRange::mip(pick(r.mips)) : SubresourceRange{};
     };
     const uint32_t passes = 3 + pick(12);
     for (uint32_t p = 0; p < passes; ++p) {

@@ -41,6 +41,7 @@ RenderResult renderScene(gpu::Context& ctx, const scene::Scene& scene, const Ren
     request.ssr = options.ssr;
     request.camera = passes::ssrCamera(result.uniforms);
     request.hizBuild = options.hizBuild;
+    request.vignette = options.vignette;
     request.environment = options.environment;
     if (request.ssr) {
         request.ssr->instrument = request.ssr->instrument || options.capture;
@@ -48,7 +49,8 @@ RenderResult renderScene(gpu::Context& ctx, const scene::Scene& scene, const Ren
             request.ssrStatisticsReadback =
                 graph.importBuffer("ssr-statistics-out", statistics, graph::ImportedState::readByHost());
     }
-    const passes::SceneFrameTargets t = sceneFrame.addTo(graph, {sceneGpu, frameUniforms}, request, out);
+    const passes::SceneFrame::Outputs t =
+        sceneFrame.addTo(graph, {.scene = &sceneGpu, .frameUniforms = frameUniforms, .output = out}, request);
     Capture captures[8];
     if (options.capture) {
         captures[0].add(ctx, graph, t.depth, passes::kDepthFormat, "depth-copy");

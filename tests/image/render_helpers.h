@@ -23,6 +23,7 @@ struct RenderOptions {
     std::optional<passes::SsrSettings> ssr; // nullopt: SSR off
     bool capture = false;                   // read back depth, normal+mask, scene color, SSR color and hits
     passes::HiZBuild hizBuild = passes::HiZBuild::SingleDispatch;
+    std::optional<passes::VignetteSettings> vignette;    // docs/PASSES.md's example pass
     const passes::EnvironmentMap* environment = nullptr; // nullptr: the procedural sky
 };
 

@@ -9,6 +9,7 @@
 #include "graph/pass_context.h"
 #include "render_helpers.h"
 #include "scene/builtin_scenes.h"
+#include "test_passes.h"
 
 #include <cmath>
 #include <cstdio>
@@ -113,7 +114,7 @@ gpu::HostImage traceWith(gpu::Context& ctx, VkFormat depthFormat, passes::DepthC
     gpu::Image result(ctx, {"ssr-result", passes::kSceneColorFormat, kW, kH, 1, 1,
                             VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT});
     RenderGraph g({kW, kH});
-    passes::SsrInputs in;
+    passes::SsrPass::Inputs in;
     in.sceneColor = addUpload(g, "scene-color", color);
     in.normalMask = addUpload(g, "normal-mask", normals);
     in.depth = addUpload(g, "depth", depth);
@@ -130,19 +131,7 @@ gpu::HostImage traceWith(gpu::Context& ctx, VkFormat depthFormat, passes::DepthC
     settings.composite = passes::SsrComposite::ArticleAdd;
     const TextureHandle traced = ssr.addTo(g, in, settings).color;
     auto out = g.importTexture("ssr-result", result, ImportedState::leftForTransferRead());
-    g.addPass(
-        "export", PassKind::Transfer,
-        [&](PassBuilder& b) {
-            b.copySource(traced);
-            out = b.copyDestination(out);
-        },
-        [traced, out](PassContext& pc) {
-            VkImageCopy region{};
-            region.srcSubresource = region.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-            region.extent = {kW, kH, 1};
-            vkCmdCopyImage(pc.cmd(), pc.image(traced).handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                           pc.image(out).handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
-        });
+    glint::testing::addCopyOut(g, traced, out);
     GraphExecutor executor(ctx);
     executor.execute(g);
     return gpu::readImage(ctx, result, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
@@ -191,7 +180,7 @@ TEST_F(GpuTest, SsrOnD24S8AndD16DepthMatchesD32) {
 
 TEST_F(GpuTest, SsrRejectsAColorTextureAsDepthByName) {
     RenderGraph g({kW, kH});
-    passes::SsrInputs in;
+    passes::SsrPass::Inputs in;
     in.sceneColor = g.createTexture("color", {passes::kSceneColorFormat});
     in.normalMask = g.createTexture("normals", {passes::kNormalMaskFormat});
     in.depth = g.createTexture("not-depth", {VK_FORMAT_R8G8B8A8_UNORM});

@@ -61,7 +61,7 @@ struct QualityMetrics {
     double falseHitShare() const { return skyOrOffScreen ? double(falseHits) / double(skyOrOffScreen) : 0.0; }
 };
 
-// `hits` is SsrOutputs::hits (uv, status); `reflection` the reflection-only image, may
+// `hits` is SsrPass::Outputs::hits (uv, status); `reflection` the reflection-only image, may
 // be empty (then the colour figures stay 0).
 QualityMetrics measureQuality(const MirrorTruth& truth, const gpu::HostImage& hits,
                               const gpu::HostImage& reflection, float withinPixels = 1.5f);

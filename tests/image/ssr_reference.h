@@ -38,7 +38,7 @@ struct HitComparison {
     double agreement() const { return reflective ? double(agreeing) / double(reflective) : 1.0; }
 };
 
-// GPU hits come from SsrOutputs::hits (x, y: uv; z: status).
+// GPU hits come from SsrPass::Outputs::hits (x, y: uv; z: status).
 HitComparison compareHits(const std::vector<ReferenceHit>& reference, const gpu::HostImage& gpuHits,
                           float pixels);
 

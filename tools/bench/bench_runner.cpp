@@ -69,7 +69,7 @@ struct BenchRunner::Impl {
         const auto frameUniforms =
             graph.importBuffer("frame-uniforms", uniforms, graph::ImportedState::hostWritten());
         const auto out = graph.importTexture("output", output, graph::ImportedState::leftForTransferRead());
-        sceneFrame.addTo(graph, {sceneGpu, frameUniforms}, request, out);
+        sceneFrame.addTo(graph, {.scene = &sceneGpu, .frameUniforms = frameUniforms, .output = out}, request);
         executor.execute(graph);
     }
 };

@@ -40,17 +40,11 @@ struct Probe {
     std::vector<std::unique_ptr<gpu::ComputePipeline>> fetch; // per (divergent, workgroup)
     gpu::ComputePipeline stream;
 
-    Probe(gpu::Context& c, const CeilingOptions& o)
-        : options(o),
-          stream(c, "ceiling_stream.comp",
-                 {{0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER}, {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER}}, 4) {
+    Probe(gpu::Context& c, const CeilingOptions& o) : options(o), stream(c, "ceiling_stream.comp") {
         for (bool divergent : {false, true})
             for (auto g : options.workgroups)
                 fetch.push_back(std::make_unique<gpu::ComputePipeline>(
                     c, "ceiling_fetch.comp",
-                    std::vector<gpu::DescriptorBinding>{{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
-                                                        {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}},
-                    uint32_t(sizeof(FetchParams)),
                     std::vector<gpu::SpecializationConstant>{{0, g.first}, {1, g.second}, {2, divergent}}));
     }
 
@@ -79,16 +73,12 @@ struct Probe {
                         b.sideEffect(); // measured, never read
                     },
                     [&pipeline, field, result, g, w, h, steps = options.steps](PassContext& ctx) {
-                        vkCmdBindPipeline(ctx.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.handle());
-                        gpu::DescriptorWriter()
-                            .sampledImage(0, ctx.view(field),
-                                          ctx.gpu().sampler(gpu::SamplerKind::NearestClamp),
-                                          VK_IMAGE_LAYOUT_READ_ONLY_OPTIMAL)
-                            .storageImage(1, ctx.view(result))
-                            .push(ctx.gpu(), ctx.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.layout());
                         const FetchParams params{int32_t(w), int32_t(h), int32_t(steps)};
-                        vkCmdPushConstants(ctx.cmd(), pipeline.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0,
-                                           sizeof(params), &params);
+                        ctx.bindPipeline(pipeline)
+                            .bind("field", field)
+                            .bind("result", result)
+                            .pushConstants(params)
+                            .commit();
                         vkCmdDispatch(ctx.cmd(), (w + g.first - 1) / g.first, (h + g.second - 1) / g.second,
                                       1);
                     });
@@ -110,13 +100,12 @@ struct Probe {
                 destination = b.write(destination, Access::StorageWrite);
                 b.sideEffect();
             },
-            [this, source, destination, bytes, count](PassContext& ctx) {
-                vkCmdBindPipeline(ctx.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, stream.handle());
-                gpu::DescriptorWriter()
-                    .storageBuffer(0, ctx.buffer(source), 0, bytes)
-                    .storageBuffer(1, ctx.buffer(destination), 0, bytes)
-                    .push(ctx.gpu(), ctx.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, stream.layout());
-                vkCmdPushConstants(ctx.cmd(), stream.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, 4, &count);
+            [this, source, destination, count](PassContext& ctx) {
+                ctx.bindPipeline(stream)
+                    .bind("Source", source)
+                    .bind("Destination", destination)
+                    .pushConstants(count)
+                    .commit();
                 const uint32_t groups = (count + kStreamGroup - 1) / kStreamGroup;
                 const uint32_t groupsX = std::min(groups, kMaxGroupsX);
                 vkCmdDispatch(ctx.cmd(), groupsX, (groups + groupsX - 1) / groupsX, 1);
