@@ -42,7 +42,7 @@ TEST(ShaderReflection, MergesTheStagesOfAGraphicsPipeline) {
     expectBinding(scene, "baseColorTexture", 1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER);
     EXPECT_EQ(scene.pushConstantBytes, 112u); // DrawConstants: mat4 + 3 vec4
     const ShaderInterface lighting = mergeInterfaces(reflect("fullscreen.vert"), reflect("lighting.frag"));
-    EXPECT_EQ(lighting.bindings.size(), 5u) << lighting.describe();
+    EXPECT_EQ(lighting.bindings.size(), 8u) << lighting.describe(); // G-buffer, depth, 3 environment maps
     EXPECT_EQ(lighting.pushConstantBytes, 0u);
 }
 
