@@ -21,25 +21,23 @@ SsrChain::Outputs SsrChain::addTo(graph::RenderGraph& graph, const Inputs& input
         .viewProjection = traced.camera.viewProjection,
         .previousViewProjection =
             standardDepthProjection(camera.previousProjection, camera.depth) * camera.previousView,
-        .resetHistory =
-            !camera.hasPrevious || cameraJumped(camera.previousView, camera.view, g.jumpDistance, g.jumpAngle)};
-    const SsrTemporalPass::Outputs accumulated =
-        temporal_.addTo(graph, temporal,
-                        {.mirrorRoughness = g.mirrorRoughness,
-                         .maxRoughness = settings.maxRoughness,
-                         .maxHistory = g.maxHistory,
-                         .clampSigma = g.clampSigma});
+        .resetHistory = !camera.hasPrevious ||
+                        cameraJumped(camera.previousView, camera.view, g.jumpDistance, g.jumpAngle)};
+    const SsrTemporalPass::Outputs accumulated = temporal_.addTo(graph, temporal,
+                                                                 {.mirrorRoughness = g.mirrorRoughness,
+                                                                  .maxRoughness = settings.maxRoughness,
+                                                                  .maxHistory = g.maxHistory,
+                                                                  .clampSigma = g.clampSigma});
     const SsrDenoisePass::Inputs denoiseInputs{.raw = traced.reflection,
                                                .accumulated = accumulated.accumulated,
                                                .info = accumulated.info,
                                                .normalMask = inputs.normalMask};
-    const graph::TextureHandle denoised =
-        denoise_
-            .addTo(graph, denoiseInputs,
-                   {.maxRadius = g.denoiseRadius,
-                    .mirrorRoughness = g.mirrorRoughness,
-                    .maxRoughness = settings.maxRoughness})
-            .color;
+    const graph::TextureHandle denoised = denoise_
+                                              .addTo(graph, denoiseInputs,
+                                                     {.maxRadius = g.denoiseRadius,
+                                                      .mirrorRoughness = g.mirrorRoughness,
+                                                      .maxRoughness = settings.maxRoughness})
+                                              .color;
     const graph::TextureHandle color = ssr_.composite(graph, inputs, traced, denoised, settings);
     out.raw = traced.reflection;
     out.accumulated = accumulated.accumulated;

@@ -15,8 +15,8 @@ class SsrChain {
 public:
     using Inputs = SsrPass::Inputs;
     struct Outputs {
-        SsrPass::Outputs ssr;             // color: what settings.view asks for; reflection: what was composited
-        graph::TextureHandle raw;         // glossy: this frame's stochastic reflection
+        SsrPass::Outputs ssr;     // color: what settings.view asks for; reflection: what was composited
+        graph::TextureHandle raw; // glossy: this frame's stochastic reflection
         graph::TextureHandle accumulated; // glossy: premultiplied temporal average
         graph::TextureHandle historyInfo; // glossy: frames accumulated (x), moments, view distance
         bool historyReset = false;        // glossy: this frame ignored the history (first frame or a cut)
@@ -25,7 +25,8 @@ public:
     explicit SsrChain(gpu::Context& context);
     Outputs addTo(graph::RenderGraph& graph, const Inputs& inputs, const SsrSettings& settings) const;
     // The inputs SsrPass's blackboard form reads; publishes what it publishes.
-    Outputs addTo(graph::RenderGraph& graph, graph::Blackboard& blackboard, const SsrSettings& settings) const;
+    Outputs addTo(graph::RenderGraph& graph, graph::Blackboard& blackboard,
+                  const SsrSettings& settings) const;
 
 private:
     SsrPass ssr_;

@@ -282,14 +282,15 @@ SsrPass::Trace SsrPass::trace(RenderGraph& graph, const Inputs& inputs, const Ss
                 dispatchFor(ctx.cmd(), ctx.extent(target.reflection), groupW, groupH);
         });
     if (half) {
-        const SsrUpsampler::Outputs upsampled = upsampler_.addTo(graph, {.depth = in.depth,
-                                                                         .normalMask = in.normalMask,
-                                                                         .halfReflection = target.reflection,
-                                                                         .halfHits = target.hits,
-                                                                         .reflection = out.reflection,
-                                                                         .hits = out.hits,
-                                                                         .maxRoughness = settings.maxRoughness,
-                                                                         .camera = camera});
+        const SsrUpsampler::Outputs upsampled =
+            upsampler_.addTo(graph, {.depth = in.depth,
+                                     .normalMask = in.normalMask,
+                                     .halfReflection = target.reflection,
+                                     .halfHits = target.hits,
+                                     .reflection = out.reflection,
+                                     .hits = out.hits,
+                                     .maxRoughness = settings.maxRoughness,
+                                     .camera = camera});
         out.reflection = upsampled.reflection;
         out.hits = upsampled.hits;
     } else {
@@ -341,8 +342,8 @@ TextureHandle SsrPass::composite(RenderGraph& graph, const Inputs& inputs, const
 }
 
 SsrPass::Outputs SsrPass::present(RenderGraph& graph, const Inputs& inputs, const Trace& traced,
-                                   TextureHandle reflection, TextureHandle color,
-                                   const SsrSettings& settings) const {
+                                  TextureHandle reflection, TextureHandle color,
+                                  const SsrSettings& settings) const {
     const Inputs& in = inputs;
     const bool instrumented = settings.instrumented();
     BufferHandle statistics = traced.statistics;

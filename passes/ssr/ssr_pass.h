@@ -99,7 +99,8 @@ public:
                                    graph::TextureHandle reflection, const SsrSettings& settings) const;
     // The statistics readback and the view settings.view asks for (Final, Reflection, HitMask, Steps).
     Outputs present(graph::RenderGraph& graph, const Inputs& inputs, const Trace& trace,
-                    graph::TextureHandle reflection, graph::TextureHandle color, const SsrSettings& settings) const;
+                    graph::TextureHandle reflection, graph::TextureHandle color,
+                    const SsrSettings& settings) const;
 
 private:
     const gpu::ComputePipeline& tracePipeline(const SsrSettings& settings, bool instrumented) const;

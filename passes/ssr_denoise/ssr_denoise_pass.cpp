@@ -18,11 +18,11 @@ struct DenoiseParams { // mirrors the push constants of shaders/ssr_denoise.comp
 };
 } // namespace
 
-SsrDenoisePass::SsrDenoisePass(gpu::Context& context)
-    : pipeline_(context, "ssr_denoise.comp") {}
+SsrDenoisePass::SsrDenoisePass(gpu::Context& context) : pipeline_(context, "ssr_denoise.comp") {}
 
 SsrDenoisePass::Outputs SsrDenoisePass::addTo(RenderGraph& graph, const Inputs& in,
-                                              const SsrDenoiseSettings& settings, const std::string& name) const {
+                                              const SsrDenoiseSettings& settings,
+                                              const std::string& name) const {
     if (!in.raw.valid() || !in.accumulated.valid() || !in.info.valid() || !in.normalMask.valid())
         throw Error(name + ": needs the raw and accumulated reflection, the history info and normal/mask");
     if (!(settings.maxRadius >= 0.0f && settings.maxRadius <= 32.0f))

@@ -19,7 +19,7 @@ struct SsrDenoiseSettings {
 class SsrDenoisePass {
 public:
     struct Inputs {
-        graph::TextureHandle raw;         // this frame's reflection (mirrors and untraced pixels pass through)
+        graph::TextureHandle raw; // this frame's reflection (mirrors and untraced pixels pass through)
         graph::TextureHandle accumulated; // premultiplied, from SsrTemporalPass
         graph::TextureHandle info;        // frames accumulated, moments, view distance (SsrTemporalPass)
         graph::TextureHandle normalMask;

@@ -40,8 +40,8 @@ GlossyFrame GlossyRenderer::render(const scene::Camera& camera, uint32_t frameIn
     request.camera.previousView = previous_.view;
     request.camera.previousProjection = previous_.projection;
     request.camera.frameIndex = frameIndex;
-    const passes::SceneFrame::Outputs t =
-        sceneFrame_->addTo(graph, {.scene = sceneGpu_.get(), .frameUniforms = frameUniforms, .output = out}, request);
+    const passes::SceneFrame::Outputs t = sceneFrame_->addTo(
+        graph, {.scene = sceneGpu_.get(), .frameUniforms = frameUniforms, .output = out}, request);
     frame.historyReset = t.chain.historyReset;
     Capture captures[6];
     if (t.chain.raw.valid()) // glossy on
