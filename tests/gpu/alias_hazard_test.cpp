@@ -94,12 +94,7 @@ TEST_F(GpuTest, MergedSlotTakeoverWaitsForEveryEarlierReaderOfItsBytes) {
                 },
                 [&, t, height](PassContext& pc) {
                     const uint32_t params[3] = {kW, height, 5};
-                    vkCmdBindPipeline(pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, pattern.handle());
-                    gpu::DescriptorWriter()
-                        .storageImage(0, pc.view(t))
-                        .push(ctx, pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, pattern.layout());
-                    vkCmdPushConstants(pc.cmd(), pattern.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, 12,
-                                       params);
+                    pc.bindPipeline(pattern).bind("outImage", t).pushConstants(params).commit();
                     vkCmdDispatch(pc.cmd(), kW / 8, height / 8, 1);
                 });
         };

@@ -140,10 +140,7 @@ TEST_F(GpuTest, GraphPlacesBarriersBetweenMipLevels) {
     g.addPass(
         "mip0", PassKind::Compute, [&](PassBuilder& b) { h = b.writeStorage(h, SubresourceRange::mip(0)); },
         [&, h](PassContext& pc) {
-            vkCmdBindPipeline(pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, fill.handle());
-            gpu::DescriptorWriter()
-                .storageImage(0, pc.mipView(h, 0))
-                .push(ctx, pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, fill.layout());
+            pc.bindPipeline(fill).bindMip("destination", h, 0).commit();
             dispatch2d(pc.cmd(), pc.extent(h, 0));
         });
     for (uint32_t mip = 1; mip < mips; ++mip)
@@ -154,11 +151,7 @@ TEST_F(GpuTest, GraphPlacesBarriersBetweenMipLevels) {
                 h = b.writeStorage(h, SubresourceRange::mip(mip));
             },
             [&, h, mip](PassContext& pc) {
-                vkCmdBindPipeline(pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, reduce.handle());
-                gpu::DescriptorWriter()
-                    .storageImage(0, pc.mipView(h, mip - 1))
-                    .storageImage(1, pc.mipView(h, mip))
-                    .push(ctx, pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, reduce.layout());
+                pc.bindPipeline(reduce).bindMip("source", h, mip - 1).bindMip("destination", h, mip).commit();
                 dispatch2d(pc.cmd(), pc.extent(h, mip));
             });
     GraphExecutor executor(ctx);
@@ -203,11 +196,10 @@ TEST_F(GpuTest, HistoryTextureCarriesLastFramesValue) {
                 history.current = b.writeStorage(history.current);
             },
             [&, history](PassContext& pc) {
-                vkCmdBindPipeline(pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, step.handle());
-                gpu::DescriptorWriter()
-                    .storageImage(0, pc.view(history.previous))
-                    .storageImage(1, pc.view(history.current))
-                    .push(ctx, pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, step.layout());
+                pc.bindPipeline(step)
+                    .bind("previous", history.previous)
+                    .bind("current", history.current)
+                    .commit();
                 dispatch2d(pc.cmd(), pc.extent(history.current));
             });
         // Read the history back through the graph: a transfer pass copies it out.
@@ -263,11 +255,10 @@ TEST_F(GpuTest, HistorySurvivesChangedAccessesAndUntouchedFrames) {
                     history.current = b.writeStorage(history.current);
                 },
                 [&, history](PassContext& pc) {
-                    vkCmdBindPipeline(pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, step.handle());
-                    gpu::DescriptorWriter()
-                        .storageImage(0, pc.view(history.previous))
-                        .storageImage(1, pc.view(history.current))
-                        .push(ctx, pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, step.layout());
+                    pc.bindPipeline(step)
+                        .bind("previous", history.previous)
+                        .bind("current", history.current)
+                        .commit();
                     dispatch2d(pc.cmd(), pc.extent(history.current));
                 });
         if (f.exportValue)

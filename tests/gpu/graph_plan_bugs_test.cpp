@@ -126,11 +126,7 @@ TEST_F(GpuTest, ReadAfterATransitionForAnotherStageWaitsForIt) {
             c = b.colorAttachment(c);
         },
         [&, s](PassContext& pc) {
-            vkCmdBindPipeline(pc.cmd(), VK_PIPELINE_BIND_POINT_GRAPHICS, copy.handle());
-            gpu::DescriptorWriter()
-                .sampledImage(0, pc.view(s), ctx.sampler(gpu::SamplerKind::NearestClamp),
-                              VK_IMAGE_LAYOUT_READ_ONLY_OPTIMAL)
-                .push(ctx, pc.cmd(), VK_PIPELINE_BIND_POINT_GRAPHICS, copy.layout());
+            pc.bindPipeline(copy).bind("source", s).commit();
             vkCmdDraw(pc.cmd(), 3, 1, 0, 0);
         });
     g.addPass(
@@ -140,12 +136,7 @@ TEST_F(GpuTest, ReadAfterATransitionForAnotherStageWaitsForIt) {
             inv = b.writeStorage(inv);
         },
         [&, s, inv](PassContext& pc) {
-            vkCmdBindPipeline(pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, invert.handle());
-            gpu::DescriptorWriter()
-                .sampledImage(0, pc.view(s), ctx.sampler(gpu::SamplerKind::NearestClamp),
-                              VK_IMAGE_LAYOUT_READ_ONLY_OPTIMAL)
-                .storageImage(1, pc.view(inv))
-                .push(ctx, pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, invert.layout());
+            pc.bindPipeline(invert).bind("source", s).bind("destination", inv).commit();
             vkCmdDispatch(pc.cmd(), 1, 1, 1);
         });
     executor.execute(g);

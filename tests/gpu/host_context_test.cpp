@@ -93,11 +93,7 @@ TEST_F(GpuTest, GraphRunsOnHostDeviceWithRawImageAndBufferImports) {
             "pattern", PassKind::Compute, [&](PassBuilder& b) { out = b.writeStorage(out); },
             [&, out](PassContext& pc) {
                 const uint32_t params[3] = {w, h, 9};
-                vkCmdBindPipeline(pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, pattern.handle());
-                gpu::DescriptorWriter()
-                    .storageImage(0, pc.view(out))
-                    .push(host, pc.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, pattern.layout());
-                vkCmdPushConstants(pc.cmd(), pattern.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, 12, params);
+                pc.bindPipeline(pattern).bind("outImage", out).pushConstants(params).commit();
                 vkCmdDispatch(pc.cmd(), (w + 7) / 8, (h + 7) / 8, 1);
             });
         g.addPass(
