@@ -250,7 +250,7 @@ void planMemory(const GraphDesc& desc, const CompileOptions& options, const Requ
     // that barrier's memory dependency covers only the subresources it names, so bytes of
     // the predecessor's range that it never touched (a mip no pass uses, a buffer's padding
     // up to its memory size) still hold the older occupant's unflushed writes (the Vulkan
-    // memory model makes writes available per barrier range, not per allocation; seed 327
+    // memory model makes writes available per barrier range, not per allocation; random case 327
     // of the property test: r0 -> r3, r3 touching mip 1 only -> r5). Predecessors come first
     // in first-use order, so one pass over `transient` computes every closure.
     std::vector<StageAccess>& waits = ws.waits;
