@@ -29,27 +29,27 @@ add_library(glint_engine
   gpu/shader_reflection.cpp
   gpu/validation_log.cpp
   gpu/vk_check.cpp
-  graph/access_info.cpp
+  graph/detail/access_info.cpp
   graph/blackboard.cpp
-  graph/compile_barriers.cpp
-  graph/compile_cull_order.cpp
-  graph/compile_lifetimes.cpp
-  graph/compile_memory.cpp
-  graph/plan_key.cpp
-  graph/compile_validate.cpp
-  graph/compile_content.cpp
-  graph/compile_declarations.cpp
+  graph/detail/compile_barriers.cpp
+  graph/detail/compile_cull_order.cpp
+  graph/detail/compile_lifetimes.cpp
+  graph/detail/compile_memory.cpp
+  graph/detail/plan_key.cpp
+  graph/detail/compile_validate.cpp
+  graph/detail/compile_content.cpp
+  graph/detail/compile_declarations.cpp
   graph/compiler.cpp
-  graph/declaration_checks.cpp
+  graph/detail/declaration_checks.cpp
   graph/executor.cpp
-  graph/executor_checks.cpp
+  graph/detail/executor_checks.cpp
   graph/frame_slot.cpp
   graph/pass_bindings.cpp
   graph/graph_export.cpp
   graph/pass_context.cpp
   graph/render_graph.cpp
   graph/render_graph_import.cpp
-  graph/vk_names.cpp
+  graph/detail/vk_names.cpp
   io/flip.cpp
   io/float_image.cpp
   io/image_compare.cpp
@@ -70,7 +70,9 @@ add_library(glint_engine
 )
 add_library(glint::engine ALIAS glint_engine)
 # glint's own code (and its tests, samples and tools) includes "gpu/context.h"; consumers
-# include <glint/gpu/context.h> from the public header copies.
+# include <glint/gpu/context.h> from the public header copies. graph/detail/ holds the
+# compiler's phases and the executor's internal checks: none of it is in the list below,
+# so it is never installed and a consumer cannot come to depend on it.
 target_include_directories(glint_engine PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
 glint_public_headers(glint_engine BASE_DIR ${CMAKE_CURRENT_SOURCE_DIR} HEADERS
   core/error.h core/log.h

@@ -1,6 +1,6 @@
 #include "graph/compiler.h"
 
-#include "graph/compile_phases.h"
+#include "graph/detail/compile_phases.h"
 
 #include <algorithm>
 #include <bit>

@@ -1,6 +1,6 @@
 #pragma once
 // The graph compiler: plain data in (GraphDesc), plan out (CompiledGraph), no Vulkan
-// calls. Its phases run in this order:
+// calls. Its phases live in graph/detail/ (internal, never installed) and run in this order:
 //   validate (compile_validate.cpp; its declaration and content checks in
 //   compile_declarations.cpp and compile_content.cpp) -> cull and order (both in
 //   compile_cull_order.cpp) -> lifetimes (compile_lifetimes.cpp) -> barrier plan

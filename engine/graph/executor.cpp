@@ -5,9 +5,9 @@
 #include "gpu/buffer.h"
 #include "gpu/context.h"
 #include "gpu/format.h"
-#include "graph/access_info.h"
-#include "graph/executor_checks.h"
-#include "graph/plan_key.h"
+#include "graph/detail/access_info.h"
+#include "graph/detail/executor_checks.h"
+#include "graph/detail/plan_key.h"
 
 #include <algorithm>
 

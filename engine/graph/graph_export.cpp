@@ -1,8 +1,8 @@
 #include "graph/graph_export.h"
 
 #include "core/error.h"
-#include "graph/access_info.h"
-#include "graph/vk_names.h"
+#include "graph/detail/access_info.h"
+#include "graph/detail/vk_names.h"
 
 #include <fstream>
 #include <nlohmann/json.hpp>

@@ -2,7 +2,7 @@
 
 #include "core/error.h"
 #include "gpu/image.h"
-#include "graph/access_info.h"
+#include "graph/detail/access_info.h"
 #include "graph/pass_context.h"
 
 #include <algorithm>

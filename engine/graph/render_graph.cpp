@@ -3,9 +3,9 @@
 #include "core/error.h"
 #include "gpu/buffer.h"
 #include "gpu/image.h"
-#include "graph/access_info.h"
+#include "graph/detail/access_info.h"
 #include "graph/compiler.h"
-#include "graph/declaration_checks.h"
+#include "graph/detail/declaration_checks.h"
 
 #include <algorithm>
 #include <limits>

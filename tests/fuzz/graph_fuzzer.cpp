@@ -5,7 +5,7 @@
 #include "core/error.h"
 #include "gpu/format.h"
 #include "graph/compiler.h"
-#include "graph/executor_checks.h"
+#include "graph/detail/executor_checks.h"
 #include "graph/graph_export.h"
 #include "graph/render_graph.h"
 

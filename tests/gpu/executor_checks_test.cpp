@@ -1,7 +1,7 @@
 // Checks the executor makes before its first Vulkan call of a frame (issue 15), on
 // lavapipe with validation: the errors name the resource, and nothing reaches Vulkan.
 #include "gpu_test.h"
-#include "graph/declaration_checks.h"
+#include "graph/detail/declaration_checks.h"
 #include "graph/executor.h"
 
 #include <string>

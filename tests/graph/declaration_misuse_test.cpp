@@ -1,6 +1,6 @@
 // Misuse of the declaration API (issue 15): every case is rejected where it is written,
 // with a GraphError naming the pass and the resource, and leaves the graph usable.
-#include "graph/declaration_checks.h"
+#include "graph/detail/declaration_checks.h"
 #include "graph_fixtures.h"
 
 #include <cmath>

@@ -1,5 +1,5 @@
 // The executor's pre-Vulkan checks with made-up device limits (issue 15): no device needed.
-#include "graph/executor_checks.h"
+#include "graph/detail/executor_checks.h"
 #include "graph_fixtures.h"
 
 using namespace glint::graph;

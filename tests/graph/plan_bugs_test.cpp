@@ -1,6 +1,6 @@
 // Regression tests for issue #17's plan bugs (B1-B4) and the minor validation gaps, and
 // for issue #15's quadratic fan-out. Each case is the issue's reproducer, as plain data.
-#include "graph/compile_phases.h"
+#include "graph/detail/compile_phases.h"
 #include "graph_fixtures.h"
 #include "plan_checker.h"
 

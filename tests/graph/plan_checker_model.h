@@ -1,7 +1,7 @@
 #pragma once
 // The checker's own model of accesses (what a pass does to a subresource, at which
 // stages, with which access bits, in which layout) and of stage/access mask inclusion.
-// Written from the Vulkan spec, independently of engine/graph/access_info.cpp.
+// Written from the Vulkan spec, independently of engine/graph/detail/access_info.cpp.
 #include "graph/graph_desc.h"
 
 namespace glint::testing::model {

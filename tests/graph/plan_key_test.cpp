@@ -4,7 +4,7 @@
 // clears and mip ranges; each change must change the key. (plan_key.cpp's static_asserts
 // on the declaration sizes make a new field fail the build until it is hashed and listed
 // here.)
-#include "graph/plan_key.h"
+#include "graph/detail/plan_key.h"
 
 #include <functional>
 #include <gtest/gtest.h>

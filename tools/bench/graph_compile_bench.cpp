@@ -5,7 +5,7 @@
 // counting_allocator.cpp), retired instructions where perf counters are readable
 // (instructions_available = 0 where they are not), and each phase's min / median time.
 #include "counting_allocator.h"
-#include "graph/plan_key.h"
+#include "graph/detail/plan_key.h"
 #include "instruction_counter.h"
 #include "synthetic_graph.h"
 

@@ -1,4 +1,4 @@
-#include "graph/vk_names.h"
+#include "graph/detail/vk_names.h"
 
 #include <utility>
 

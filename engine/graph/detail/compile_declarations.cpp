@@ -1,7 +1,7 @@
 // Phase 1a: checks of the declarations themselves, before any version is indexed: names
 // that must be unique, imports whose state or usage contradicts how passes use them.
-#include "graph/access_info.h"
-#include "graph/compile_phases.h"
+#include "graph/detail/access_info.h"
+#include "graph/detail/compile_phases.h"
 
 #include <functional>
 

@@ -1,6 +1,6 @@
 // Phases 2 and 3: cull passes whose results nobody needs, then order the rest.
-#include "graph/access_info.h"
-#include "graph/compile_phases.h"
+#include "graph/detail/access_info.h"
+#include "graph/detail/compile_phases.h"
 
 #include <algorithm>
 #include <functional>

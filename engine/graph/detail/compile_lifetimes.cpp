@@ -1,7 +1,7 @@
 // Phase 4: lifetimes. For every resource that a kept pass touches: extent, mips, usage
 // flags derived from its accesses, and the first and last pass (in execution order).
-#include "graph/access_info.h"
-#include "graph/compile_phases.h"
+#include "graph/detail/access_info.h"
+#include "graph/detail/compile_phases.h"
 
 #include <algorithm>
 

@@ -1,4 +1,4 @@
-#include "graph/access_info.h"
+#include "graph/detail/access_info.h"
 
 namespace glint::graph {
 

@@ -10,9 +10,9 @@
 // older residents. Each block keeps, for every byte range ever occupied, the resource that
 // used it last; a new resident waits, in its first barriers, for every one of them that its
 // range overlaps, and then becomes the last user of its range.
-#include "graph/access_info.h"
-#include "graph/compile_phases.h"
-#include "graph/declaration_checks.h"
+#include "graph/detail/access_info.h"
+#include "graph/detail/compile_phases.h"
+#include "graph/detail/declaration_checks.h"
 
 #include <algorithm>
 #include <functional>

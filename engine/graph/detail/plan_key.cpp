@@ -1,4 +1,4 @@
-#include "graph/plan_key.h"
+#include "graph/detail/plan_key.h"
 
 #include <cstring>
 #include <string_view>

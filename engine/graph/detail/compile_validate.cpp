@@ -1,8 +1,8 @@
 // Phase 1: validate. Builds the version index and rejects graphs that cannot run, with
 // messages that name the pass and the resource.
 #include "gpu/format.h"
-#include "graph/access_info.h"
-#include "graph/compile_phases.h"
+#include "graph/detail/access_info.h"
+#include "graph/detail/compile_phases.h"
 
 #include <algorithm>
 #include <map>

@@ -2,7 +2,7 @@
 // checks that need it: reads of content nobody produced, a pass reading its own output,
 // outputs nothing writes. A write covers only the mips it names, so clearing mip 1 keeps
 // mip 0's producer (and keeps it alive through culling).
-#include "graph/compile_phases.h"
+#include "graph/detail/compile_phases.h"
 
 namespace glint::graph::detail {
 namespace {

@@ -1,4 +1,4 @@
-#include "graph/executor_checks.h"
+#include "graph/detail/executor_checks.h"
 
 #include "gpu/context.h"
 #include "gpu/format.h"

@@ -1,4 +1,4 @@
-#include "graph/declaration_checks.h"
+#include "graph/detail/declaration_checks.h"
 
 #include "gpu/format.h"
 #include "graph/compiler.h"

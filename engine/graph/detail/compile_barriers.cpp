@@ -2,8 +2,8 @@
 // and emits, per pass, one batch of synchronization2 barriers: layout transitions, RAW,
 // WAR and WAW hazards; then restores imported resources to their declared final state.
 // Also derives attachment load/store ops from first and last use.
-#include "graph/access_info.h"
-#include "graph/compile_phases.h"
+#include "graph/detail/access_info.h"
+#include "graph/detail/compile_phases.h"
 
 #include <algorithm>
 
