@@ -1,6 +1,7 @@
 #include "glossy_renderer.h"
 
 #include "common/formats.h"
+#include "core/error.h"
 #include "gpu/buffer.h"
 #include "render_capture.h"
 
@@ -43,7 +44,7 @@ GlossyFrame GlossyRenderer::render(const scene::Camera& camera, uint32_t frameIn
     const passes::SceneFrame::Outputs t = sceneFrame_->addTo(
         graph, {.scene = sceneGpu_.get(), .frameUniforms = frameUniforms, .output = out}, request);
     frame.historyReset = t.chain.historyReset;
-    Capture captures[6];
+    Capture captures[9];
     if (t.chain.raw.valid()) // glossy on
         captures[0].add(ctx_, graph, t.chain.raw, passes::kSceneColorFormat, "raw-copy");
     if (capture == GlossyCapture::Everything) {
@@ -53,6 +54,10 @@ GlossyFrame GlossyRenderer::render(const scene::Camera& camera, uint32_t frameIn
         captures[3].add(ctx_, graph, t.depth, passes::kDepthFormat, "depth-copy");
         captures[4].add(ctx_, graph, t.normalMask, passes::kNormalMaskFormat, "normal-copy");
         captures[5].add(ctx_, graph, t.ssr.color, passes::kSceneColorFormat, "color-copy");
+        captures[6].add(ctx_, graph, t.sceneColor, passes::kSceneColorFormat, "scene-color-copy");
+        captures[7].add(ctx_, graph, t.specular, passes::kSpecularFormat, "specular-copy");
+        if (t.ssr.hits.valid())
+            captures[8].add(ctx_, graph, t.ssr.hits, VK_FORMAT_R32G32B32A32_SFLOAT, "hits-copy");
     }
     executor_->execute(graph);
     hasPrevious_ = true;
@@ -64,8 +69,33 @@ GlossyFrame GlossyRenderer::render(const scene::Camera& camera, uint32_t frameIn
         frame.depth = captures[3].read(ctx_);
         frame.normalMask = captures[4].read(ctx_);
         frame.color = captures[5].read(ctx_);
+        frame.sceneColor = captures[6].read(ctx_);
+        frame.specular = captures[7].read(ctx_);
+        frame.hits = captures[8].read(ctx_);
     }
     return frame;
+}
+
+RenderResult renderGlossyCapture(gpu::Context& context, const scene::Scene& scene, uint32_t width,
+                                 uint32_t height, passes::SsrSettings settings, uint32_t frames) {
+    if (!settings.glossy.enabled || frames == 0)
+        throw Error("renderGlossyCapture: needs glossy SSR and at least one frame");
+    settings.instrument = true;
+    GlossyRenderer renderer(context, scene, width, height);
+    GlossyFrame last;
+    for (uint32_t i = 0; i < frames; ++i)
+        last = renderer.render(scene.camera, i, settings,
+                               i + 1 < frames ? GlossyCapture::RawOnly : GlossyCapture::Everything);
+    RenderResult r;
+    r.uniforms = last.uniforms;
+    r.depth = std::move(last.depth);
+    r.normalMask = std::move(last.normalMask);
+    r.sceneColor = std::move(last.sceneColor);
+    r.ssrColor = std::move(last.color);
+    r.hits = std::move(last.hits);
+    r.ssrReflection = std::move(last.reflection);
+    r.specular = std::move(last.specular);
+    return r;
 }
 
 } // namespace glint::testing

@@ -6,6 +6,7 @@
 #include "gpu/context.h"
 #include "gpu/readback.h"
 #include "graph/executor.h"
+#include "render_helpers.h"
 #include "scene/frame_uniforms.h"
 #include "scene/scene.h"
 #include "scene/scene_gpu.h"
@@ -23,6 +24,9 @@ struct GlossyFrame {
     gpu::HostImage depth;       // D32
     gpu::HostImage normalMask;
     gpu::HostImage color; // SSR's HDR output (settings.view)
+    // For the ray-traced reference comparison (reference_comparison.h):
+    gpu::HostImage sceneColor, specular; // lit HDR colour before SSR; specular weight + roughness
+    gpu::HostImage hits;                 // this frame's trace status (settings.instrumented() only)
 };
 
 enum class GlossyCapture { Everything, RawOnly };
@@ -48,5 +52,14 @@ private:
     bool hasPrevious_ = false;
     scene::FrameUniforms previous_{};
 };
+
+// Glossy SSR at the scene's static camera: `frames` frames through one GlossyRenderer (the
+// history accumulates, frame indices 0..frames-1), the last one read back as
+// renderScene's capture would (RenderResult's depth, normalMask, sceneColor, ssrColor,
+// hits, ssrReflection = the denoised reflection the composite used, specular), so
+// compareWithReference (reference_comparison.h) takes it. `settings.glossy.enabled` must
+// be on; the hits are captured (instrumented variant).
+RenderResult renderGlossyCapture(gpu::Context& context, const scene::Scene& scene, uint32_t width,
+                                 uint32_t height, passes::SsrSettings settings, uint32_t frames);
 
 } // namespace glint::testing

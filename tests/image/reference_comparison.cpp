@@ -1,5 +1,6 @@
 #include "reference_comparison.h"
 
+#include "glossy_renderer.h"
 #include "io/image_convert.h"
 #include "reference_output.h"
 #include "shading_model.h"
@@ -68,6 +69,15 @@ reference::ReferenceFrame traceReference(const scene::Scene& s, uint32_t width, 
     settings.model = model;
     settings.samples = samples;
     return reference::renderReference(rays, scene::makeFrameUniforms(s, width, height), settings);
+}
+
+RenderResult renderCase(gpu::Context& context, const scene::Scene& s, uint32_t width, uint32_t height,
+                        const ReflectionCase& c, passes::SsrTracer tracer) {
+    passes::SsrSettings settings = c.ssr;
+    settings.tracer = tracer;
+    if (settings.glossy.enabled)
+        return renderGlossyCapture(context, s, width, height, settings, c.frames);
+    return renderScene(context, s, referenceCaptureOptions(width, height, settings));
 }
 
 const char* groupName(ComparisonGroup g) {

@@ -20,13 +20,16 @@ namespace glint::testing {
 
 // One reflection configuration of the comparison: the reference's model and the
 // roughness given to every reflective material (nullopt: the scene's own). A glossy SSR
-// row is this with ReflectionModel::Ggx and SSR settings that trace GGX rays.
+// row is this with ReflectionModel::Ggx and SSR settings that trace GGX rays
+// (ssr.glossy.enabled): the glossy chain after `frames` frames of the static camera,
+// accumulated and denoised (renderGlossyCapture, glossy_renderer.h).
 struct ReflectionCase {
     std::string name;
     reference::ReflectionModel model = reference::ReflectionModel::Mirror;
     std::optional<float> roughness;
     uint32_t samples = 1;
     passes::SsrSettings ssr{}; // the tracer is set per row
+    uint32_t frames = 1;       // glossy SSR only
 };
 
 struct GroupFigures {
@@ -67,6 +70,11 @@ RenderOptions referenceCaptureOptions(uint32_t width, uint32_t height,
 // The reference for the scene's camera at this size.
 reference::ReferenceFrame traceReference(const scene::Scene& scene, uint32_t width, uint32_t height,
                                          reference::ReflectionModel model, uint32_t samples = 1);
+
+// glint's capture for one row of `c` with this tracer: renderScene's single frame, or
+// for glossy SSR the chain after c.frames frames (renderGlossyCapture).
+RenderResult renderCase(gpu::Context& context, const scene::Scene& scene, uint32_t width, uint32_t height,
+                        const ReflectionCase& c, passes::SsrTracer tracer);
 
 // `ssr` is a capture (RenderOptions::capture) with SSR on, of the same scene, camera and
 // size as `frame`.

@@ -19,15 +19,42 @@ using glint::testing::RenderResult;
 
 namespace {
 
+constexpr uint32_t kGlossyFrames = 32; // the glossy chain's longest history (SsrGlossy::maxHistory)
+
+passes::SsrSettings glossySsr() {
+    passes::SsrSettings s;
+    s.glossy.enabled = true;
+    return s;
+}
+
 // The rows. A true mirror scene (reflective materials at roughness 0): SSR's miss
 // fallback and the reference then agree on the sky, and every difference is the
 // tracer's or screen space's. Then the scene's own roughness, against a mirror and
-// against the GGX truth (glint's SSR is mirror-only so far). Glossy SSR: a case with
-// model Ggx, a roughness and the SsrSettings that trace GGX rays (issue 11 items 1-3).
+// against the GGX truth. Then glossy SSR (issue 11: GGX rays, temporal accumulation over
+// kGlossyFrames frames of the static camera, denoise) against the GGX truth, at uniform
+// floor and sphere roughness 0.1, 0.25 and 0.4 and at the scene's own, each next to
+// mirror-only SSR against the same truth. Consecutive cases with the same reference
+// share one trace.
 std::vector<ReflectionCase> reportCases() {
-    return {{"mirror, roughness 0", reference::ReflectionModel::Mirror, 0.0f, 1, {}},
-            {"mirror, scene roughness", reference::ReflectionModel::Mirror, std::nullopt, 1, {}},
-            {"GGX 256 spp, scene roughness", reference::ReflectionModel::Ggx, std::nullopt, 256, {}}};
+    using reference::ReflectionModel;
+    std::vector<ReflectionCase> cases{
+        {"mirror, roughness 0", ReflectionModel::Mirror, 0.0f, 1, {}},
+        {"mirror, scene roughness", ReflectionModel::Mirror, std::nullopt, 1, {}},
+        {"GGX 256 spp, scene roughness", ReflectionModel::Ggx, std::nullopt, 256, {}},
+        {"GGX 256 spp, scene roughness; glossy SSR", ReflectionModel::Ggx, std::nullopt, 256, glossySsr(),
+         kGlossyFrames}};
+    for (float roughness : {0.1f, 0.25f, 0.4f}) {
+        char name[64];
+        std::snprintf(name, sizeof name, "GGX 256 spp, roughness %.2f", double(roughness));
+        cases.push_back({name, ReflectionModel::Ggx, roughness, 256, {}});
+        cases.push_back({std::string(name) + "; glossy SSR", ReflectionModel::Ggx, roughness, 256,
+                         glossySsr(), kGlossyFrames});
+    }
+    return cases;
+}
+
+bool sameReference(const ReflectionCase& a, const ReflectionCase& b) {
+    return a.model == b.model && a.roughness == b.roughness && a.samples == b.samples;
 }
 
 void writeHeader(FILE* table) {
@@ -76,14 +103,18 @@ TEST_F(GpuTest, ReferenceComparisonReport) {
     ASSERT_NE(table, nullptr) << "cannot write " << out << "/reference.md";
     writeHeader(table);
     const std::vector<ReflectionCase> cases = reportCases();
+    reference::ReferenceFrame frame;
     for (std::size_t k = 0; k < cases.size(); ++k) {
         const ReflectionCase& rc = cases[k];
         const scene::Scene s =
             rc.roughness ? reference::withReflectiveRoughness(temple, *rc.roughness) : temple;
-        const auto frame = glint::testing::traceReference(s, width, height, rc.model, rc.samples);
         const std::string slug = out + "/reference_" + std::to_string(k);
-        reference::writeReferenceFiles(slug, frame);
-        if (rc.model == reference::ReflectionModel::Ggx) { // convergence: against a quarter of the samples
+        const bool shared = k > 0 && sameReference(cases[k - 1], rc);
+        if (!shared) {
+            frame = glint::testing::traceReference(s, width, height, rc.model, rc.samples);
+            reference::writeReferenceFiles(slug, frame);
+        }
+        if (!shared && rc.model == reference::ReflectionModel::Ggx) { // convergence: against a quarter
             const uint32_t fewer = std::max(1u, rc.samples / 4);
             const auto quarter = glint::testing::traceReference(s, width, height, rc.model, fewer);
             const double noise = io::computeFlip(reference::displayValues(frame.reflection),
@@ -95,10 +126,7 @@ TEST_F(GpuTest, ReferenceComparisonReport) {
                 rc.name.c_str(), fewer, noise);
         }
         for (passes::SsrTracer tracer : {passes::SsrTracer::LinearV2, passes::SsrTracer::HiZ}) {
-            passes::SsrSettings settings = rc.ssr;
-            settings.tracer = tracer;
-            const RenderResult r = glint::testing::renderScene(
-                context(), s, glint::testing::referenceCaptureOptions(width, height, settings));
+            const RenderResult r = glint::testing::renderCase(context(), s, width, height, rc, tracer);
             const auto c = glint::testing::compareWithReference(r, frame);
             writeRow(table, rc.name, passes::tracerName(tracer), c);
             io::writePng(slug + "_heat_" + passes::tracerName(tracer) + ".png",

@@ -140,3 +140,39 @@ TEST_F(GpuTest, ReferenceComparisonKeepsWhatSsrCannotKnowApart) {
         EXPECT_LT(can.flipMean, 0.5 * cannot.flipMean);
     }
 }
+
+// Glossy SSR (issue 11) against the GGX truth: at a uniform roughness of 0.25 the glossy
+// chain, accumulated and denoised over 16 frames of the static camera, must be closer to
+// the reference's GGX term than mirror-only SSR where the true reflection is on screen,
+// and the pixels it cannot know must stay apart (and worse). Small: 320x180, 32 spp.
+TEST_F(GpuTest, ReferenceGlossySsrIsCloserToTheGgxTruthThanMirrorSsr) {
+    const scene::Scene s = reference::withReflectiveRoughness(scene::makeTempleScene(), 0.25f);
+    const auto frame = glint::testing::traceReference(s, 320, 180, reference::ReflectionModel::Ggx, 32);
+    glint::testing::ReflectionCase mirror{"mirror SSR", reference::ReflectionModel::Ggx, 0.25f, 32, {}};
+    glint::testing::ReflectionCase glossy = mirror;
+    glossy.name = "glossy SSR";
+    glossy.ssr.glossy.enabled = true;
+    glossy.frames = 16;
+    const auto mirrorResult = glint::testing::compareWithReference(
+        glint::testing::renderCase(context(), s, 320, 180, mirror, passes::SsrTracer::HiZ), frame);
+    const auto glossyResult = glint::testing::compareWithReference(
+        glint::testing::renderCase(context(), s, 320, 180, glossy, passes::SsrTracer::HiZ), frame);
+    for (const auto* c : {&mirrorResult, &glossyResult})
+        for (ComparisonGroup g : {ComparisonGroup::Visible, ComparisonGroup::Sky, ComparisonGroup::CanKnow,
+                                  ComparisonGroup::CannotKnow})
+            std::printf("[ reference ] GGX 0.25, %s, %s: %zu pixels, mean error %.2f, FLIP %.4f\n",
+                        c == &mirrorResult ? "mirror SSR" : "glossy SSR", glint::testing::groupName(g),
+                        (*c)[g].pixels, (*c)[g].meanError, (*c)[g].flipMean);
+    // Measured on lavapipe (visible: mean error / FLIP): mirror SSR 44.9 / 0.451, glossy SSR
+    // 32.8 / 0.386. The sky (most of the can-know pixels) is the pre-filtered environment in
+    // both, 12 units off the lobe's Monte Carlo average: the split-sum sky, not the tracer.
+    const auto& glossyVisible = glossyResult[ComparisonGroup::Visible];
+    const auto& mirrorVisible = mirrorResult[ComparisonGroup::Visible];
+    const auto& glossyCan = glossyResult[ComparisonGroup::CanKnow];
+    EXPECT_EQ(glossyCan.pixels, mirrorResult[ComparisonGroup::CanKnow].pixels) << "same pixels compared";
+    EXPECT_GT(glossyVisible.pixels, 5000u);
+    EXPECT_LT(glossyVisible.meanError, 0.85 * mirrorVisible.meanError);
+    EXPECT_LT(glossyVisible.flipMean, 0.92 * mirrorVisible.flipMean);
+    EXPECT_LT(glossyCan.flipMean, mirrorResult[ComparisonGroup::CanKnow].flipMean);
+    EXPECT_LT(glossyCan.flipMean, glossyResult[ComparisonGroup::CannotKnow].flipMean);
+}
