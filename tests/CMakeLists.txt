@@ -53,6 +53,7 @@ file(GLOB glint_image_tests CONFIGURE_DEPENDS image/*.cpp)
 if(NOT TARGET glint_reference) # tools/reference (GLINT_BUILD_TOOLS): the ray-traced reference and its tests
   list(REMOVE_ITEM glint_image_tests ${CMAKE_CURRENT_SOURCE_DIR}/image/reference_test.cpp
        ${CMAKE_CURRENT_SOURCE_DIR}/image/reference_report_test.cpp
+       ${CMAKE_CURRENT_SOURCE_DIR}/image/reference_environment_test.cpp
        ${CMAKE_CURRENT_SOURCE_DIR}/image/reference_comparison.cpp)
 endif()
 add_executable(glint_image_tests ${glint_image_tests})

@@ -29,7 +29,8 @@ target_link_libraries(glint-imgdiff PRIVATE glint::engine glint_cli glint_warnin
 # and the glint-reference tool.
 find_package(embree 3 REQUIRED)
 add_library(glint_reference STATIC reference/shading_model.cpp reference/ray_scene.cpp reference/ggx_sampling.cpp
-                                   reference/reflection_reference.cpp reference/reference_output.cpp)
+                                   reference/reflection_reference.cpp reference/reference_output.cpp
+                                   reference/environment_lighting.cpp)
 target_include_directories(glint_reference PUBLIC reference)
 target_link_libraries(glint_reference PUBLIC glint::engine embree PRIVATE glint_warnings)
 add_executable(glint-reference reference/glint_reference.cpp ${PROJECT_SOURCE_DIR}/samples/common/camera_option.cpp)

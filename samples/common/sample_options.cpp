@@ -17,6 +17,7 @@ struct RawOptions {
     std::string camera;
     std::string cameraPath = "static";
     bool glossy = false;
+    bool halfResolution = false;
 };
 
 std::string realText(double value) {
@@ -46,6 +47,7 @@ void convert(const RawOptions& raw, SampleOptions& options) {
     } else if (auto tracer = passes::parseTracer(raw.ssr)) {
         ssr.tracer = *tracer;
         ssr.glossy.enabled = raw.glossy;
+        ssr.halfResolution = raw.halfResolution;
         options.ssr = ssr;
     } else {
         throw UsageError("--ssr",
@@ -64,6 +66,8 @@ void convert(const RawOptions& raw, SampleOptions& options) {
         throw UsageError("--view", raw.view + " needs --glossy");
     if (raw.glossy && !options.ssr)
         throw UsageError("--glossy", "needs SSR on");
+    if (raw.halfResolution && !options.ssr)
+        throw UsageError("--half-resolution", "needs SSR on");
     const auto path = parseCameraPath(raw.cameraPath);
     if (!path)
         throw UsageError("--camera-path", "unknown path '" + raw.cameraPath + "' (static, orbit)");
@@ -132,6 +136,10 @@ std::optional<int> parseOptions(int argc, char** argv, const std::string& progra
         ->capture_default_str();
     app.add_flag("--glossy", raw.glossy,
                  "glossy SSR: GGX-sampled rays on rough pixels, temporal accumulation, spatial denoise");
+    app.add_flag(
+        "--half-resolution", raw.halfResolution,
+        "SSR traces one ray per 2x2 pixels, upsampled depth- and normal-aware (glossy pixels are then "
+        "accumulated at full resolution)");
     app.add_option("--camera-path", raw.cameraPath,
                    "static | orbit (the camera circles its target, 0.5 degrees per frame)")
         ->capture_default_str();

@@ -93,6 +93,8 @@ if(GLINT_BUILD_SAMPLES)
                          ARGS --view denoised)
     glint_cli_usage_test(NAME ${sample}_glossy_without_ssr TARGET ${p} EXPECT "--glossy: needs SSR on"
                          ARGS --ssr off --glossy)
+    glint_cli_usage_test(NAME ${sample}_half_resolution_without_ssr TARGET ${p}
+                         EXPECT "--half-resolution: needs SSR on" ARGS --ssr off --half-resolution)
     glint_cli_usage_test(NAME ${sample}_unknown_camera_path TARGET ${p}
                          EXPECT "--camera-path: unknown path 'spiral'" ARGS --camera-path spiral)
     glint_cli_usage_test(NAME ${sample}_missing_scene TARGET ${p}

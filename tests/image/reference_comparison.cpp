@@ -63,11 +63,13 @@ RenderOptions referenceCaptureOptions(uint32_t width, uint32_t height,
 }
 
 reference::ReferenceFrame traceReference(const scene::Scene& s, uint32_t width, uint32_t height,
-                                         reference::ReflectionModel model, uint32_t samples) {
+                                         reference::ReflectionModel model, uint32_t samples,
+                                         const reference::EnvironmentLighting* environment) {
     const reference::RayScene rays(s);
     reference::ReferenceSettings settings;
     settings.model = model;
     settings.samples = samples;
+    settings.environment = environment;
     return reference::renderReference(rays, scene::makeFrameUniforms(s, width, height), settings);
 }
 
@@ -104,10 +106,11 @@ const char* groupName(ComparisonGroup g) {
     return "?";
 }
 
-ReferenceComparison compareWithReference(const RenderResult& ssr, const reference::ReferenceFrame& frame) {
+ReferenceComparison compareWithReference(const RenderResult& ssr, const reference::ReferenceFrame& frame,
+                                         const reference::EnvironmentLighting* map) {
     const uint32_t w = frame.width, h = frame.height;
     const scene::FrameUniforms& u = ssr.uniforms;
-    const auto lighting = reference::Lighting::fromUniforms(u);
+    const auto lighting = reference::Lighting::fromUniforms(u, map);
     const glm::vec3 camera(u.cameraPosition);
     const float pixelAngle = 2.0f / (std::abs(u.projection[1][1]) * float(h)); // at distance 1
     ReferenceComparison c;

@@ -68,8 +68,10 @@ struct ReferenceComparison {
 RenderOptions referenceCaptureOptions(uint32_t width, uint32_t height,
                                       std::optional<passes::SsrSettings> ssr);
 // The reference for the scene's camera at this size.
+// `environment`: the CPU bake of the HDR map the capture used (RenderOptions::environment).
 reference::ReferenceFrame traceReference(const scene::Scene& scene, uint32_t width, uint32_t height,
-                                         reference::ReflectionModel model, uint32_t samples = 1);
+                                         reference::ReflectionModel model, uint32_t samples = 1,
+                                         const reference::EnvironmentLighting* environment = nullptr);
 
 // glint's capture for one row of `c` with this tracer: renderScene's single frame, or
 // for glossy SSR the chain after c.frames frames (renderGlossyCapture).
@@ -78,7 +80,8 @@ RenderResult renderCase(gpu::Context& context, const scene::Scene& scene, uint32
 
 // `ssr` is a capture (RenderOptions::capture) with SSR on, of the same scene, camera and
 // size as `frame`.
-ReferenceComparison compareWithReference(const RenderResult& ssr, const reference::ReferenceFrame& frame);
+ReferenceComparison compareWithReference(const RenderResult& ssr, const reference::ReferenceFrame& frame,
+                                         const reference::EnvironmentLighting* environment = nullptr);
 
 // FLIP heat map (black -> red -> yellow -> white) of the compared pixels next to the
 // truth classes (reference_output.h's colours); other pixels grey.

@@ -2,6 +2,7 @@
 // scene and camera as glint-deferred takes them, it writes the true specular reflection
 // term (mirror: one ray; ggx: Monte Carlo over the GGX lobe) and the image shaded with
 // it, as PNG and PFM, plus what a screen-space tracer can know per pixel (truth image).
+// With --environment it lights and reflects an HDR map baked as glint's passes bake it.
 #include "camera_option.h"
 #include "command_line.h"
 #include "number_parse.h"
@@ -24,7 +25,7 @@ constexpr uint32_t kMaxSide = 8192;
 constexpr uint32_t kMaxSamples = 65536;
 
 struct Options {
-    std::string scene = "temple", out = "glint-reference";
+    std::string scene = "temple", out = "glint-reference", environment;
     uint32_t width = 1280, height = 720;
     std::optional<samples::CameraPlacement> camera;
     reference::ReferenceSettings settings;
@@ -63,6 +64,8 @@ void convert(const Raw& raw, Options& o) {
     }
     if (o.scene != "temple")
         cli::requireInputFile("--scene", o.scene);
+    if (!o.environment.empty())
+        cli::requireInputFile("--environment", o.environment);
     for (const char* suffix :
          {"-reflection.png", "-reflection.pfm", "-shaded.png", "-shaded.pfm", "-truth.png"})
         cli::requireWritableOutput("--out", o.out + suffix);
@@ -94,6 +97,9 @@ int main(int argc, char** argv) {
     app.add_option("--reflective-roughness", raw.roughnessRule,
                    "glTF: materials at most this rough (0..1) are reflective (mask 1)")
         ->capture_default_str();
+    app.add_option("--environment", o.environment,
+                   "a Radiance .hdr equirect environment map, as glint's samples take it (default: the "
+                   "procedural sky)");
     app.add_option("--out", o.out,
                    "output base: BASE-reflection.{png,pfm}, BASE-shaded.{png,pfm}, BASE-truth.png")
         ->capture_default_str();
@@ -106,6 +112,11 @@ int main(int argc, char** argv) {
         if (o.roughness)
             s = reference::withReflectiveRoughness(s, *o.roughness);
         const auto start = std::chrono::steady_clock::now();
+        std::optional<reference::EnvironmentLighting> environment;
+        if (!o.environment.empty()) {
+            environment.emplace(reference::EnvironmentLighting::load(o.environment, o.settings.threads));
+            o.settings.environment = &*environment;
+        }
         const reference::RayScene rays(s);
         const reference::ReferenceFrame frame =
             reference::renderReference(rays, scene::makeFrameUniforms(s, o.width, o.height), o.settings);

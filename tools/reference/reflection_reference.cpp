@@ -28,8 +28,8 @@ struct PixelResult {
 class PixelTracer {
 public:
     PixelTracer(const RayScene& scene, const scene::FrameUniforms& u, const ReferenceSettings& settings)
-        : scene_(scene), u_(u), settings_(settings), lighting_(Lighting::fromUniforms(u)),
-          camera_(u.cameraPosition) {}
+        : scene_(scene), u_(u), settings_(settings),
+          lighting_(Lighting::fromUniforms(u, settings.environment)), camera_(u.cameraPosition) {}
 
     PixelResult trace(uint32_t x, uint32_t y) const {
         PixelResult out;

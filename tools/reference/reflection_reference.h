@@ -9,6 +9,7 @@
 // lobe average sum(G1(l) L(l)) / sum(G1(l)) over visible-normal samples (Fresnel is
 // in the split-sum weight, `specularWeight`). `shaded` is the full image with the
 // environment's specular term replaced by specularWeight x reflection.
+#include "environment_lighting.h"
 #include "io/float_image.h"
 #include "ray_scene.h"
 #include "scene/frame_uniforms.h"
@@ -40,6 +41,8 @@ struct ReferenceSettings {
     ReflectionModel model = ReflectionModel::Mirror;
     uint32_t samples = 256; // GGX samples per pixel (Mirror: always 1)
     uint32_t threads = 0;   // 0: std::thread::hardware_concurrency()
+    const EnvironmentLighting* environment =
+        nullptr; // an HDR map (--environment); nullptr: the procedural sky
 };
 
 struct ReferenceFrame {

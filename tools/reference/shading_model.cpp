@@ -56,15 +56,21 @@ glm::vec3 blurredSky(const Lighting& lighting, glm::vec3 direction, float blur) 
 }
 
 glm::vec3 environmentRadiance(const Lighting& lighting, glm::vec3 direction) {
+    if (lighting.environment)
+        return lighting.environment->radiance(direction);
     return blurredSky(lighting, direction, 0.0f);
 }
 
 glm::vec3 environmentSpecular(const Lighting& lighting, glm::vec3 direction, float roughness) {
+    if (lighting.environment)
+        return lighting.environment->specular(direction, roughness);
     const float alpha = roughness * roughness;
     return blurredSky(lighting, direction, std::clamp(alpha * 1.5f, 0.0f, 1.0f));
 }
 
 glm::vec3 environmentIrradiance(const Lighting& lighting, glm::vec3 normal) {
+    if (lighting.environment)
+        return lighting.environment->irradiance(normal);
     return blurredSky(lighting, normal, 1.0f);
 }
 

@@ -2,9 +2,10 @@
 // glint's shading model on the CPU: a line-by-line port of shaders/include/shading.glsl
 // and shaders/include/environment.glsl's procedural sky (its analytic pre-filter, the
 // split-sum BRDF fit), so the ray-traced reference shades every surface it sees exactly
-// as the lighting pass would. Change those shaders and this file together. The HDR
-// environment map (passes/environment, --environment) is not ported: the reference uses
-// the procedural sky, the default.
+// as the lighting pass would. Change those shaders and this file together. With an HDR
+// environment map (--environment) the environment functions read its CPU bake
+// (environment_lighting.h) instead of the procedural sky, as the shaders do.
+#include "environment_lighting.h"
 #include "scene/frame_uniforms.h"
 
 #include <glm/glm.hpp>
@@ -13,10 +14,12 @@ namespace glint::reference {
 
 // What the shaders read from FrameUniforms for shading.
 struct Lighting {
-    glm::vec3 lightDirection{0.0f, -1.0f, 0.0f}; // the way light travels, normalized
-    glm::vec3 lightColor{1.0f};                  // colour x intensity
-    static Lighting fromUniforms(const scene::FrameUniforms& u) {
-        return {glm::vec3(u.lightDirection), glm::vec3(u.lightColor)};
+    glm::vec3 lightDirection{0.0f, -1.0f, 0.0f};      // the way light travels, normalized
+    glm::vec3 lightColor{1.0f};                       // colour x intensity
+    const EnvironmentLighting* environment = nullptr; // nullptr: the procedural sky
+    static Lighting fromUniforms(const scene::FrameUniforms& u,
+                                 const EnvironmentLighting* environment = nullptr) {
+        return {glm::vec3(u.lightDirection), glm::vec3(u.lightColor), environment};
     }
 };
 
