@@ -255,6 +255,8 @@ if(TARGET glint-reference)
                        ARGS --scene /nonexistent/s.gltf)
   glint_cli_usage_test(NAME reference_out_folder_missing TARGET ${p}
                        EXPECT "--out: cannot write '/nonexistent/r-reflection.png'" ARGS --out /nonexistent/r)
+  glint_cli_usage_test(NAME reference_environment_missing TARGET ${p}
+                       EXPECT "--environment: no such file '/nonexistent/sky.hdr'" ARGS --environment /nonexistent/sky.hdr)
   add_test(NAME cli_reference_help_lists_exit_codes COMMAND ${p} --help)
   set_tests_properties(cli_reference_help_lists_exit_codes PROPERTIES PASS_REGULAR_EXPRESSION "Exit codes:.*2  usage error")
   # A scene file that is not glTF is a scene error (exit 1) naming the file.
@@ -270,4 +272,9 @@ if(TARGET glint-reference)
     set_tests_properties(cli_reference_runs_${model} PROPERTIES
       PASS_REGULAR_EXPRESSION "wrote .*reference-${model}-reflection.pfm.*wrote .*reference-${model}-truth.png")
   endforeach()
+  add_test(NAME cli_reference_runs_environment
+           COMMAND ${p} --size 32x18 --model ggx --samples 4 --threads 2 --environment ${glint_cli_out}/sunset.hdr
+                   --out ${glint_cli_out}/reference-sunset)
+  set_tests_properties(cli_reference_runs_environment PROPERTIES FIXTURES_REQUIRED glint_sunset_hdr
+    PASS_REGULAR_EXPRESSION "environment: .*sunset.hdr \\(128x64\\).*wrote .*reference-sunset-shaded.pfm")
 endif()

@@ -116,6 +116,8 @@ int main(int argc, char** argv) {
         if (!o.environment.empty()) {
             environment.emplace(reference::EnvironmentLighting::load(o.environment, o.settings.threads));
             o.settings.environment = &*environment;
+            std::printf("environment: %s (%ux%u)\n", o.environment.c_str(),
+                        environment->radianceMips()[0].width, environment->radianceMips()[0].height);
         }
         const reference::RayScene rays(s);
         const reference::ReferenceFrame frame =
