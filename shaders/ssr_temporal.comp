@@ -11,17 +11,25 @@
 //     moved the history (the scene changed under it).
 // Colour is kept premultiplied by the confidence (rgb * a, a), so misses and faded hits
 // average in their share. Mirrors (roughness <= mirrorRoughness) and untraced pixels
-// (smoothness 0, roughness above maxRoughness) pass through unchanged. Outputs are the history for the next frame: colour, info (frames,
-// luminance mean and mean square, view distance) and normal + roughness.
+// (smoothness 0, roughness above maxRoughness) pass through unchanged. Outputs are the history for the next
+// frame: colour, info (frames, luminance mean and mean square, view distance) and normal + roughness.
+//   hit reprojection (constant 0, SsrGlossy::hitReprojection): a reflection moves with
+//     its reflected point, not with the surface (parallax). Where this frame's ray hit,
+//     the history is also looked up where the virtual image of the hit (behind the
+//     surface, at the hit's distance along the view ray) was in the previous frame, and
+//     the lookup nearer this frame's neighbourhood mean is used (FidelityFX SSSR picks
+//     between surface and hit reprojection the same way).
 layout(local_size_x = 8, local_size_y = 8) in;
+layout(constant_id = 0) const bool kHitReprojection = false;
 
 layout(set = 0, binding = 0, std140) uniform TemporalUniforms {
     mat4 viewProjection;
     mat4 inverseViewProjection;
     mat4 previousViewProjection;
-    vec4 viewport;      // width, height, 1/width, 1/height
-    vec4 parameters;    // mirrorRoughness, maxHistory, clampSigma, reset (1: ignore the history)
-    vec4 maxRoughness;  // x: rougher surfaces are not traced (SsrSettings::maxRoughness)
+    vec4 viewport;       // width, height, 1/width, 1/height
+    vec4 parameters;     // mirrorRoughness, maxHistory, clampSigma, reset (1: ignore the history)
+    vec4 maxRoughness;   // x: rougher surfaces are not traced (SsrSettings::maxRoughness)
+    vec4 cameraPosition; // world space (hit reprojection)
 } u;
 
 layout(set = 0, binding = 1) uniform sampler2D rawTexture; // this frame's reflection (rgb, confidence)
@@ -33,6 +41,8 @@ layout(set = 0, binding = 6) uniform sampler2D previousNormal;
 layout(set = 0, binding = 7, rgba16f) uniform writeonly image2D colorOut;
 layout(set = 0, binding = 8, rgba32f) uniform writeonly image2D infoOut;
 layout(set = 0, binding = 9, rgba16f) uniform writeonly image2D normalOut;
+// The instrumented trace's hit buffer: hit uv, status (3: hit). Hit reprojection only.
+layout(set = 0, binding = 10) uniform sampler2D hitTexture;
 
 float luminance(vec3 c) {
     return dot(c, vec3(0.2126, 0.7152, 0.0722));
@@ -40,6 +50,41 @@ float luminance(vec3 c) {
 
 vec4 premultiplied(vec4 reflection) {
     return vec4(reflection.rgb * reflection.a, reflection.a);
+}
+
+// Bilinear over the four history texels around `previousUv`, each weighted by whether it
+// saw this surface (view distance `previousDistance`, this normal and roughness). Returns
+// the weight found; history and info are normalized by it.
+float reprojectHistory(vec2 previousUv, float previousDistance, vec3 normal, float roughness, ivec2 size,
+                       out vec4 history, out vec4 historyInfo) {
+    vec2 texel = previousUv * u.viewport.xy - 0.5;
+    ivec2 base = ivec2(floor(texel));
+    vec2 f = texel - vec2(base);
+    history = vec4(0.0);
+    historyInfo = vec4(0.0);
+    float weightSum = 0.0;
+    for (int i = 0; i < 4; ++i) {
+        ivec2 offset = ivec2(i & 1, i >> 1);
+        ivec2 q = base + offset;
+        if (any(lessThan(q, ivec2(0))) || any(greaterThanEqual(q, size)))
+            continue;
+        vec4 info = texelFetch(previousInfo, q, 0);
+        vec4 n = texelFetch(previousNormal, q, 0);
+        bool sameSurface = info.x >= 1.0 && abs(info.w - previousDistance) <= 0.03 * previousDistance &&
+                           dot(n.xyz, normal) >= 0.9 && abs(n.w - roughness) <= 0.1;
+        if (!sameSurface)
+            continue;
+        vec2 bilinear = mix(1.0 - f, f, vec2(offset));
+        float w = bilinear.x * bilinear.y;
+        history += w * texelFetch(previousColor, q, 0);
+        historyInfo += w * info;
+        weightSum += w;
+    }
+    if (weightSum > 1e-3) {
+        history /= weightSum;
+        historyInfo /= weightSum;
+    }
+    return weightSum;
 }
 
 void main() {
@@ -66,41 +111,15 @@ void main() {
         return;
     }
 
-    // Reprojection: bilinear over the four history texels around the previous position,
-    // each weighted by whether it saw this surface.
+    // Reprojection by the surface's motion.
     vec4 previousClip = u.previousViewProjection * world;
-    vec2 previousUv = previousClip.xy / previousClip.w * 0.5 + 0.5;
-    float previousDistance = previousClip.w;
-    vec2 texel = previousUv * u.viewport.xy - 0.5;
-    ivec2 base = ivec2(floor(texel));
-    vec2 f = texel - vec2(base);
     vec4 history = vec4(0.0);
     vec4 historyInfo = vec4(0.0);
     float weightSum = 0.0;
     bool reset = u.parameters.w > 0.5 || previousClip.w <= 0.0;
-    for (int i = 0; i < 4 && !reset; ++i) {
-        ivec2 offset = ivec2(i & 1, i >> 1);
-        ivec2 q = base + offset;
-        if (any(lessThan(q, ivec2(0))) || any(greaterThanEqual(q, size)))
-            continue;
-        vec4 info = texelFetch(previousInfo, q, 0);
-        vec4 n = texelFetch(previousNormal, q, 0);
-        bool sameSurface = info.x >= 1.0 && abs(info.w - previousDistance) <= 0.03 * previousDistance &&
-                           dot(n.xyz, normal) >= 0.9 && abs(n.w - roughness) <= 0.1;
-        if (!sameSurface)
-            continue;
-        vec2 bilinear = mix(1.0 - f, f, vec2(offset));
-        float w = bilinear.x * bilinear.y;
-        history += w * texelFetch(previousColor, q, 0);
-        historyInfo += w * info;
-        weightSum += w;
-    }
-    float frames = 0.0;
-    if (weightSum > 1e-3) {
-        history /= weightSum;
-        historyInfo /= weightSum;
-        frames = historyInfo.x;
-    }
+    if (!reset)
+        weightSum = reprojectHistory(previousClip.xy / previousClip.w * 0.5 + 0.5, previousClip.w, normal,
+                                     roughness, size, history, historyInfo);
 
     // Neighbourhood statistics of this frame's samples.
     vec4 mean = vec4(0.0), meanSquare = vec4(0.0);
@@ -114,6 +133,27 @@ void main() {
             count += 1.0;
         }
     mean /= count;
+
+    vec4 hit = kHitReprojection ? texelFetch(hitTexture, pixel, 0) : vec4(0.0);
+    if (kHitReprojection && !reset && hit.z == 3.0) {
+        ivec2 hitPixel = clamp(ivec2(hit.xy * u.viewport.xy), ivec2(0), size - 1);
+        vec4 hitWorld =
+            u.inverseViewProjection * vec4(hit.xy * 2.0 - 1.0, texelFetch(depthTexture, hitPixel, 0).r, 1.0);
+        float hitDistance = length(hitWorld.xyz / hitWorld.w - world.xyz);
+        vec3 virtualPoint = world.xyz + normalize(world.xyz - u.cameraPosition.xyz) * hitDistance;
+        vec4 virtualClip = u.previousViewProjection * vec4(virtualPoint, 1.0);
+        vec4 hitHistory, hitInfo;
+        float hitWeight = virtualClip.w > 0.0
+                              ? reprojectHistory(virtualClip.xy / virtualClip.w * 0.5 + 0.5, previousClip.w,
+                                                 normal, roughness, size, hitHistory, hitInfo)
+                              : 0.0;
+        if (hitWeight > 1e-3 && (weightSum <= 1e-3 || distance(hitHistory, mean) < distance(history, mean))) {
+            history = hitHistory;
+            historyInfo = hitInfo;
+            weightSum = hitWeight;
+        }
+    }
+    float frames = weightSum > 1e-3 ? historyInfo.x : 0.0;
     vec4 sigma = sqrt(max(meanSquare / count - mean * mean, 0.0));
     float roughFactor = clamp((roughness - mirrorRoughness) / 0.5, 0.0, 1.0);
     float gamma = u.parameters.z * mix(0.75, 1.5, roughFactor);

@@ -12,7 +12,9 @@ SsrChain::Outputs SsrChain::addTo(graph::RenderGraph& graph, const Inputs& input
         return out;
     }
     const SsrGlossy& g = settings.glossy;
-    const SsrPass::Trace traced = ssr_.trace(graph, inputs, settings);
+    SsrSettings traceSettings = settings;
+    traceSettings.instrument = settings.instrument || g.hitReprojection; // the hit buffer
+    const SsrPass::Trace traced = ssr_.trace(graph, inputs, traceSettings);
     const SsrCamera& camera = inputs.camera;
     const SsrTemporalPass::Inputs temporal{
         .raw = traced.reflection,
@@ -22,12 +24,15 @@ SsrChain::Outputs SsrChain::addTo(graph::RenderGraph& graph, const Inputs& input
         .previousViewProjection =
             standardDepthProjection(camera.previousProjection, camera.depth) * camera.previousView,
         .resetHistory = !camera.hasPrevious ||
-                        cameraJumped(camera.previousView, camera.view, g.jumpDistance, g.jumpAngle)};
+                        cameraJumped(camera.previousView, camera.view, g.jumpDistance, g.jumpAngle),
+        .hits = traced.hits,
+        .cameraPosition = glm::vec3(glm::inverse(camera.view)[3])};
     const SsrTemporalPass::Outputs accumulated = temporal_.addTo(graph, temporal,
                                                                  {.mirrorRoughness = g.mirrorRoughness,
                                                                   .maxRoughness = settings.maxRoughness,
                                                                   .maxHistory = g.maxHistory,
-                                                                  .clampSigma = g.clampSigma});
+                                                                  .clampSigma = g.clampSigma,
+                                                                  .hitReprojection = g.hitReprojection});
     const SsrDenoisePass::Inputs denoiseInputs{.raw = traced.reflection,
                                                .accumulated = accumulated.accumulated,
                                                .info = accumulated.info,

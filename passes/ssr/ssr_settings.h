@@ -42,6 +42,9 @@ struct SsrGlossy {
     // than jumpAngle (degrees) in one frame: a cut, not motion to reproject.
     float jumpDistance = 2.0f;
     float jumpAngle = 30.0f;
+    // Reproject the history also by the reflected hit's motion (SsrTemporalSettings::
+    // hitReprojection). Needs the hit buffer, so the trace runs its instrumented variant.
+    bool hitReprojection = false;
 };
 
 // How far behind a surface the ray may be and still hit it.

@@ -18,6 +18,7 @@ struct TemporalUniforms {
     glm::vec4 viewport;
     glm::vec4 parameters; // mirrorRoughness, maxHistory, clampSigma, reset
     glm::vec4 maxRoughness;
+    glm::vec4 cameraPosition;
 };
 
 void dispatch8x8(VkCommandBuffer cmd, Extent e) {
@@ -27,7 +28,8 @@ void dispatch8x8(VkCommandBuffer cmd, Extent e) {
 } // namespace
 
 SsrTemporalPass::SsrTemporalPass(gpu::Context& context)
-    : temporal_(context, "ssr_temporal.comp"), view_(context, "ssr_history_view.comp") {}
+    : temporal_(context, "ssr_temporal.comp"), temporalHit_(context, "ssr_temporal.comp", {{0, 1u}}),
+      view_(context, "ssr_history_view.comp") {}
 
 SsrTemporalPass::Outputs SsrTemporalPass::addTo(RenderGraph& graph, const Inputs& in,
                                                 const SsrTemporalSettings& settings) const {
@@ -35,6 +37,9 @@ SsrTemporalPass::Outputs SsrTemporalPass::addTo(RenderGraph& graph, const Inputs
         throw Error("SSR temporal pass: needs the raw reflection, depth and normal/mask textures");
     if (settings.maxHistory < 1 || settings.maxHistory > 255)
         throw Error("SSR temporal pass: maxHistory must be within [1, 255] frames");
+    if (settings.hitReprojection && !in.hits.valid())
+        throw Error(
+            "SSR temporal pass: hit reprojection needs Inputs::hits (the instrumented trace's hit buffer)");
     const Extent e = graph.desc().outputExtent;
     // The history is the pass's own across frames: names identify it to the executor.
     HistoryTexture color = graph.createHistoryTexture("ssr-history-color", {VK_FORMAT_R16G16B16A16_SFLOAT});
@@ -48,6 +53,10 @@ SsrTemporalPass::Outputs SsrTemporalPass::addTo(RenderGraph& graph, const Inputs
     u.parameters = {settings.mirrorRoughness, float(settings.maxHistory), settings.clampSigma,
                     in.resetHistory ? 1.0f : 0.0f};
     u.maxRoughness = {settings.maxRoughness, 0.0f, 0.0f, 0.0f};
+    u.cameraPosition = glm::vec4(in.cameraPosition, 1.0f);
+    const bool hitReprojection = settings.hitReprojection;
+    // Without hit reprojection the shader never reads the hit buffer; the raw image fills the binding.
+    const TextureHandle hits = hitReprojection ? in.hits : in.raw;
     graph.addPass(
         "ssr-temporal", PassKind::Compute,
         [&](PassBuilder& b) {
@@ -57,12 +66,14 @@ SsrTemporalPass::Outputs SsrTemporalPass::addTo(RenderGraph& graph, const Inputs
             b.sample(color.previous);
             b.sample(info.previous);
             b.sample(normal.previous);
+            if (hitReprojection)
+                b.sample(hits);
             color.current = b.writeStorage(color.current);
             info.current = b.writeStorage(info.current);
             normal.current = b.writeStorage(normal.current);
         },
-        [this, in, color, info, normal, u](PassContext& ctx) {
-            ctx.bindPipeline(temporal_)
+        [this, in, color, info, normal, u, hits, hitReprojection](PassContext& ctx) {
+            ctx.bindPipeline(hitReprojection ? temporalHit_ : temporal_)
                 .bind("TemporalUniforms", ctx.uploadUniform(u))
                 .bind("rawTexture", in.raw)
                 .bind("depthTexture", in.depth)
@@ -73,6 +84,7 @@ SsrTemporalPass::Outputs SsrTemporalPass::addTo(RenderGraph& graph, const Inputs
                 .bind("colorOut", color.current)
                 .bind("infoOut", info.current)
                 .bind("normalOut", normal.current)
+                .bind("hitTexture", hits)
                 .commit();
             dispatch8x8(ctx.cmd(), ctx.extent(color.current));
         });

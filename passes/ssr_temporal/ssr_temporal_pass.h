@@ -16,6 +16,8 @@ struct SsrTemporalSettings {
     float maxRoughness = 0.6f;     // above: not traced, passed through
     uint32_t maxHistory = 32;      // frames the roughest pixels average
     float clampSigma = 1.5f;       // neighbourhood clamp box in standard deviations
+    // Also reproject by the reflected hit's motion (Inputs::hits and cameraPosition needed).
+    bool hitReprojection = false;
 };
 
 class SsrTemporalPass {
@@ -27,6 +29,10 @@ public:
         glm::mat4 viewProjection{1.0f};  // this frame's, standard depth
         glm::mat4 previousViewProjection{1.0f};
         bool resetHistory = false; // first frame or a camera cut: ignore the history
+        // Hit reprojection only: the instrumented trace's hit buffer (RGBA32F: hit uv,
+        // status) and this frame's camera position (world space).
+        graph::TextureHandle hits;
+        glm::vec3 cameraPosition{0.0f};
     };
     struct Outputs {
         graph::TextureHandle accumulated; // RGBA16F, premultiplied: rgb * confidence, confidence
@@ -41,6 +47,7 @@ public:
 
 private:
     gpu::ComputePipeline temporal_;
+    gpu::ComputePipeline temporalHit_; // hit reprojection (constant 0 on)
     gpu::ComputePipeline view_;
 };
 

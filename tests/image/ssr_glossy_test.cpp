@@ -74,6 +74,8 @@ float viewDistanceAt(const GlossyFrame& f, int x, int y) {
     return (f.uniforms.viewProjection * (world / world.w)).w;
 }
 
+void checkGhosting(gpu::Context& context, const passes::SsrSettings& settings);
+
 } // namespace
 
 TEST(SsrGlossyCamera, JumpsAreCutsAndMotionIsNot) {
@@ -198,10 +200,21 @@ TEST_F(GpuTest, SsrGlossyStaticCameraConvergesToTheManySampleAverage) {
 // the previous frame saw another surface the history must be rejected (a ghost would keep
 // it); where it saw the same surface the history must survive (else nothing accumulates
 // under motion). A cut (camera jump) resets everything.
+// Also with the history reprojected by the reflected hit's motion (hitReprojection).
 TEST_F(GpuTest, SsrGlossyMovingCameraRejectsDisoccludedHistory) {
+    for (bool hitReprojection : {false, true}) {
+        SCOPED_TRACE(hitReprojection ? "hit reprojection" : "surface reprojection");
+        passes::SsrSettings settings = glossySettings();
+        settings.glossy.hitReprojection = hitReprojection;
+        checkGhosting(context(), settings);
+    }
+}
+
+namespace {
+
+void checkGhosting(gpu::Context& context, const passes::SsrSettings& settings) {
     const scene::Scene temple = scene::makeTempleScene();
-    const passes::SsrSettings settings = glossySettings();
-    GlossyRenderer renderer(context(), temple, kWidth, kHeight);
+    GlossyRenderer renderer(context, temple, kWidth, kHeight);
     scene::Camera camera = temple.camera;
     GlossyFrame previous;
     for (uint32_t i = 0; i < 8; ++i) // settle a history
@@ -251,9 +264,11 @@ TEST_F(GpuTest, SsrGlossyMovingCameraRejectsDisoccludedHistory) {
     const double rejectedWhereUncovered =
         double(disoccludedRejected) / double(std::max<std::size_t>(disoccluded, 1));
     const double rejectedWhereSame = double(stableRejected) / double(std::max<std::size_t>(stable, 1));
-    std::printf("glossy ghosting: %zu uncovered pixel-frames, %.1f %% history rejected; %zu same-surface "
-                "pixel-frames, %.1f %% rejected\n",
-                disoccluded, 100.0 * rejectedWhereUncovered, stable, 100.0 * rejectedWhereSame);
+    std::printf(
+        "glossy ghosting (%s): %zu uncovered pixel-frames, %.1f %% history rejected; %zu same-surface "
+        "pixel-frames, %.1f %% rejected\n",
+        settings.glossy.hitReprojection ? "hit reprojection" : "surface reprojection", disoccluded,
+        100.0 * rejectedWhereUncovered, stable, 100.0 * rejectedWhereSame);
     EXPECT_GT(disoccluded, 100u) << "the camera path should uncover surfaces";
     EXPECT_GE(rejectedWhereUncovered, 0.98);
     EXPECT_LE(rejectedWhereSame, 0.10);
@@ -268,3 +283,5 @@ TEST_F(GpuTest, SsrGlossyMovingCameraRejectsDisoccludedHistory) {
             kept += isGlossy(cut.normalMask, x, y, settings) && texel(cut.historyInfo, x, y).x > 1.5f;
     EXPECT_EQ(kept, 0u);
 }
+
+} // namespace
