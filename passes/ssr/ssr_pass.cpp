@@ -103,7 +103,8 @@ const gpu::ComputePipeline& SsrPass::tracePipeline(const SsrSettings& settings, 
         (settings.refineHits ? 1ull << 24 : 0ull) | (settings.classifyTiles ? 1ull << 25 : 0ull) |
         (settings.linearBatch == 2 ? 1ull << 26 : 0ull) | (settings.halfResolution ? 1ull << 27 : 0ull) |
         uint64_t(settings.minTraceOccupancy) << 28 | uint64_t(settings.workgroupWidth) << 36 |
-        uint64_t(settings.workgroupHeight) << 47 | (settings.crossingTest ? 1ull << 58 : 0ull);
+        uint64_t(settings.workgroupHeight) << 47 | (settings.crossingTest ? 1ull << 58 : 0ull) |
+        (settings.depthPlaneTest ? 1ull << 60 : 0ull);
     auto& slot = pipelines_[key];
     if (!slot) {
         const std::string shader = std::string(settings.classifyTiles ? "ssr_tiled" : "ssr") +
@@ -124,7 +125,8 @@ const gpu::ComputePipeline& SsrPass::tracePipeline(const SsrSettings& settings, 
                 {10, settings.linearBatch},
                 {11, settings.halfResolution ? 1u : 0u},
                 {12, settings.crossingTest ? 1u : 0u},
-                {13, settings.glossy.enabled ? 1u : 0u}});
+                {13, settings.glossy.enabled ? 1u : 0u},
+                {14, settings.depthPlaneTest ? 1u : 0u}});
     }
     return *slot;
 }

@@ -11,6 +11,7 @@ SsrSettings SsrSettings::article() {
     s.traceTowardCamera = false;
     s.refineHits = false;
     s.crossingTest = false;
+    s.depthPlaneTest = false;
     s.maxRoughness = 1.0f;
     s.edgeFade = 0.0f;
     s.distanceFade = 0.0f;

@@ -71,6 +71,12 @@ struct SsrSettings {
     // texel's depth, so a surface one pixel tall along the ray is not stepped over
     // (issue #10; the article: off). No extra depth fetch.
     bool crossingTest = true;
+    // Both tracers: where the ray passes from in front of a texel to far behind the next one
+    // (or onto the background), test it against that texel's surface plane (its centre
+    // depth and the normal target's normal) instead of the centre depth alone, so a
+    // surface the view sees edge-on as one pixel row is hit where the ray crosses it
+    // (issue #10; the article: off). One normal fetch per such candidate, none per step.
+    bool depthPlaneTest = true;
     float maxRoughness = 0.6f; // rougher surfaces are not traced (their environment term stays)
     // Fades of the confidence (0: off).
     float edgeFade = 0.05f;        // fraction of the screen at its border

@@ -45,6 +45,7 @@ void ssrControls(passes::SsrSettings& s) {
     ImGui::Checkbox("trace toward camera", &s.traceTowardCamera);
     ImGui::Checkbox("refine hits", &s.refineHits);
     ImGui::Checkbox("crossing test (linear)", &s.crossingTest);
+    ImGui::Checkbox("depth-plane test", &s.depthPlaneTest);
     ImGui::SliderFloat("max roughness", &s.maxRoughness, 0.0f, 1.0f, "%.2f");
     ImGui::SliderFloat("edge fade", &s.edgeFade, 0.0f, 0.5f, "%.3f");
     ImGui::SliderFloat("max distance", &s.maxDistance, 0.1f, 200.0f, "%.1f", ImGuiSliderFlags_Logarithmic);

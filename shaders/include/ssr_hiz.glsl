@@ -8,6 +8,7 @@
 #define GLINT_SSR_HIZ_GLSL
 
 #include "ssr_common.glsl"
+#include "ssr_depth_plane.glsl"
 #include "ssr_occupancy.glsl"
 
 layout(set = 0, binding = 8) uniform sampler2D hizTexture; // R32F min-depth pyramid
@@ -37,6 +38,28 @@ float minimumDepthAt(vec2 cell, vec2 cellCount, int level) {
     return texelFetch(hizTexture, c, level).r;
 }
 
+// The depth-plane test of the texel the ray (o + d t) was in just before the level-0
+// texel holding p: the ray entered p's texel through the side it reaches last, so that
+// side's neighbour is the one before. Two fetches (its depth and normal), on a candidate
+// only. True when the ray crosses that texel's surface plane inside it, at `crossing`.
+bool previousTexelCrossing(vec3 o, vec3 d, vec3 p, out vec3 crossing) {
+    crossing = p;
+    vec2 size = frame.viewport.xy;
+    vec2 texel = floor(p.xy * size);
+    vec2 entry = (texel + vec2(d.x < 0.0 ? 1.0 : 0.0, d.y < 0.0 ? 1.0 : 0.0)) / size;
+    vec2 tEntry =
+        vec2(d.x != 0.0 ? (entry.x - o.x) / d.x : -1e30, d.y != 0.0 ? (entry.y - o.y) / d.y : -1e30);
+    bool acrossX = tEntry.x >= tEntry.y;
+    ivec2 previous = ivec2(texel) - (acrossX ? ivec2(d.x > 0.0 ? 1 : -1, 0) : ivec2(0, d.y > 0.0 ? 1 : -1));
+    if (any(lessThan(previous, ivec2(0))) || any(greaterThanEqual(previous, ivec2(size))))
+        return false;
+    float tBack = max(tEntry.x, tEntry.y);
+    float onePixel = 1.0 / max(max(abs(d.x) * size.x, abs(d.y) * size.y), 1e-12);
+    vec3 front = o + d * max(tBack - onePixel, 0.0);
+    vec3 back = o + d * tBack;
+    return crossesTexelPlane(front, back, previous, texelFetch(depthTexture, previous, 0).r, crossing);
+}
+
 // Returns true on a hit, with the hit position in `hit`.
 bool traceHiZ(SsrRay ray, int maxIterations, HitWindow window, int startLevel, int stopLevel, out vec3 hit,
               inout uint samples) {
@@ -60,6 +83,10 @@ bool traceHiZ(SsrRay ray, int maxIterations, HitWindow window, int startLevel, i
 
     int level = startLevel;
     int iteration = 0;
+    // The depth-plane test (ssr_depth_plane.glsl) is armed while the ray is in front of
+    // what it passes and fires once when it is next found far behind a texel or over the
+    // background: then the texel before that one may hold a surface seen edge-on.
+    bool planeArmed = false;
     while (level >= stopLevel && p.z * rayDir <= maxZ * rayDir && iteration < maxIterations) {
         if (occupancyTooLow()) {
             hit = p;
@@ -71,8 +98,14 @@ bool traceHiZ(SsrRay ray, int maxIterations, HitWindow window, int startLevel, i
         samples++;
         vec3 advanced =
             (cellMinZ > p.z && !backward) ? intersectDepthPlane(o, d, (cellMinZ - minZ) / deltaZ) : p;
-        vec2 newCell = cellOf(advanced.xy, cellCount);
         bool tooThick = level == 0 && p.z > cellMinZ && beyondThickness(p.z, cellMinZ, window);
+        if (kDepthPlaneTest && planeArmed && (tooThick || cellMinZ >= 1.0)) {
+            planeArmed = false;
+            if (previousTexelCrossing(o, d, p, hit))
+                return true;
+        }
+        planeArmed = planeArmed || (cellMinZ < 1.0 && p.z < cellMinZ);
+        vec2 newCell = cellOf(advanced.xy, cellCount);
         // A cell of background only (min depth 1) holds nothing to hit: always move on.
         bool crossed =
             (backward && cellMinZ > p.z) || tooThick || cellMinZ >= 1.0 || any(notEqual(oldCell, newCell));

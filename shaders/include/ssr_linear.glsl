@@ -6,6 +6,7 @@
 #define GLINT_SSR_LINEAR_GLSL
 
 #include "ssr_common.glsl"
+#include "ssr_depth_plane.glsl"
 #include "ssr_occupancy.glsl"
 
 // Specialization constant 10 (SsrSettings::linearBatch): samples per batch of v1 and v2,
@@ -57,13 +58,45 @@ bool isHit(vec3 rayTS, float depth, HitWindow window) {
 // at the other. The depth is the one already fetched, so it costs no sample.
 layout(constant_id = 12) const bool kCrossingTest = true;
 
-// Sample i hits: the crossing since sample i - 1 (whose position and depth are given),
-// then the sample itself. Sample 0 has no previous one (hasPrevious false).
-bool sampleHits(vec3 previousRay, float previousDepth, bool hasPrevious, vec3 ray, float depth,
-                HitWindow window) {
+// What sample i found: nothing, a hit at the sample (the crossing since sample i - 1,
+// whose position and depth are given, then the sample itself), or a hit on the depth
+// plane of sample i - 1's texel (ssr_depth_plane.glsl). Sample 0 has no previous one
+// (hasPrevious false).
+const int kNoHit = 0;
+const int kSampleHit = 1;
+const int kPlaneHit = 2;
+
+// The plane test's candidate: the ray was in front of sample i - 1's surface and is now
+// far behind sample i's (it passed behind it) or over the background.
+bool planeCandidate(vec3 previousRay, float previousDepth, vec3 ray, float depth, HitWindow window) {
+    return previousDepth < 1.0 && previousRay.z < previousDepth &&
+           (depth >= 1.0 || (ray.z > depth && beyondThickness(ray.z, depth, window)));
+}
+
+// The one texel-long stretch of the ray inside sample i - 1's texel (along the major axis).
+vec3 texelEntry(vec3 previousRay, vec3 ray) {
+    return previousRay - 0.5 * (ray - previousRay);
+}
+
+int sampleHits(vec3 previousRay, float previousDepth, bool hasPrevious, vec3 ray, float depth,
+               HitWindow window) {
     if (kCrossingTest && hasPrevious && isHit(0.5 * (previousRay + ray), previousDepth, window))
-        return true;
-    return isHit(ray, depth, window);
+        return kSampleHit;
+    if (isHit(ray, depth, window))
+        return kSampleHit;
+    vec3 crossing;
+    if (kDepthPlaneTest && hasPrevious && planeCandidate(previousRay, previousDepth, ray, depth, window) &&
+        crossesTexelPlane(texelEntry(previousRay, ray), 0.5 * (previousRay + ray), texelOf(previousRay.xy),
+                          previousDepth, crossing))
+        return kPlaneHit;
+    return kNoHit;
+}
+
+// A trace's result: -1 (no hit) or the hit's sample index, plus kPlaneHitBit for a hit
+// on the depth plane of the sample before it.
+const int kPlaneHitBit = 1 << 24;
+int hitResult(int index, int kind) {
+    return kind == kNoHit ? -1 : kind == kPlaneHit ? index | kPlaneHitBit : index;
 }
 
 // The hit lies between sample k - 1 (in front of the surface) and sample k (behind it,
@@ -84,6 +117,21 @@ vec3 refineHit(LinearTrace t, int k) {
     return behind;
 }
 
+// The point a trace result stands for: on a plane hit the crossing inside sample k - 1's
+// texel (recomputed here, once per ray, from the same values the loop used); otherwise
+// sample k, bisected when `refine`.
+vec3 linearHitPoint(LinearTrace t, int result, bool refine) {
+    int k = result & (kPlaneHitBit - 1);
+    if ((result & kPlaneHitBit) == 0)
+        return refine ? refineHit(t, k) : rayAt(t, k);
+    vec3 previousRay = rayAt(t, k - 1);
+    vec3 ray = rayAt(t, k);
+    vec3 crossing;
+    crossesTexelPlane(texelEntry(previousRay, ray), 0.5 * (previousRay + ray), texelOf(previousRay.xy),
+                      depthAt(previousRay.xy), crossing);
+    return crossing;
+}
+
 // v0: one sample per iteration, `if (hit) break`.
 int traceLinearV0(LinearTrace t, HitWindow window, inout uint samples) {
     vec3 previousRay = vec3(0.0);
@@ -94,8 +142,9 @@ int traceLinearV0(LinearTrace t, HitWindow window, inout uint samples) {
         samples++;
         vec3 ray = rayAt(t, i);
         float depth = depthAt(ray.xy);
-        if (sampleHits(previousRay, previousDepth, i > 0, ray, depth, window))
-            return i;
+        int kind = sampleHits(previousRay, previousDepth, i > 0, ray, depth, window);
+        if (kind != kNoHit)
+            return hitResult(i, kind);
         previousRay = ray;
         previousDepth = depth;
     }
@@ -150,38 +199,46 @@ Batch2 fetchBatch2(LinearTrace t, int i, float previousDepth) {
 }
 
 int firstHitBranching2(Batch2 b, int i, int valid, HitWindow window) {
-    if (sampleHits(b.rp, b.dp, i > 0, b.r0, b.d0, window))
-        return i;
-    if (1 < valid && sampleHits(b.r0, b.d0, true, b.r1, b.d1, window))
-        return i + 1;
-    return -1;
+    int kind = sampleHits(b.rp, b.dp, i > 0, b.r0, b.d0, window);
+    if (kind != kNoHit)
+        return hitResult(i, kind);
+    kind = 1 < valid ? sampleHits(b.r0, b.d0, true, b.r1, b.d1, window) : kNoHit;
+    return hitResult(i + 1, kind);
 }
 
 int firstHitSelecting2(Batch2 b, int i, int valid, HitWindow window) {
-    int hitIndex = (1 < valid && sampleHits(b.r0, b.d0, true, b.r1, b.d1, window)) ? i + 1 : -1;
-    return sampleHits(b.rp, b.dp, i > 0, b.r0, b.d0, window) ? i : hitIndex;
+    int kind = 1 < valid ? sampleHits(b.r0, b.d0, true, b.r1, b.d1, window) : kNoHit;
+    int hitIndex = hitResult(i + 1, kind);
+    kind = sampleHits(b.rp, b.dp, i > 0, b.r0, b.d0, window);
+    return kind != kNoHit ? hitResult(i, kind) : hitIndex;
 }
 
 // v1's test: four branches, the nearest first.
 int firstHitBranching(Batch b, int i, int valid, HitWindow window) {
-    if (sampleHits(b.rp, b.dp, i > 0, b.r0, b.d0, window))
-        return i;
-    if (1 < valid && sampleHits(b.r0, b.d0, true, b.r1, b.d1, window))
-        return i + 1;
-    if (2 < valid && sampleHits(b.r1, b.d1, true, b.r2, b.d2, window))
-        return i + 2;
-    if (3 < valid && sampleHits(b.r2, b.d2, true, b.r3, b.d3, window))
-        return i + 3;
-    return -1;
+    int kind = sampleHits(b.rp, b.dp, i > 0, b.r0, b.d0, window);
+    if (kind != kNoHit)
+        return hitResult(i, kind);
+    kind = 1 < valid ? sampleHits(b.r0, b.d0, true, b.r1, b.d1, window) : kNoHit;
+    if (kind != kNoHit)
+        return hitResult(i + 1, kind);
+    kind = 2 < valid ? sampleHits(b.r1, b.d1, true, b.r2, b.d2, window) : kNoHit;
+    if (kind != kNoHit)
+        return hitResult(i + 2, kind);
+    kind = 3 < valid ? sampleHits(b.r2, b.d2, true, b.r3, b.d3, window) : kNoHit;
+    return hitResult(i + 3, kind);
 }
 
 // v2's test: conditional assignment in the order 3, 2, 1, 0 so the nearest wins.
 int firstHitSelecting(Batch b, int i, int valid, HitWindow window) {
     int hitIndex = -1;
-    hitIndex = (3 < valid && sampleHits(b.r2, b.d2, true, b.r3, b.d3, window)) ? i + 3 : hitIndex;
-    hitIndex = (2 < valid && sampleHits(b.r1, b.d1, true, b.r2, b.d2, window)) ? i + 2 : hitIndex;
-    hitIndex = (1 < valid && sampleHits(b.r0, b.d0, true, b.r1, b.d1, window)) ? i + 1 : hitIndex;
-    hitIndex = sampleHits(b.rp, b.dp, i > 0, b.r0, b.d0, window) ? i : hitIndex;
+    int kind = 3 < valid ? sampleHits(b.r2, b.d2, true, b.r3, b.d3, window) : kNoHit;
+    hitIndex = kind != kNoHit ? hitResult(i + 3, kind) : hitIndex;
+    kind = 2 < valid ? sampleHits(b.r1, b.d1, true, b.r2, b.d2, window) : kNoHit;
+    hitIndex = kind != kNoHit ? hitResult(i + 2, kind) : hitIndex;
+    kind = 1 < valid ? sampleHits(b.r0, b.d0, true, b.r1, b.d1, window) : kNoHit;
+    hitIndex = kind != kNoHit ? hitResult(i + 1, kind) : hitIndex;
+    kind = sampleHits(b.rp, b.dp, i > 0, b.r0, b.d0, window);
+    hitIndex = kind != kNoHit ? hitResult(i, kind) : hitIndex;
     return hitIndex;
 }
 

@@ -4,9 +4,9 @@
 // times the screen-edge, distance and toward-camera fades). ssr_composite.comp turns it
 // into the final colour.
 #include "environment.glsl"
+#include "ssr_glossy_sample.glsl"
 #include "ssr_hiz.glsl"
 #include "ssr_linear.glsl"
-#include "ssr_glossy_sample.glsl"
 #include "ssr_tiles.glsl"
 
 // Workgroup shape: specialization constants 4 and 5 (SsrSettings::workgroupWidth/Height).
@@ -35,13 +35,13 @@ layout(constant_id = 11) const bool kHalfResolution = false;
 // has no bindings it does not use.
 
 layout(set = 0, binding = 1) uniform sampler2D sceneColorTexture;
-layout(set = 0, binding = 3) uniform sampler2D normalMaskTexture;
 layout(set = 0, binding = 5, rgba16f) uniform writeonly image2D reflectionImage;
 #if SSR_TILED
 // The tiles to trace, x | y << 16 in tile units (ssr_classify_tiles.comp).
 layout(set = 0, binding = 9, std430) readonly buffer SsrTileList {
     uint tiles[];
-} tileList;
+}
+tileList;
 #endif
 #if SSR_INSTRUMENTED
 // x, y: hit position (texture space); z: status; w: depth samples taken.
@@ -52,7 +52,8 @@ layout(set = 0, binding = 7, std430) buffer SsrStatistics {
     uint hitPixels;
     uint totalSamplesLow;
     uint totalSamplesHigh;
-} statistics;
+}
+statistics;
 #endif
 
 layout(push_constant) uniform SsrParams {
@@ -66,7 +67,8 @@ layout(push_constant) uniform SsrParams {
     float towardCameraFade; // view-space z of the reflection direction at which hits have faded out; 0: off
     float mirrorRoughness;  // glossy rays only above this roughness
     uint frameIndex;        // picks the frame's glossy samples
-} params;
+}
+params;
 
 const float kStatusNotReflective = 0.0;
 const float kStatusNotTraced = 1.0; // ray toward the camera with tracing toward it off
@@ -108,7 +110,7 @@ bool traceFrom(SsrRay ray, HitWindow window, out vec3 hit, inout uint samples) {
                    : kTracer == 1 ? traceLinearV1(trace, window, samples)
                                   : traceLinearV2(trace, window, samples);
     if (hitIndex >= 0)
-        hit = kRefineHits ? refineHit(trace, hitIndex) : rayAt(trace, hitIndex);
+        hit = linearHitPoint(trace, hitIndex, kRefineHits);
     return hitIndex >= 0;
 }
 
@@ -141,7 +143,8 @@ void main() {
     ivec2 screen = ivec2(frame.viewport.xy);
     if (any(greaterThanEqual(texel, kHalfResolution ? (screen + 1) / 2 : screen)))
         return;
-    ivec2 pixel = kHalfResolution ? quadRepresentative(normalMaskTexture, texel, screen, params.maxRoughness) : texel;
+    ivec2 pixel =
+        kHalfResolution ? quadRepresentative(normalMaskTexture, texel, screen, params.maxRoughness) : texel;
     vec4 normalAndSmoothness = texelFetch(normalMaskTexture, pixel, 0);
     float roughness = 1.0 - normalAndSmoothness.w;
     if (!ssrTraces(normalAndSmoothness, params.maxRoughness)) {

@@ -150,6 +150,7 @@ TEST_F(GpuTest, SsrQualityReport) {
         configurations.push_back({name, s, false});
     };
     ablation("glint, no crossing test", [](passes::SsrSettings& s) { s.crossingTest = false; });
+    ablation("glint, no depth-plane test", [](passes::SsrSettings& s) { s.depthPlaneTest = false; });
     // Issue #12's performance settings (lavapipe's subgroups have 8 lanes).
     ablation("glint, early exit K=2", [](passes::SsrSettings& s) { s.minTraceOccupancy = 2; });
     ablation("glint, early exit K=4", [](passes::SsrSettings& s) { s.minTraceOccupancy = 4; });
