@@ -75,8 +75,8 @@ io::Rgba8Image qualityErrorImage(const MirrorTruth& truth, const gpu::HostImage&
 
 // Thresholds every shipped tracer meets at its default settings on the built-in scene
 // (320x180, tests/image/ssr_quality_test.cpp).
-constexpr double kMinHitShare = 0.93;
-constexpr double kMaxFalseHitShare = 0.01;
+constexpr double kMinHitShare = 0.95;
+constexpr double kMaxFalseHitShare = 0.0075;
 
 // Thresholds every shipped tracer meets at the default settings (tests/image at
 // 320x180); returns what fails, empty when none.

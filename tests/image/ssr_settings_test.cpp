@@ -9,6 +9,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <optional>
 
 using namespace glint;
 using glint::testing::GpuTest;
@@ -198,4 +200,47 @@ TEST_F(GpuTest, SsrViewSpaceThicknessHasFewerFalseHitsThanClipSpace) {
     const auto mClip = glint::testing::measureQuality(truth, clip.hits, clip.ssrReflection);
     EXPECT_LT(mView.falseHitShare() * 2.0, mClip.falseHitShare());
     EXPECT_GE(mView.hitShare(), glint::testing::kMinHitShare);
+}
+
+// The depth-plane test (SsrSettings::depthPlaneTest) hits the one-pixel rows of
+// surfaces the view sees edge-on, which a test against the texel-centre depth misses
+// (docs/QUALITY.md): on the ground truth it adds hits within 1.5 px, adds no false hits
+// and loses (almost) none of the hits found without it.
+TEST_F(GpuTest, SsrDepthPlaneTestHitsSurfacesSeenEdgeOn) {
+    const scene::Scene temple = scene::makeTempleScene();
+    std::optional<glint::testing::MirrorTruth> truth;
+    for (passes::SsrTracer tracer : {passes::SsrTracer::LinearV2, passes::SsrTracer::HiZ}) {
+        SCOPED_TRACE(passes::tracerName(tracer));
+        const auto on = renderWith(context(), [tracer](passes::SsrSettings& s) { s.tracer = tracer; });
+        const auto off = renderWith(context(), [tracer](passes::SsrSettings& s) {
+            s.tracer = tracer;
+            s.depthPlaneTest = false;
+        });
+        if (!truth) {
+            RenderOptions o;
+            o.capture = true;
+            truth = glint::testing::buildMirrorTruth(context(), temple, on, o);
+        }
+        const auto mOn = glint::testing::measureQuality(*truth, on.hits, on.ssrReflection);
+        const auto mOff = glint::testing::measureQuality(*truth, off.hits, off.ssrReflection);
+        // Visible-truth pixels hit within 1.5 px without the test but not with it.
+        std::size_t lost = 0;
+        const glm::vec2 size(float(truth->width), float(truth->height));
+        auto within = [&](const RenderResult& r, uint32_t x, uint32_t y) {
+            const float* h = r.hits.texel<float>(x, y);
+            return h[2] == float(SsrStatus::Hit) &&
+                   glm::length(glm::vec2(h[0], h[1]) * size - truth->at(x, y).truePixel) <= 1.5f;
+        };
+        for (uint32_t y = 0; y < truth->height; ++y)
+            for (uint32_t x = 0; x < truth->width; ++x)
+                lost += truth->at(x, y).kind == glint::testing::TruthKind::Visible && within(off, x, y) &&
+                        !within(on, x, y);
+        std::printf(
+            "[ depth plane ] %s: hits within 1.5 px %zu -> %zu of %zu, false hits %zu -> %zu, lost %zu\n",
+            passes::tracerName(tracer), mOff.hitsWithin, mOn.hitsWithin, mOn.visible, mOff.falseHits,
+            mOn.falseHits, lost);
+        EXPECT_GE(mOn.hitsWithin, mOff.hitsWithin + 40);
+        EXPECT_LE(mOn.falseHits, mOff.falseHits + mOn.skyOrOffScreen / 1000);
+        EXPECT_LE(lost, mOn.visible / 500);
+    }
 }
