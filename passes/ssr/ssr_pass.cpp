@@ -90,11 +90,12 @@ void validateSettings(const SsrSettings& s) {
 SsrPass::SsrPass(gpu::Context& context) : context_(context), tiles_(context), upsampler_(context) {}
 SsrPass::~SsrPass() = default;
 
-const gpu::ComputePipeline& SsrPass::tracePipeline(const SsrSettings& settings, bool instrumented) const {
+const gpu::ComputePipeline& SsrPass::tracePipeline(const SsrSettings& settings, bool instrumented,
+                                                   const EnvironmentMap* environment) const {
     const uint32_t tracer = static_cast<uint32_t>(settings.tracer);
     const bool hiz = settings.tracer == SsrTracer::HiZ;
     // Everything that makes a different pipeline is part of the cache key (workgroup sides
-    // <= 1024: 11 bits each; bits 61-63 are the other pipelines').
+    // <= 1024: 11 bits each; bits 62-63 are the other pipelines').
     const uint64_t key =
         uint64_t(tracer) | (instrumented ? 0x10u : 0u) | (settings.traceTowardCamera ? 0x20u : 0u) |
         (settings.thicknessMode == SsrThickness::ViewSpace ? 0x40u : 0u) |
@@ -104,7 +105,7 @@ const gpu::ComputePipeline& SsrPass::tracePipeline(const SsrSettings& settings, 
         (settings.linearBatch == 2 ? 1ull << 26 : 0ull) | (settings.halfResolution ? 1ull << 27 : 0ull) |
         uint64_t(settings.minTraceOccupancy) << 28 | uint64_t(settings.workgroupWidth) << 36 |
         uint64_t(settings.workgroupHeight) << 47 | (settings.crossingTest ? 1ull << 58 : 0ull) |
-        (settings.depthPlaneTest ? 1ull << 60 : 0ull);
+        (settings.depthPlaneTest ? 1ull << 60 : 0ull) | (environment ? 1ull << 61 : 0ull);
     auto& slot = pipelines_[key];
     if (!slot) {
         const std::string shader = std::string(settings.classifyTiles ? "ssr_tiled" : "ssr") +
@@ -126,7 +127,9 @@ const gpu::ComputePipeline& SsrPass::tracePipeline(const SsrSettings& settings, 
                 {11, settings.halfResolution ? 1u : 0u},
                 {12, settings.crossingTest ? 1u : 0u},
                 {13, settings.glossy.enabled ? 1u : 0u},
-                {14, settings.depthPlaneTest ? 1u : 0u}});
+                {14, settings.depthPlaneTest ? 1u : 0u},
+                // The miss colour: the environment map when there is one (environment.glsl).
+                environmentConstant(environment)});
     }
     return *slot;
 }
@@ -196,7 +199,7 @@ SsrPass::Trace SsrPass::trace(RenderGraph& graph, const Inputs& inputs, const Ss
         throw Error("SSR pass: the Fresnel composite needs Inputs::specular (the lighting or forward pass's "
                     "specular output)");
     const bool instrumented = settings.instrumented();
-    const gpu::ComputePipeline& trace = tracePipeline(settings, instrumented);
+    const gpu::ComputePipeline& trace = tracePipeline(settings, instrumented, in.environment);
 
     Outputs out;
     out.reflection = graph.createTexture("ssr-reflection", {kSceneColorFormat});
@@ -266,6 +269,9 @@ SsrPass::Trace SsrPass::trace(RenderGraph& graph, const Inputs& inputs, const Ss
         [&trace, in, target, statistics, params, camera, instrumented, hiz, tileList,
          groupW = settings.workgroupWidth, groupH = settings.workgroupHeight](PassContext& ctx) {
             PassBindings bindings = ctx.bindPipeline(trace);
+            // Without a map the trace never reads these bindings; scene colour stands in.
+            bindEnvironment(bindings, in.environment, ctx.view(in.sceneColor),
+                            ctx.gpu().sampler(gpu::SamplerKind::NearestClamp));
             bindings.bind("FrameUniforms", ctx.uploadUniform(camera))
                 .bind("sceneColorTexture", in.sceneColor)
                 .bind("depthTexture", in.depth)

@@ -103,7 +103,8 @@ public:
                     const SsrSettings& settings) const;
 
 private:
-    const gpu::ComputePipeline& tracePipeline(const SsrSettings& settings, bool instrumented) const;
+    const gpu::ComputePipeline& tracePipeline(const SsrSettings& settings, bool instrumented,
+                                              const EnvironmentMap* environment) const;
     const gpu::ComputePipeline& compositePipeline(SsrComposite mode, const EnvironmentMap* environment) const;
     const gpu::ComputePipeline& debugViewPipeline(SsrView view) const;
     const gpu::ComputePipeline& depthConversionPipeline() const;

@@ -3,6 +3,8 @@
 // colour at the hit, the pre-filtered environment on a miss), a = confidence (hit,
 // times the screen-edge, distance and toward-camera fades). ssr_composite.comp turns it
 // into the final colour.
+#define GLINT_ENVIRONMENT_BINDING                                                                            \
+    10 // 10, 11, 12: the environment map, for the miss colour (environment.glsl)
 #include "environment.glsl"
 #include "ssr_glossy_sample.glsl"
 #include "ssr_hiz.glsl"

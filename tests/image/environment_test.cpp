@@ -196,5 +196,30 @@ TEST_F(EnvironmentTest, SsrCompositeReplacesTheMapsSpecularTerm) {
     EXPECT_LE(worst, 0.01f);
 }
 
+TEST_F(EnvironmentTest, SsrMissesReflectTheMap) {
+    // The trace's own miss colour (what the reflection debug view shows where nothing was
+    // hit) is the map's pre-filtered specular, as the composite's fallback: under a
+    // constant map L every missed ray reads L, not the procedural sky.
+    const glm::vec3 radiance(0.2f, 1.5f, 0.4f);
+    const passes::EnvironmentMap map(context(), constantMap(64, 32, radiance), "green.hdr");
+    RenderOptions options;
+    options.environment = &map;
+    options.capture = true;
+    options.ssr = passes::SsrSettings{};
+    const RenderResult r = renderScene(context(), scene::makeTempleScene(), options);
+    std::size_t missed = 0;
+    float worst = 0.0f;
+    for (uint32_t y = 0; y < options.height; ++y)
+        for (uint32_t x = 0; x < options.width; ++x) {
+            if (r.hits.texel<float>(x, y)[2] != float(passes::SsrStatus::Miss))
+                continue;
+            ++missed;
+            worst = std::max(worst, maxDifference(texel(r.ssrReflection, x, y), radiance));
+        }
+    std::printf("miss colour vs the map's L: worst %.4f over %zu missed pixels\n", worst, missed);
+    EXPECT_GT(missed, 1000u);
+    EXPECT_LE(worst, 0.01f);
+}
+
 } // namespace
 } // namespace glint::testing
