@@ -75,7 +75,8 @@ struct SsrSettings {
     // (or onto the background), test it against that texel's surface plane (its centre
     // depth and the normal target's normal) instead of the centre depth alone, so a
     // surface the view sees edge-on as one pixel row is hit where the ray crosses it
-    // (issue #10; the article: off). One normal fetch per such candidate, none per step.
+    // (issue #10; the article: off). Per such candidate, never per step: one normal fetch
+    // (linear) or the texel's depth and normal (Hi-Z).
     bool depthPlaneTest = true;
     float maxRoughness = 0.6f; // rougher surfaces are not traced (their environment term stays)
     // Fades of the confidence (0: off).
