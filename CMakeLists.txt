@@ -39,12 +39,16 @@ install(TARGETS glint_warnings EXPORT glintTargets)
 
 include(cmake/GlintShaders.cmake)
 include(cmake/GlintPublicHeaders.cmake)
+include(cmake/GlintTesting.cmake) # GLINT_TEST_ENV and how tests get it
 
 add_subdirectory(shaders)
 add_subdirectory(engine)
 add_subdirectory(passes)
 include(cmake/GlintPackage.cmake)
 
+if(GLINT_BUILD_TESTS)
+  enable_testing() # before samples/ and tools/, which add tests of their own
+endif()
 if(GLINT_BUILD_SAMPLES OR GLINT_BUILD_TOOLS OR GLINT_BUILD_TESTS)
   add_subdirectory(tools/cli) # command-line parsing shared by samples and tools
 endif()
@@ -55,7 +59,6 @@ if(GLINT_BUILD_TOOLS)
   add_subdirectory(tools)
 endif()
 if(GLINT_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
 endif()
 add_subdirectory(tests/fuzz) # GLINT_BUILD_FUZZERS (clang): libFuzzer targets and their smoke tests

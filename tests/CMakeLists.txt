@@ -1,13 +1,8 @@
 find_package(GTest REQUIRED)
-include(GoogleTest)
 
-# Tests always run on lavapipe, with the Khronos layer and synchronization validation on.
-set(GLINT_LAVAPIPE_ICD "/usr/share/vulkan/icd.d/lvp_icd.x86_64.json" CACHE FILEPATH "lavapipe ICD for tests")
-set(GLINT_TEST_ENV
-  "VK_DRIVER_FILES=${GLINT_LAVAPIPE_ICD}"
-  "VK_ICD_FILENAMES=${GLINT_LAVAPIPE_ICD}"
-  "GLINT_VALIDATION=1"
-  "LP_NUM_THREADS=2")
+# Tests always run on lavapipe, with the Khronos layer and synchronization validation on:
+# GLINT_TEST_ENV (cmake/GlintTesting.cmake), set on every test by glint_discover_tests and
+# glint_pin_test_environment.
 
 # Test-only shaders: a library of their own, never part of glint's.
 file(GLOB glint_test_shader_sources CONFIGURE_DEPENDS shaders/*.comp shaders/*.frag)
@@ -28,7 +23,7 @@ target_link_libraries(glint_unit_tests PRIVATE glint::engine GTest::gtest_main g
 if(TARGET glint_reference)
   target_link_libraries(glint_unit_tests PRIVATE glint_reference)
 endif()
-gtest_discover_tests(glint_unit_tests DISCOVERY_TIMEOUT 60)
+glint_discover_tests(glint_unit_tests)
 
 # Graph compiler tests: plain data in, plan out, no GPU.
 file(GLOB glint_graph_tests CONFIGURE_DEPENDS graph/*.cpp)
@@ -36,17 +31,18 @@ add_executable(glint_graph_tests ${glint_graph_tests})
 target_compile_definitions(glint_graph_tests PRIVATE GLINT_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 find_package(nlohmann_json REQUIRED)
 target_link_libraries(glint_graph_tests PRIVATE glint::engine GTest::gtest_main nlohmann_json::nlohmann_json glint_warnings)
-gtest_discover_tests(glint_graph_tests DISCOVERY_TIMEOUT 60)
+glint_discover_tests(glint_graph_tests)
 
 # GPU tests on lavapipe.
 file(GLOB glint_gpu_tests CONFIGURE_DEPENDS gpu/*.cpp)
 add_executable(glint_gpu_tests ${glint_gpu_tests})
+target_compile_definitions(glint_gpu_tests PRIVATE GLINT_LAVAPIPE_ICD="${GLINT_LAVAPIPE_ICD}")
 target_link_libraries(glint_gpu_tests PRIVATE glint_test_support GTest::gtest_main glint_warnings)
 if(TARGET glint_ceiling_probe) # tools/ceiling, built with GLINT_BUILD_TOOLS
   target_sources(glint_gpu_tests PRIVATE tools/ceiling_probe_test.cpp)
   target_link_libraries(glint_gpu_tests PRIVATE glint_ceiling_probe)
 endif()
-gtest_discover_tests(glint_gpu_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${GLINT_TEST_ENV}" TIMEOUT 300)
+glint_discover_tests(glint_gpu_tests TIMEOUT 300)
 
 # Image tests: both pipelines and glTF loading, on lavapipe with validation.
 file(GLOB glint_image_tests CONFIGURE_DEPENDS image/*.cpp)
@@ -62,7 +58,7 @@ target_link_libraries(glint_image_tests PRIVATE glint_test_support glint::passes
 if(TARGET glint_reference)
   target_link_libraries(glint_image_tests PRIVATE glint_reference)
 endif()
-gtest_discover_tests(glint_image_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${GLINT_TEST_ENV}" TIMEOUT 300)
+glint_discover_tests(glint_image_tests TIMEOUT 300)
 
 # Command-line tests of the samples and tools (exit codes, usage errors before any work).
 add_subdirectory(cli)
@@ -71,15 +67,14 @@ add_subdirectory(cli)
 if(GLINT_BUILD_SAMPLES)
   add_test(NAME sample_renders_with_camera
            COMMAND glint-deferred --camera 3,1.5,6:0,0.8,0 --size 64x36 --out ${CMAKE_CURRENT_BINARY_DIR}/camera.png)
-  set_tests_properties(sample_renders_with_camera PROPERTIES ENVIRONMENT "${GLINT_TEST_ENV}" PASS_REGULAR_EXPRESSION "wrote ")
+  set_tests_properties(sample_renders_with_camera PROPERTIES PASS_REGULAR_EXPRESSION "wrote ")
   # Glossy SSR on an orbiting camera, every glossy view, both pipelines (validation on: exit 3 on a message).
   foreach(sample deferred forward)
     foreach(view final raw accumulated confidence denoised)
       add_test(NAME sample_${sample}_glossy_${view}
                COMMAND glint-${sample} --glossy --camera-path orbit --frames 3 --view ${view} --compare --size 64x36
                        --out ${CMAKE_CURRENT_BINARY_DIR}/glossy_${sample}_${view}.png)
-      set_tests_properties(sample_${sample}_glossy_${view} PROPERTIES
-        ENVIRONMENT "${GLINT_TEST_ENV};GLINT_VALIDATION=1" PASS_REGULAR_EXPRESSION "ssr: linear-v2 glossy, view ${view}.*wrote ")
+      set_tests_properties(sample_${sample}_glossy_${view} PROPERTIES PASS_REGULAR_EXPRESSION "ssr: linear-v2 glossy, view ${view}.*wrote ")
     endforeach()
   endforeach()
   foreach(camera "1,2:3,4,5" "1,1,1:1,1,1" "nan,0,0:0,0,1")
@@ -99,6 +94,15 @@ foreach(mode installed subdir)
                    -DGLINT_SOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-${mode}
                    "-DGENERATOR=${CMAKE_GENERATOR}" "-DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}"
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
-  set_tests_properties(consumer_${mode} PROPERTIES ENVIRONMENT "${GLINT_TEST_ENV}" TIMEOUT 1500
+  set_tests_properties(consumer_${mode} PROPERTIES TIMEOUT 1500
     PASS_REGULAR_EXPRESSION "glint-consumer-shaders: gradient through glint's composite correct, validation clean")
 endforeach()
+
+# Every test above, in tests/cli, the samples' and the fuzzers' gets GLINT_TEST_ENV: this test
+# lists them all and fails on any that does not (tests/check_test_environment.py says why).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME test_environment_pinned
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_test_environment.py ${CMAKE_CTEST_COMMAND}
+                 ${PROJECT_BINARY_DIR} ${GLINT_TEST_ENV})
+set_tests_properties(test_environment_pinned PROPERTIES PASS_REGULAR_EXPRESSION " 0 problem\\(s\\)")
+glint_pin_test_environment()

@@ -23,9 +23,6 @@ target_link_libraries(glint-host PRIVATE glint_sample_common glint_host_shaders 
 # the standard depth back from glint's conversion), so it also gets the project's image
 # tolerance (measured with hiz: 105 pixels differ, 1 of them by more than 5/255: 7).
 if(GLINT_BUILD_TESTS AND GLINT_BUILD_TOOLS)
-  enable_testing() # the top level enables testing after samples/
-  set(GLINT_LAVAPIPE_ICD "/usr/share/vulkan/icd.d/lvp_icd.x86_64.json" CACHE FILEPATH "lavapipe ICD for tests")
-  set(host_test_env "VK_DRIVER_FILES=${GLINT_LAVAPIPE_ICD}" "VK_ICD_FILENAMES=${GLINT_LAVAPIPE_ICD}" "LP_NUM_THREADS=2")
   set(host_test_dir "${CMAKE_CURRENT_BINARY_DIR}/test-output")
   set(host_test_script "${CMAKE_CURRENT_SOURCE_DIR}/run_host_test.sh")
   set(host_compare ${host_test_script} matches-forward $<TARGET_FILE:glint-host> $<TARGET_FILE:glint-forward>
@@ -40,5 +37,7 @@ if(GLINT_BUILD_TESTS AND GLINT_BUILD_TOOLS)
            COMMAND ${host_test_script} validation-exit $<TARGET_FILE:glint-host> ${host_test_dir}/validation-exit)
   set_tests_properties(host_matches_forward_d32 host_matches_forward_hiz_camera host_matches_forward_d24s8
                        host_matches_forward_reversed_z_hiz
-                       host_validation_warnings_exit_3 PROPERTIES ENVIRONMENT "${host_test_env}" TIMEOUT 120)
+                       host_validation_warnings_exit_3 PROPERTIES TIMEOUT 120)
 endif()
+
+glint_pin_test_environment() # GLINT_TEST_ENV on every test above

@@ -27,9 +27,6 @@ endif()
 
 # CI: glint-view under Xvfb on lavapipe with validation + synchronization validation.
 if(GLINT_BUILD_TESTS AND GLINT_BUILD_TOOLS)
-  set(GLINT_LAVAPIPE_ICD "/usr/share/vulkan/icd.d/lvp_icd.x86_64.json" CACHE FILEPATH "lavapipe ICD for tests")
-  set(view_test_env "VK_DRIVER_FILES=${GLINT_LAVAPIPE_ICD}" "VK_ICD_FILENAMES=${GLINT_LAVAPIPE_ICD}"
-                    "GLINT_VALIDATION=1" "LP_NUM_THREADS=2")
   set(view_test_dir "${CMAKE_CURRENT_BINARY_DIR}/test-output")
   set(view_test_script "${CMAKE_CURRENT_SOURCE_DIR}/run_view_test.sh")
   add_test(NAME view_screenshot_matches_deferred
@@ -41,5 +38,7 @@ if(GLINT_BUILD_TESTS AND GLINT_BUILD_TOOLS)
            COMMAND ${view_test_script} no-display $<TARGET_FILE:glint-view> ${view_test_dir}/no-display)
   set_tests_properties(view_screenshot_matches_deferred view_switches_settings_and_resizes
                        view_without_display_points_to_headless_samples
-                       PROPERTIES ENVIRONMENT "${view_test_env}" TIMEOUT 120)
+                       PROPERTIES TIMEOUT 120)
 endif()
+
+glint_pin_test_environment() # GLINT_TEST_ENV on every test above

@@ -8,15 +8,15 @@
 
 add_executable(glint_cli_tests number_parse_test.cpp command_line_test.cpp)
 target_link_libraries(glint_cli_tests PRIVATE glint_cli GTest::gtest_main glint_warnings)
-gtest_discover_tests(glint_cli_tests DISCOVERY_TIMEOUT 60)
+glint_discover_tests(glint_cli_tests)
 
 add_executable(glint_cli_gpu_tests validation_exit_gpu_test.cpp)
 target_link_libraries(glint_cli_gpu_tests PRIVATE glint_cli glint_test_support GTest::gtest_main glint_warnings)
-gtest_discover_tests(glint_cli_gpu_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${GLINT_TEST_ENV}" TIMEOUT 300)
+glint_discover_tests(glint_cli_gpu_tests TIMEOUT 300)
 
 set(glint_cli_out "${CMAKE_CURRENT_BINARY_DIR}/cli-output")
 file(MAKE_DIRECTORY "${glint_cli_out}")
-set(glint_cli_env ${GLINT_TEST_ENV} "VK_LOADER_DEBUG=info")
+set(glint_cli_env "VK_LOADER_DEBUG=info") # on top of GLINT_TEST_ENV (glint_pin_test_environment)
 set(glint_cli_no_vulkan "Found manifest file|Insert instance layer|device: ")
 
 # glint_cli_usage_test(NAME name TARGET program EXPECT regex [NO_FILE path] ARGS ...)
@@ -52,7 +52,7 @@ if(GLINT_BUILD_SAMPLES)
            COMMAND ${CMAKE_COMMAND} -DEXPECT_EXIT=1 "-DEXPECT_REGEX=glint-deferred: error: .*temple_deferred.png" -P
                    ${CMAKE_CURRENT_SOURCE_DIR}/expect_usage_error.cmake -- $<TARGET_FILE:glint-deferred> --scene
                    ${PROJECT_SOURCE_DIR}/tests/golden/temple_deferred.png --size 32x18 --out ${glint_cli_out}/bad-scene.png)
-  set_tests_properties(cli_deferred_bad_scene_file PROPERTIES ENVIRONMENT "${GLINT_TEST_ENV}" TIMEOUT 120)
+  set_tests_properties(cli_deferred_bad_scene_file PROPERTIES TIMEOUT 120)
 
   foreach(sample deferred forward)
     set(p glint-${sample})
@@ -116,11 +116,11 @@ if(GLINT_BUILD_SAMPLES)
                      "-DEXPECT_REGEX=${p}: error: environment '.*temple_deferred.png': is not a Radiance .hdr file" -P
                      ${CMAKE_CURRENT_SOURCE_DIR}/expect_usage_error.cmake -- $<TARGET_FILE:${p}> --environment
                      ${PROJECT_SOURCE_DIR}/tests/golden/temple_deferred.png --size 32x18 --out ${png})
-    set_tests_properties(cli_${sample}_bad_environment_file PROPERTIES ENVIRONMENT "${GLINT_TEST_ENV}" TIMEOUT 120)
+    set_tests_properties(cli_${sample}_bad_environment_file PROPERTIES TIMEOUT 120)
     # scripts/make-environment.py's sunset renders (validation on: a layer message is exit 3).
     add_test(NAME cli_${sample}_renders_with_environment
              COMMAND ${p} --environment ${glint_cli_out}/sunset.hdr --size 64x36 --out ${glint_cli_out}/${sample}-sunset.png)
-    set_tests_properties(cli_${sample}_renders_with_environment PROPERTIES ENVIRONMENT "${GLINT_TEST_ENV}" TIMEOUT 120
+    set_tests_properties(cli_${sample}_renders_with_environment PROPERTIES TIMEOUT 120
       FIXTURES_REQUIRED glint_sunset_hdr PASS_REGULAR_EXPRESSION "environment: .*sunset.hdr \\(128x64\\).*wrote ")
     add_test(NAME cli_${sample}_help_lists_exit_codes COMMAND ${p} --help)
     set_tests_properties(cli_${sample}_help_lists_exit_codes PROPERTIES
@@ -157,7 +157,7 @@ if(GLINT_BUILD_SAMPLES)
                    -DNO_FILE=${png} -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_usage_error.cmake -- $<TARGET_FILE:glint-host>
                    --validation --size 32x18 --out ${png})
   set_tests_properties(cli_host_validation_without_layer PROPERTIES
-    ENVIRONMENT "${GLINT_TEST_ENV};VK_LAYER_PATH=${glint_cli_out}/no-layers" TIMEOUT 60)
+    ENVIRONMENT "VK_LAYER_PATH=${glint_cli_out}/no-layers" TIMEOUT 60)
   add_test(NAME cli_host_help_lists_exit_codes COMMAND glint-host --help)
   set_tests_properties(cli_host_help_lists_exit_codes PROPERTIES
     PASS_REGULAR_EXPRESSION "Exit codes:.*0  ok.*1  runtime or scene error.*2  usage error.*3  the Vulkan validation")
@@ -201,7 +201,7 @@ if(GLINT_BUILD_TOOLS)
                        EXPECT "--environment: no such file '/nonexistent/sky.hdr'" ARGS --environment /nonexistent/sky.hdr)
   add_test(NAME cli_bench_runs_with_environment
            COMMAND glint-bench --environment ${glint_cli_out}/sunset.hdr --sizes 32x18 --warmup 0 --frames 1)
-  set_tests_properties(cli_bench_runs_with_environment PROPERTIES ENVIRONMENT "${GLINT_TEST_ENV}" TIMEOUT 120
+  set_tests_properties(cli_bench_runs_with_environment PROPERTIES TIMEOUT 120
     FIXTURES_REQUIRED glint_sunset_hdr PASS_REGULAR_EXPRESSION "scene: temple, environment .*sunset.hdr")
   glint_cli_usage_test(NAME bench_json_folder_missing TARGET glint-bench
                        EXPECT "--json: cannot write '/nonexistent/r.json'" ARGS --json /nonexistent/r.json)
@@ -269,3 +269,5 @@ if(TARGET glint-reference)
       PASS_REGULAR_EXPRESSION "wrote .*reference-${model}-reflection.pfm.*wrote .*reference-${model}-truth.png")
   endforeach()
 endif()
+
+glint_pin_test_environment()

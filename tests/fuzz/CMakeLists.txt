@@ -64,3 +64,5 @@ glint_add_fuzzer(fuzz_gltf_text fuzz_gltf_text.cpp fuzz_gltf_common.cpp)
 glint_add_fuzzer(fuzz_gltf_binary fuzz_gltf_binary.cpp fuzz_gltf_common.cpp)
 glint_add_fuzzer(fuzz_graph graph_fuzzer.cpp) # render-graph declaration + compile (issue 15); byte format: README.md
 glint_add_fuzzer(fuzz_hdr fuzz_hdr.cpp) # the .hdr environment decoder behind --environment
+
+glint_pin_test_environment() # GLINT_TEST_ENV on every test above
