@@ -17,7 +17,8 @@ add_executable(glint-ceiling ceiling/glint_ceiling.cpp)
 target_link_libraries(glint-ceiling PRIVATE glint_ceiling_probe glint_cli glint_warnings)
 
 # GPU timing of SSR configurations: JSON + Markdown.
-add_executable(glint-bench bench/glint_bench.cpp bench/bench_config.cpp bench/bench_runner.cpp bench/bench_report.cpp)
+add_executable(glint-bench bench/glint_bench.cpp bench/bench_config.cpp bench/bench_grid.cpp bench/bench_runner.cpp
+                           bench/bench_report.cpp)
 target_link_libraries(glint-bench PRIVATE glint::engine glint::passes glint_cli glint_ceiling_probe nlohmann_json::nlohmann_json
                                           glint_warnings)
 

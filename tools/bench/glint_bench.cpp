@@ -2,6 +2,7 @@
 // configuration and reports GPU time per pass (median and spread), Hi-Z build, SSR and
 // whole frame, plus trace steps from a separate instrumented frame. JSON + Markdown.
 #include "bench_config.h"
+#include "bench_grid.h"
 #include "bench_report.h"
 #include "bench_runner.h"
 #include "common/environment_map.h"
@@ -45,36 +46,13 @@ int main(int argc, char** argv) {
             environment = passes::EnvironmentMap::load(context, options.environment);
         bench::BenchRunner runner(context, scene, options.pipeline, environment.get());
         std::vector<bench::ConfigResult> results;
-        for (auto [w, h] : options.sizes)
-            for (const auto& tracer : options.tracers)
-                for (int iterations : options.iterations)
-                    for (auto workgroup : options.workgroups)
-                        for (int hizStart : options.hizStartLevels)
-                            for (passes::HiZBuild build : options.hizBuilds)
-                                for (const bench::SsrVariant& variant : options.variants)
-                                for (bool glossy : options.glossy) {
-                                    // SSR off depends on none of these; linear tracers not on the Hi-Z level.
-                                    const bool first = iterations == options.iterations.front() &&
-                                                       workgroup == options.workgroups.front();
-                                    if ((!tracer &&
-                                         (!first || variant.label != options.variants.front().label)) ||
-                                        (!tracer && hizStart != options.hizStartLevels.front()) ||
-                                        (tracer != passes::SsrTracer::HiZ &&
-                                         (hizStart != options.hizStartLevels.front() ||
-                                          build != options.hizBuilds.front())))
-                                        continue;
-                                    if (!tracer && glossy != options.glossy.front())
-                                        continue; // SSR off has no glossy chain
-                                    std::fprintf(stderr, "glint-bench: %ux%u %s%s %d %ux%u %d %s\n", w, h,
-                                                 tracer ? passes::tracerName(*tracer) : "off",
-                                                 glossy && tracer ? " glossy" : "", iterations,
-                                                 workgroup.first, workgroup.second, hizStart,
-                                                 variant.label.c_str());
-                                    results.push_back(runner.run({w, h, tracer, iterations, workgroup,
-                                                                  hizStart, build, glossy && tracer, variant},
-                                                                 options.warmup, options.frames,
-                                                                 options.countSteps));
-                                }
+        for (const bench::BenchRunner::Config& c : bench::benchConfigurations(options)) {
+            std::fprintf(stderr, "glint-bench: %ux%u %s%s %d %ux%u %d %s\n", c.width, c.height,
+                         c.tracer ? passes::tracerName(*c.tracer) : "off", c.glossy ? " glossy" : "",
+                         c.maxIterations, c.workgroup.first, c.workgroup.second, c.hizStartLevel,
+                         c.variant.label.c_str());
+            results.push_back(runner.run(c, options.warmup, options.frames, options.countSteps));
+        }
         const std::string sceneLabel =
             environment ? scene.name + ", environment " + environment->name() : scene.name;
         const bench::BenchContext info{context.deviceName(), context.driverDescription(), sceneLabel,
