@@ -11,15 +11,10 @@ using glint::testing::GpuTest;
 using namespace glint::gpu;
 
 TEST_F(GpuTest, GuardCatchesInvalidApiUsage) {
-    VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
-    info.size = 0; // invalid: VUID-VkBufferCreateInfo-size-00912
-    info.usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
-    VkBuffer buffer = VK_NULL_HANDLE;
-    vkCreateBuffer(context().device(), &info, nullptr, &buffer);
-    if (buffer)
-        vkDestroyBuffer(context().device(), buffer, nullptr);
+    provokeValidationError();
     const auto messages = takeValidationMessages();
-    EXPECT_TRUE(containsMessage(messages, "VUID-VkBufferCreateInfo-size-00912")) << formatMessages(messages);
+    EXPECT_TRUE(containsMessage(messages, glint::testing::kProvokedValidationError))
+        << formatMessages(messages);
 }
 
 TEST_F(GpuTest, GuardCatchesMissingBarrierWithSynchronizationValidation) {

@@ -11,17 +11,9 @@
 #include <limits>
 
 using namespace glint;
+using glint::testing::loadError;
 
 namespace {
-
-std::string loadError(const std::string& path) {
-    try {
-        scene::loadGltf(path);
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "(loaded without error)";
-}
 
 std::string writeBroken(const std::string& name, const std::function<void(tinygltf::Model&)>& breakIt) {
     tinygltf::Model m = glint::testing::texturedCubeModel();

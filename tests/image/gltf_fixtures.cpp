@@ -1,6 +1,7 @@
 #include "gltf_fixtures.h"
 
 #include "core/error.h"
+#include "scene/gltf_loader.h"
 
 #include <cstring>
 #include <filesystem>
@@ -145,6 +146,15 @@ void writeModel(const tinygltf::Model& model, const std::string& path) {
     const bool binary = std::filesystem::path(path).extension() == ".glb";
     if (!writer.WriteGltfSceneToFile(&model, path, true, true, true, binary))
         throw Error("test could not write glTF '" + path + "'");
+}
+
+std::string loadError(const std::string& path) {
+    try {
+        scene::loadGltf(path);
+    } catch (const Error& e) {
+        return e.what();
+    }
+    return "(loaded without error)";
 }
 
 std::string testFolder(const std::string& name) {

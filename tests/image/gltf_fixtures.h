@@ -15,6 +15,9 @@ tinygltf::Model texturedCubeModel();
 // Writes `model` to `path` (.gltf: JSON with embedded data; .glb: binary).
 void writeModel(const tinygltf::Model& model, const std::string& path);
 
+// What scene::loadGltf(path) throws (a glint::Error's text), or "(loaded without error)".
+std::string loadError(const std::string& path);
+
 // A fresh folder for this test's files.
 std::string testFolder(const std::string& name);
 

@@ -16,18 +16,10 @@
 
 using namespace glint;
 using glint::testing::cubeDocument;
+using glint::testing::loadError;
 using nlohmann::json;
 
 namespace {
-
-std::string loadError(const std::string& path) {
-    try {
-        scene::loadGltf(path);
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "(loaded without error)";
-}
 
 // Writes the cube document after `breakIt` into a fresh folder; returns the scene path.
 std::string craft(const std::string& name, const std::function<void(json&)>& breakIt) {

@@ -53,6 +53,16 @@ std::vector<gpu::ValidationMessage> GpuTest::takeValidationMessages() {
     return context().validationLog().takeProblems();
 }
 
+void GpuTest::provokeValidationError() {
+    VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+    info.size = 0; // invalid: VUID-VkBufferCreateInfo-size-00912
+    info.usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
+    VkBuffer buffer = VK_NULL_HANDLE;
+    vkCreateBuffer(context().device(), &info, nullptr, &buffer);
+    if (buffer) // a driver may still create it
+        vkDestroyBuffer(context().device(), buffer, nullptr);
+}
+
 bool containsMessage(const std::vector<gpu::ValidationMessage>& messages, const std::string& needle) {
     for (const auto& m : messages)
         if (m.id.find(needle) != std::string::npos || m.text.find(needle) != std::string::npos)

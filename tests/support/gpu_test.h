@@ -22,7 +22,13 @@ protected:
     // For tests that provoke a message on purpose: takes what the layer said so far, so
     // the guard does not fail the test for it.
     std::vector<gpu::ValidationMessage> takeValidationMessages();
+
+    // Makes one invalid API call (vkCreateBuffer of size 0), so the layer reports
+    // kProvokedValidationError: for tests of what happens after a validation error.
+    void provokeValidationError();
 };
+
+inline constexpr const char* kProvokedValidationError = "VUID-VkBufferCreateInfo-size-00912";
 
 // SPIR-V of a test-only shader (tests/shaders, its own library glint_test_shaders).
 std::span<const uint32_t> testShader(std::string_view name);
