@@ -1,6 +1,6 @@
 # Command-line tests (issue 15): the shared parser and path checks, the exit-code
-# mapping, and every usage-error class of glint-deferred, glint-forward, glint-bench and
-# glint-imgdiff run as processes: exit 2, a message naming the option, and nothing from
+# mapping, and every usage-error class of glint-deferred, glint-forward, glint-host, glint-view,
+# glint-bench, glint-ceiling, glint-imgdiff and glint-reference run as processes: exit 2, a message naming the option, and nothing from
 # Vulkan before it: with VK_LOADER_DEBUG=info the loader prints "Found manifest file" as
 # soon as glint asks for layers or creates an instance, and "Insert instance layer" when
 # it creates one (cli_loader_marker_control proves a real run prints them; the loader's
@@ -233,6 +233,48 @@ if(GLINT_BUILD_TOOLS)
   set_tests_properties(cli_imgdiff_help_lists_exit_codes PROPERTIES
     PASS_REGULAR_EXPRESSION "Exit codes:.*1  the images differ.*2  usage error")
   add_test(NAME cli_imgdiff_same_image_matches COMMAND glint-imgdiff ${golden} ${golden})
+endif()
+
+# glint-ceiling (tools/ceiling): usage errors exit 2 before any device.
+if(TARGET glint-ceiling)
+  set(json "${glint_cli_out}/ceiling-not-written.json")
+  glint_cli_usage_test(NAME ceiling_unknown_option TARGET glint-ceiling EXPECT "usage error: .*--bogus" ARGS --bogus)
+  glint_cli_usage_test(NAME ceiling_size_zero TARGET glint-ceiling EXPECT "--size: '0x1' is out of range"
+                       NO_FILE ${json} ARGS --size 0x1 --json ${json})
+  glint_cli_usage_test(NAME ceiling_steps_not_integer TARGET glint-ceiling EXPECT "--steps: '1e9' is not an integer"
+                       ARGS --steps 1e9)
+  glint_cli_usage_test(NAME ceiling_json_folder_missing TARGET glint-ceiling
+                       EXPECT "--json: cannot write '/nonexistent/c.json'" ARGS --json /nonexistent/c.json)
+  add_test(NAME cli_ceiling_help_lists_exit_codes COMMAND glint-ceiling --help)
+  set_tests_properties(cli_ceiling_help_lists_exit_codes PROPERTIES
+    PASS_REGULAR_EXPRESSION "Exit codes:.*0  ok.*1  runtime or scene error.*2  usage error.*3  the Vulkan validation")
+endif()
+
+# glint-view (samples/view, when GLFW and Dear ImGui are installed): the samples' exit codes,
+# usage errors before any window or device (CLI11's own codes, 104-114, were returned before).
+if(TARGET glint-view)
+  set(p glint-view)
+  set(shot "${glint_cli_out}/view-not-written.png")
+  glint_cli_usage_test(NAME view_unknown_option TARGET ${p} EXPECT "glint-view: usage error: .*--bogus" ARGS --bogus)
+  glint_cli_usage_test(NAME view_missing_value TARGET ${p} EXPECT "glint-view: usage error: --size" ARGS --size)
+  glint_cli_usage_test(NAME view_frames_not_integer TARGET ${p} EXPECT "--frames: '1e12' is not an integer"
+                       ARGS --frames 1e12)
+  glint_cli_usage_test(NAME view_iterations_not_integer TARGET ${p}
+                       EXPECT "--max-iterations: '1e12' is not an integer" ARGS --max-iterations 1e12)
+  glint_cli_usage_test(NAME view_edge_fade_nan TARGET ${p} EXPECT "--edge-fade: 'nan' is not finite"
+                       NO_FILE ${shot} ARGS --edge-fade nan --frames 1 --screenshot ${shot})
+  glint_cli_usage_test(NAME view_missing_scene TARGET ${p}
+                       EXPECT "--scene: no such file '/nonexistent/scene.gltf'" ARGS --scene /nonexistent/scene.gltf)
+  glint_cli_usage_test(NAME view_screenshot_folder_missing TARGET ${p}
+                       EXPECT "--screenshot: cannot write '/nonexistent/x.png': folder '/nonexistent' does not exist"
+                       ARGS --frames 1 --screenshot /nonexistent/x.png)
+  glint_cli_usage_test(NAME view_dot_folder_missing TARGET ${p} EXPECT "--dot: cannot write '/nonexistent/g.dot'"
+                       ARGS --dot /nonexistent/g.dot)
+  glint_cli_usage_test(NAME view_screenshot_without_frames TARGET ${p} EXPECT "--screenshot: needs --frames N"
+                       ARGS --screenshot ${shot})
+  add_test(NAME cli_view_help_lists_exit_codes COMMAND ${p} --help)
+  set_tests_properties(cli_view_help_lists_exit_codes PROPERTIES
+    PASS_REGULAR_EXPRESSION "Exit codes:.*0  ok.*1  runtime or scene error, or no display.*2  usage error.*3  the Vulkan")
 endif()
 
 # glint-reference (tools/reference): usage errors exit 2 before any tracing and write nothing.
