@@ -98,6 +98,14 @@ foreach(mode installed subdir)
     PASS_REGULAR_EXPRESSION "glint-consumer-shaders: gradient through glint's composite correct, validation clean")
 endforeach()
 
+# Every C++ source is clang-formatted (.clang-format); scripts/check-format.sh names the ones that are not.
+find_program(GLINT_CLANG_FORMAT clang-format)
+if(GLINT_CLANG_FORMAT)
+  add_test(NAME format_check COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format.sh ${GLINT_CLANG_FORMAT})
+else()
+  message(STATUS "format_check skipped: no clang-format (scripts/install-deps.sh installs it)")
+endif()
+
 # Every test above, in tests/cli, the samples' and the fuzzers' gets GLINT_TEST_ENV: this test
 # lists them all and fails on any that does not (tests/check_test_environment.py says why).
 find_package(Python3 REQUIRED COMPONENTS Interpreter)

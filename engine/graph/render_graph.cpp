@@ -3,8 +3,8 @@
 #include "core/error.h"
 #include "gpu/buffer.h"
 #include "gpu/image.h"
-#include "graph/detail/access_info.h"
 #include "graph/compiler.h"
+#include "graph/detail/access_info.h"
 #include "graph/detail/declaration_checks.h"
 
 #include <algorithm>

@@ -2,9 +2,9 @@
 // Internal interface between the compiler's phases (see compiler.h for the order). Each
 // phase reads the declarations and the Workspace the earlier phases filled, and writes
 // its part of the CompiledGraph in place.
+#include "graph/compiler.h"
 #include "graph/detail/access_info.h"
 #include "graph/detail/compile_workspace.h"
-#include "graph/compiler.h"
 
 #include <vector>
 
