@@ -116,6 +116,4 @@ private:
     SsrUpsampler upsampler_;
 };
 
-void validateSettings(const SsrSettings& settings);
-
 } // namespace glint::passes

@@ -123,4 +123,8 @@ const char* viewName(SsrView view);
 std::optional<SsrTracer> parseTracer(const std::string& name);
 std::optional<SsrView> parseView(const std::string& name);
 
+// Throws glint::Error naming the field for a setting out of its range (SsrPass::addTo and the
+// command lines check with it before any work).
+void validateSettings(const SsrSettings& settings);
+
 } // namespace glint::passes
