@@ -1,4 +1,5 @@
 find_package(GTest REQUIRED)
+find_package(Python3 REQUIRED COMPONENTS Interpreter) # the checks of the test environment and the docs
 
 # Tests always run on lavapipe, with the Khronos layer and synchronization validation on:
 # GLINT_TEST_ENV (cmake/GlintTesting.cmake), set on every test by glint_discover_tests and
@@ -106,9 +107,14 @@ else()
   message(STATUS "format_check skipped: no clang-format (scripts/install-deps.sh installs it)")
 endif()
 
+# docs/PASSES.md's worked example quotes the vignette's shader, header and source whole; they must not drift apart.
+add_test(NAME docs_passes_example_is_the_code
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_doc_examples.py ${PROJECT_SOURCE_DIR}/docs/PASSES.md
+                 ${PROJECT_SOURCE_DIR}/shaders/vignette.comp ${PROJECT_SOURCE_DIR}/passes/vignette/vignette_pass.h
+                 ${PROJECT_SOURCE_DIR}/passes/vignette/vignette_pass.cpp)
+
 # Every test above, in tests/cli, the samples' and the fuzzers' gets GLINT_TEST_ENV: this test
 # lists them all and fails on any that does not (tests/check_test_environment.py says why).
-find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME test_environment_pinned
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_test_environment.py ${CMAKE_CTEST_COMMAND}
                  ${PROJECT_BINARY_DIR} ${GLINT_TEST_ENV})
