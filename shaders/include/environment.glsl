@@ -1,5 +1,5 @@
 // glint's environment: used as the background, for image-based lighting and as the SSR
-// fallback. Either an HDR environment map (an equirect file, passes/environment) or, by
+// fallback. Either an HDR environment map (an equirect file, passes/common/environment_map) or, by
 // default, a procedural sky (ground, horizon, zenith and a glow around the sun).
 //
 // A shader that can shade with a map defines GLINT_ENVIRONMENT_BINDING (first of three
