@@ -6,6 +6,9 @@ set -euo pipefail
 
 packages=(
   build-essential cmake ninja-build pkg-config clang-format
+  # Test scripts (tests/check_*.py, scripts/make-environment.py, the fuzz seeds): CMake
+  # requires Python 3 for the tests, and a minimal Debian 12 image does not have it.
+  python3
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers vulkan-tools
   glslang-tools libglm-dev libtinygltf-dev nlohmann-json3-dev libspdlog-dev libfmt-dev
   libgtest-dev libgmock-dev libstb-dev libcli11-dev libbenchmark-dev
