@@ -7,9 +7,12 @@
 namespace glint::io {
 
 std::string CompareResult::summary() const {
-    if (!sizesMatch)
-        return "image sizes differ";
     char text[160];
+    if (!sizesMatch) {
+        std::snprintf(text, sizeof(text), "image sizes differ: actual %ux%u, expected %ux%u", actualWidth,
+                      actualHeight, expectedWidth, expectedHeight);
+        return text;
+    }
     std::snprintf(text, sizeof(text), "%zu failing pixels (%.4f %%), max channel difference %d",
                   failingPixels, failingFraction * 100.0, maxChannelDifference);
     return text;
@@ -18,6 +21,10 @@ std::string CompareResult::summary() const {
 CompareResult compareImages(const Rgba8Image& actual, const Rgba8Image& expected,
                             const CompareSettings& settings) {
     CompareResult r;
+    r.actualWidth = actual.width;
+    r.actualHeight = actual.height;
+    r.expectedWidth = expected.width;
+    r.expectedHeight = expected.height;
     r.sizesMatch = actual.width == expected.width && actual.height == expected.height && actual.width > 0;
     if (!r.sizesMatch)
         return r;

@@ -15,6 +15,8 @@ struct CompareSettings {
 
 struct CompareResult {
     bool sizesMatch = false;
+    uint32_t actualWidth = 0, actualHeight = 0; // what was compared, for the size-mismatch message
+    uint32_t expectedWidth = 0, expectedHeight = 0;
     std::size_t failingPixels = 0;
     double failingFraction = 1.0;
     int maxChannelDifference = 255;

@@ -233,6 +233,12 @@ if(GLINT_BUILD_TOOLS)
   set_tests_properties(cli_imgdiff_help_lists_exit_codes PROPERTIES
     PASS_REGULAR_EXPRESSION "Exit codes:.*1  the images differ.*2  usage error")
   add_test(NAME cli_imgdiff_same_image_matches COMMAND glint-imgdiff ${golden} ${golden})
+  # Images of different sizes: exit 1, and the message gives both sizes.
+  add_test(NAME cli_imgdiff_sizes_differ
+           COMMAND ${CMAKE_COMMAND} -DEXPECT_EXIT=1 "-DEXPECT_REGEX=image sizes differ: actual 320x180, expected 640x360"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_usage_error.cmake -- $<TARGET_FILE:glint-imgdiff> ${golden}
+                   ${PROJECT_SOURCE_DIR}/docs/images/environment-sunset.png)
+  set_tests_properties(cli_imgdiff_sizes_differ PROPERTIES TIMEOUT 60)
 endif()
 
 # glint-ceiling (tools/ceiling): usage errors exit 2 before any device.
