@@ -7,7 +7,7 @@ if(NOT GLINT_BUILD_FUZZERS)
 endif()
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "GLINT_BUILD_FUZZERS needs clang (libFuzzer); this build uses ${CMAKE_CXX_COMPILER_ID}. "
-                      "Configure with CC=clang CXX=clang++ or the asan preset.")
+                      "Configure with CC=clang-14 CXX=clang++-14 or the asan preset.")
 endif()
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 enable_testing()
