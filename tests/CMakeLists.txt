@@ -24,6 +24,11 @@ target_link_libraries(glint_unit_tests PRIVATE glint::engine GTest::gtest_main g
 if(TARGET glint_reference)
   target_link_libraries(glint_unit_tests PRIVATE glint_reference)
 endif()
+if(TARGET glint-bench) # tools/bench (GLINT_BUILD_TOOLS): its configuration grid needs no GPU
+  target_sources(glint_unit_tests PRIVATE tools/bench_grid_test.cpp ${PROJECT_SOURCE_DIR}/tools/bench/bench_grid.cpp)
+  target_include_directories(glint_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools/bench)
+  target_link_libraries(glint_unit_tests PRIVATE glint::passes)
+endif()
 glint_discover_tests(glint_unit_tests)
 
 # Graph compiler tests: plain data in, plan out, no GPU.
