@@ -6,7 +6,7 @@ find_package(nlohmann_json REQUIRED)
 add_executable(glint-graph-bench bench/graph_compile_bench.cpp bench/synthetic_graph.cpp
                                  bench/counting_allocator.cpp bench/instruction_counter.cpp)
 target_include_directories(glint-graph-bench PRIVATE bench)
-target_link_libraries(glint-graph-bench PRIVATE glint::engine benchmark::benchmark glint_warnings)
+target_link_libraries(glint-graph-bench PRIVATE glint::engine glint_cli benchmark::benchmark glint_warnings)
 
 # The device's ceiling for SSR-like work (peak ray-fetch rate, bandwidth); glint-bench
 # reports against it with --ceiling.

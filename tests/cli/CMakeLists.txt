@@ -241,6 +241,12 @@ if(GLINT_BUILD_TOOLS)
   set_tests_properties(cli_imgdiff_sizes_differ PROPERTIES TIMEOUT 60)
 endif()
 
+# glint-graph-bench (Google Benchmark's flags): an unknown flag is a usage error too.
+if(TARGET glint-graph-bench)
+  glint_cli_usage_test(NAME graph_bench_unknown_option TARGET glint-graph-bench
+                       EXPECT "unrecognized command-line flag: --bogus" ARGS --bogus)
+endif()
+
 # glint-ceiling (tools/ceiling): usage errors exit 2 before any device.
 if(TARGET glint-ceiling)
   set(json "${glint_cli_out}/ceiling-not-written.json")

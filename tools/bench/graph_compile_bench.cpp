@@ -5,6 +5,7 @@
 // counting_allocator.cpp), retired instructions where perf counters are readable
 // (instructions_available = 0 where they are not), and each phase's min / median time.
 #include "counting_allocator.h"
+#include "exit_codes.h"
 #include "graph/detail/plan_key.h"
 #include "instruction_counter.h"
 #include "synthetic_graph.h"
@@ -139,4 +140,13 @@ BENCHMARK(BM_Compile)->Arg(10)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark:
 BENCHMARK(BM_SetupAndCompile)->Arg(10)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_FreshCompile)->Arg(10)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PlanReuse)->Arg(10)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
-BENCHMARK_MAIN();
+// BENCHMARK_MAIN() without its exit code 1 for an unknown flag: every glint tool exits 2 on a
+// usage error, before any work (README, "exit codes").
+int main(int argc, char** argv) {
+    benchmark::Initialize(&argc, argv); // --help prints Google Benchmark's flags and exits 0
+    if (benchmark::ReportUnrecognizedArguments(argc, argv))
+        return glint::cli::kExitUsage;
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return glint::cli::kExitOk;
+}
