@@ -204,20 +204,7 @@ TEST_F(GpuTest, HistoryTextureCarriesLastFramesValue) {
             });
         // Read the history back through the graph: a transfer pass copies it out.
         auto out = g.importTexture("counter-out", output, ImportedState::leftForTransferRead());
-        g.addPass(
-            "export", PassKind::Transfer,
-            [&](PassBuilder& b) {
-                b.copySource(history.current);
-                out = b.copyDestination(out);
-            },
-            [&, history, out](PassContext& pc) {
-                VkImageCopy region{};
-                region.srcSubresource = region.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-                region.extent = {16, 8, 1};
-                vkCmdCopyImage(pc.cmd(), pc.image(history.current).handle(),
-                               VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, pc.image(out).handle(),
-                               VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
-            });
+        out = glint::testing::addCopyOut(g, history.current, out);
         executor.execute(g);
         const auto value =
             gpu::readImage(ctx, output, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
@@ -262,20 +249,7 @@ TEST_F(GpuTest, HistorySurvivesChangedAccessesAndUntouchedFrames) {
                     dispatch2d(pc.cmd(), pc.extent(history.current));
                 });
         if (f.exportValue)
-            g.addPass(
-                "export", PassKind::Transfer,
-                [&](PassBuilder& b) {
-                    b.copySource(history.current);
-                    out = b.copyDestination(out);
-                },
-                [&, history, out](PassContext& pc) {
-                    VkImageCopy region{};
-                    region.srcSubresource = region.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-                    region.extent = {16, 8, 1};
-                    vkCmdCopyImage(pc.cmd(), pc.image(history.current).handle(),
-                                   VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, pc.image(out).handle(),
-                                   VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
-                });
+            out = glint::testing::addCopyOut(g, history.current, out);
         executor.execute(g);
         if (!f.exportValue)
             continue;
