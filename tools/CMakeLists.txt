@@ -6,7 +6,7 @@ find_package(nlohmann_json REQUIRED)
 add_executable(glint-graph-bench bench/graph_compile_bench.cpp bench/synthetic_graph.cpp
                                  bench/counting_allocator.cpp bench/instruction_counter.cpp)
 target_include_directories(glint-graph-bench PRIVATE bench)
-target_link_libraries(glint-graph-bench PRIVATE glint::engine benchmark::benchmark glint_warnings)
+target_link_libraries(glint-graph-bench PRIVATE glint::engine glint_cli benchmark::benchmark glint_warnings)
 
 # The device's ceiling for SSR-like work (peak ray-fetch rate, bandwidth); glint-bench
 # reports against it with --ceiling.
@@ -17,7 +17,8 @@ add_executable(glint-ceiling ceiling/glint_ceiling.cpp)
 target_link_libraries(glint-ceiling PRIVATE glint_ceiling_probe glint_cli glint_warnings)
 
 # GPU timing of SSR configurations: JSON + Markdown.
-add_executable(glint-bench bench/glint_bench.cpp bench/bench_config.cpp bench/bench_runner.cpp bench/bench_report.cpp)
+add_executable(glint-bench bench/glint_bench.cpp bench/bench_config.cpp bench/bench_grid.cpp bench/bench_runner.cpp
+                           bench/bench_report.cpp)
 target_link_libraries(glint-bench PRIVATE glint::engine glint::passes glint_cli glint_ceiling_probe nlohmann_json::nlohmann_json
                                           glint_warnings)
 

@@ -117,6 +117,4 @@ private:
     SsrUpsampler upsampler_;
 };
 
-void validateSettings(const SsrSettings& settings);
-
 } // namespace glint::passes

@@ -1,6 +1,6 @@
 # Command-line tests (issue 15): the shared parser and path checks, the exit-code
-# mapping, and every usage-error class of glint-deferred, glint-forward, glint-bench and
-# glint-imgdiff run as processes: exit 2, a message naming the option, and nothing from
+# mapping, and every usage-error class of glint-deferred, glint-forward, glint-host, glint-view,
+# glint-bench, glint-ceiling, glint-imgdiff and glint-reference run as processes: exit 2, a message naming the option, and nothing from
 # Vulkan before it: with VK_LOADER_DEBUG=info the loader prints "Found manifest file" as
 # soon as glint asks for layers or creates an instance, and "Insert instance layer" when
 # it creates one (cli_loader_marker_control proves a real run prints them; the loader's
@@ -8,15 +8,15 @@
 
 add_executable(glint_cli_tests number_parse_test.cpp command_line_test.cpp)
 target_link_libraries(glint_cli_tests PRIVATE glint_cli GTest::gtest_main glint_warnings)
-gtest_discover_tests(glint_cli_tests DISCOVERY_TIMEOUT 60)
+glint_discover_tests(glint_cli_tests)
 
 add_executable(glint_cli_gpu_tests validation_exit_gpu_test.cpp)
 target_link_libraries(glint_cli_gpu_tests PRIVATE glint_cli glint_test_support GTest::gtest_main glint_warnings)
-gtest_discover_tests(glint_cli_gpu_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${GLINT_TEST_ENV}" TIMEOUT 300)
+glint_discover_tests(glint_cli_gpu_tests TIMEOUT 300)
 
 set(glint_cli_out "${CMAKE_CURRENT_BINARY_DIR}/cli-output")
 file(MAKE_DIRECTORY "${glint_cli_out}")
-set(glint_cli_env ${GLINT_TEST_ENV} "VK_LOADER_DEBUG=info")
+set(glint_cli_env "VK_LOADER_DEBUG=info") # on top of GLINT_TEST_ENV (glint_pin_test_environment)
 set(glint_cli_no_vulkan "Found manifest file|Insert instance layer|device: ")
 
 # glint_cli_usage_test(NAME name TARGET program EXPECT regex [NO_FILE path] ARGS ...)
@@ -52,7 +52,7 @@ if(GLINT_BUILD_SAMPLES)
            COMMAND ${CMAKE_COMMAND} -DEXPECT_EXIT=1 "-DEXPECT_REGEX=glint-deferred: error: .*temple_deferred.png" -P
                    ${CMAKE_CURRENT_SOURCE_DIR}/expect_usage_error.cmake -- $<TARGET_FILE:glint-deferred> --scene
                    ${PROJECT_SOURCE_DIR}/tests/golden/temple_deferred.png --size 32x18 --out ${glint_cli_out}/bad-scene.png)
-  set_tests_properties(cli_deferred_bad_scene_file PROPERTIES ENVIRONMENT "${GLINT_TEST_ENV}" TIMEOUT 120)
+  set_tests_properties(cli_deferred_bad_scene_file PROPERTIES TIMEOUT 120)
 
   foreach(sample deferred forward)
     set(p glint-${sample})
@@ -118,11 +118,11 @@ if(GLINT_BUILD_SAMPLES)
                      "-DEXPECT_REGEX=${p}: error: environment '.*temple_deferred.png': is not a Radiance .hdr file" -P
                      ${CMAKE_CURRENT_SOURCE_DIR}/expect_usage_error.cmake -- $<TARGET_FILE:${p}> --environment
                      ${PROJECT_SOURCE_DIR}/tests/golden/temple_deferred.png --size 32x18 --out ${png})
-    set_tests_properties(cli_${sample}_bad_environment_file PROPERTIES ENVIRONMENT "${GLINT_TEST_ENV}" TIMEOUT 120)
+    set_tests_properties(cli_${sample}_bad_environment_file PROPERTIES TIMEOUT 120)
     # scripts/make-environment.py's sunset renders (validation on: a layer message is exit 3).
     add_test(NAME cli_${sample}_renders_with_environment
              COMMAND ${p} --environment ${glint_cli_out}/sunset.hdr --size 64x36 --out ${glint_cli_out}/${sample}-sunset.png)
-    set_tests_properties(cli_${sample}_renders_with_environment PROPERTIES ENVIRONMENT "${GLINT_TEST_ENV}" TIMEOUT 120
+    set_tests_properties(cli_${sample}_renders_with_environment PROPERTIES TIMEOUT 120
       FIXTURES_REQUIRED glint_sunset_hdr PASS_REGULAR_EXPRESSION "environment: .*sunset.hdr \\(128x64\\).*wrote ")
     add_test(NAME cli_${sample}_help_lists_exit_codes COMMAND ${p} --help)
     set_tests_properties(cli_${sample}_help_lists_exit_codes PROPERTIES
@@ -159,7 +159,7 @@ if(GLINT_BUILD_SAMPLES)
                    -DNO_FILE=${png} -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_usage_error.cmake -- $<TARGET_FILE:glint-host>
                    --validation --size 32x18 --out ${png})
   set_tests_properties(cli_host_validation_without_layer PROPERTIES
-    ENVIRONMENT "${GLINT_TEST_ENV};VK_LAYER_PATH=${glint_cli_out}/no-layers" TIMEOUT 60)
+    ENVIRONMENT "VK_LAYER_PATH=${glint_cli_out}/no-layers" TIMEOUT 60)
   add_test(NAME cli_host_help_lists_exit_codes COMMAND glint-host --help)
   set_tests_properties(cli_host_help_lists_exit_codes PROPERTIES
     PASS_REGULAR_EXPRESSION "Exit codes:.*0  ok.*1  runtime or scene error.*2  usage error.*3  the Vulkan validation")
@@ -203,7 +203,7 @@ if(GLINT_BUILD_TOOLS)
                        EXPECT "--environment: no such file '/nonexistent/sky.hdr'" ARGS --environment /nonexistent/sky.hdr)
   add_test(NAME cli_bench_runs_with_environment
            COMMAND glint-bench --environment ${glint_cli_out}/sunset.hdr --sizes 32x18 --warmup 0 --frames 1)
-  set_tests_properties(cli_bench_runs_with_environment PROPERTIES ENVIRONMENT "${GLINT_TEST_ENV}" TIMEOUT 120
+  set_tests_properties(cli_bench_runs_with_environment PROPERTIES TIMEOUT 120
     FIXTURES_REQUIRED glint_sunset_hdr PASS_REGULAR_EXPRESSION "scene: temple, environment .*sunset.hdr")
   glint_cli_usage_test(NAME bench_json_folder_missing TARGET glint-bench
                        EXPECT "--json: cannot write '/nonexistent/r.json'" ARGS --json /nonexistent/r.json)
@@ -235,6 +235,60 @@ if(GLINT_BUILD_TOOLS)
   set_tests_properties(cli_imgdiff_help_lists_exit_codes PROPERTIES
     PASS_REGULAR_EXPRESSION "Exit codes:.*1  the images differ.*2  usage error")
   add_test(NAME cli_imgdiff_same_image_matches COMMAND glint-imgdiff ${golden} ${golden})
+  # Images of different sizes: exit 1, and the message gives both sizes.
+  add_test(NAME cli_imgdiff_sizes_differ
+           COMMAND ${CMAKE_COMMAND} -DEXPECT_EXIT=1 "-DEXPECT_REGEX=image sizes differ: actual 320x180, expected 640x360"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_usage_error.cmake -- $<TARGET_FILE:glint-imgdiff> ${golden}
+                   ${PROJECT_SOURCE_DIR}/docs/images/environment-sunset.png)
+  set_tests_properties(cli_imgdiff_sizes_differ PROPERTIES TIMEOUT 60)
+endif()
+
+# glint-graph-bench (Google Benchmark's flags): an unknown flag is a usage error too.
+if(TARGET glint-graph-bench)
+  glint_cli_usage_test(NAME graph_bench_unknown_option TARGET glint-graph-bench
+                       EXPECT "unrecognized command-line flag: --bogus" ARGS --bogus)
+endif()
+
+# glint-ceiling (tools/ceiling): usage errors exit 2 before any device.
+if(TARGET glint-ceiling)
+  set(json "${glint_cli_out}/ceiling-not-written.json")
+  glint_cli_usage_test(NAME ceiling_unknown_option TARGET glint-ceiling EXPECT "usage error: .*--bogus" ARGS --bogus)
+  glint_cli_usage_test(NAME ceiling_size_zero TARGET glint-ceiling EXPECT "--size: '0x1' is out of range"
+                       NO_FILE ${json} ARGS --size 0x1 --json ${json})
+  glint_cli_usage_test(NAME ceiling_steps_not_integer TARGET glint-ceiling EXPECT "--steps: '1e9' is not an integer"
+                       ARGS --steps 1e9)
+  glint_cli_usage_test(NAME ceiling_json_folder_missing TARGET glint-ceiling
+                       EXPECT "--json: cannot write '/nonexistent/c.json'" ARGS --json /nonexistent/c.json)
+  add_test(NAME cli_ceiling_help_lists_exit_codes COMMAND glint-ceiling --help)
+  set_tests_properties(cli_ceiling_help_lists_exit_codes PROPERTIES
+    PASS_REGULAR_EXPRESSION "Exit codes:.*0  ok.*1  runtime or scene error.*2  usage error.*3  the Vulkan validation")
+endif()
+
+# glint-view (samples/view, when GLFW and Dear ImGui are installed): the samples' exit codes,
+# usage errors before any window or device (CLI11's own codes, 104-114, were returned before).
+if(TARGET glint-view)
+  set(p glint-view)
+  set(shot "${glint_cli_out}/view-not-written.png")
+  glint_cli_usage_test(NAME view_unknown_option TARGET ${p} EXPECT "glint-view: usage error: .*--bogus" ARGS --bogus)
+  glint_cli_usage_test(NAME view_missing_value TARGET ${p} EXPECT "glint-view: usage error: --size" ARGS --size)
+  glint_cli_usage_test(NAME view_frames_not_integer TARGET ${p} EXPECT "--frames: '1e12' is not an integer"
+                       ARGS --frames 1e12)
+  glint_cli_usage_test(NAME view_iterations_not_integer TARGET ${p}
+                       EXPECT "--max-iterations: '1e12' is not an integer" ARGS --max-iterations 1e12)
+  glint_cli_usage_test(NAME view_edge_fade_nan TARGET ${p} EXPECT "--edge-fade: 'nan' is not finite"
+                       NO_FILE ${shot} ARGS --edge-fade nan --frames 1 --screenshot ${shot})
+  glint_cli_usage_test(NAME view_missing_scene TARGET ${p}
+                       EXPECT "--scene: no such file '/nonexistent/scene.gltf'" ARGS --scene /nonexistent/scene.gltf)
+  glint_cli_usage_test(NAME view_screenshot_folder_missing TARGET ${p}
+                       EXPECT "--screenshot: cannot write '/nonexistent/x.png': folder '/nonexistent' does not exist"
+                       ARGS --frames 1 --screenshot /nonexistent/x.png)
+  glint_cli_usage_test(NAME view_dot_folder_missing TARGET ${p} EXPECT "--dot: cannot write '/nonexistent/g.dot'"
+                       ARGS --dot /nonexistent/g.dot)
+  glint_cli_usage_test(NAME view_screenshot_without_frames TARGET ${p} EXPECT "--screenshot: needs --frames N"
+                       ARGS --screenshot ${shot})
+  add_test(NAME cli_view_help_lists_exit_codes COMMAND ${p} --help)
+  set_tests_properties(cli_view_help_lists_exit_codes PROPERTIES
+    PASS_REGULAR_EXPRESSION "Exit codes:.*0  ok.*1  runtime or scene error, or no display.*2  usage error.*3  the Vulkan")
 endif()
 
 # glint-reference (tools/reference): usage errors exit 2 before any tracing and write nothing.
@@ -278,3 +332,5 @@ if(TARGET glint-reference)
   set_tests_properties(cli_reference_runs_environment PROPERTIES FIXTURES_REQUIRED glint_sunset_hdr
     PASS_REGULAR_EXPRESSION "environment: .*sunset.hdr \\(128x64\\).*wrote .*reference-sunset-shaded.pfm")
 endif()
+
+glint_pin_test_environment()

@@ -7,7 +7,7 @@ if(NOT GLINT_BUILD_FUZZERS)
 endif()
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "GLINT_BUILD_FUZZERS needs clang (libFuzzer); this build uses ${CMAKE_CXX_COMPILER_ID}. "
-                      "Configure with CC=clang CXX=clang++ or the asan preset.")
+                      "Configure with CC=clang-14 CXX=clang++-14 or the asan preset.")
 endif()
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 enable_testing()
@@ -64,3 +64,5 @@ glint_add_fuzzer(fuzz_gltf_text fuzz_gltf_text.cpp fuzz_gltf_common.cpp)
 glint_add_fuzzer(fuzz_gltf_binary fuzz_gltf_binary.cpp fuzz_gltf_common.cpp)
 glint_add_fuzzer(fuzz_graph graph_fuzzer.cpp) # render-graph declaration + compile (issue 15); byte format: README.md
 glint_add_fuzzer(fuzz_hdr fuzz_hdr.cpp) # the .hdr environment decoder behind --environment
+
+glint_pin_test_environment() # GLINT_TEST_ENV on every test above
