@@ -47,6 +47,7 @@ add_library(glint_engine
   graph/pass_bindings.cpp
   graph/graph_export.cpp
   graph/pass_context.cpp
+  graph/pass_callables.cpp
   graph/render_graph.cpp
   graph/render_graph_import.cpp
   graph/detail/vk_names.cpp
@@ -79,7 +80,7 @@ glint_public_headers(glint_engine BASE_DIR ${CMAKE_CURRENT_SOURCE_DIR} HEADERS
   gpu/barrier.h gpu/buffer.h gpu/context.h gpu/format.h gpu/gpu_timer.h gpu/host_device.h gpu/image.h gpu/memory.h
   gpu/pipeline.h gpu/readback.h gpu/shader_library.h gpu/shader_reflection.h gpu/validation_log.h
   graph/blackboard.h graph/compiled_graph.h graph/compiler.h graph/executor.h graph/frame_slot.h graph/graph_desc.h
-  graph/graph_export.h graph/graph_types.h graph/pass_bindings.h graph/pass_context.h
+  graph/graph_export.h graph/graph_types.h graph/pass_bindings.h graph/pass_callables.h graph/pass_context.h
   graph/render_graph.h
   io/hdr_image.h io/image_convert.h io/png.h
   scene/builtin_scenes.h scene/frame_uniforms.h scene/gltf_loader.h scene/mesh_builders.h scene/scene.h

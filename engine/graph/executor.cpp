@@ -209,7 +209,7 @@ void GraphExecutor::recordCommands(const RenderGraph& graph, VkCommandBuffer cmd
             vkCmdSetScissor(cmd, 0, 1, &scissor);
         }
         PassContext ctx(context_, cmd, physical_, pass, &uploads);
-        if (const ExecuteFn& fn = graph.executeFn(plan.pass))
+        if (const PassExecute fn = graph.executeFn(plan.pass))
             fn(ctx);
         if (rendering)
             vkCmdEndRendering(cmd);

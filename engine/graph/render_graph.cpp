@@ -3,8 +3,8 @@
 #include "core/error.h"
 #include "gpu/buffer.h"
 #include "gpu/image.h"
-#include "graph/detail/access_info.h"
 #include "graph/compiler.h"
+#include "graph/detail/access_info.h"
 #include "graph/detail/declaration_checks.h"
 
 #include <algorithm>
@@ -37,9 +37,7 @@ uint32_t PassBuilder::declare(ResourceKind kind, ResourceId id, uint32_t version
         fail(where() + ": a " + kindName(r.kind) + " used through a " + kindName(kind) + " handle");
     if (!validFor(access, kind))
         fail(where() + ": access is not valid for a " + kindName(kind));
-    uint32_t latest = graph_.latestVersion(id);
-    if (auto it = produced_.find(id); it != produced_.end())
-        latest = std::max(latest, it->second);
+    const uint32_t latest = std::max(graph_.latestVersion(id), produced(id));
     if (version > latest)
         fail(where() + ": handle version " + std::to_string(version) + " was never produced (latest is " +
              std::to_string(latest) + ")");
@@ -55,9 +53,15 @@ uint32_t PassBuilder::declare(ResourceKind kind, ResourceId id, uint32_t version
         return version;
     if (version == std::numeric_limits<uint32_t>::max())
         fail(where() + ": too many versions");
-    uint32_t& made = produced_[id];
-    made = std::max(made, version + 1);
     return version + 1;
+}
+
+uint32_t PassBuilder::produced(ResourceId id) const {
+    uint32_t made = 0;
+    for (const AccessDecl& a : staged_.accesses)
+        if (a.resource == id && isWrite(a.access))
+            made = std::max(made, a.version + 1);
+    return made;
 }
 
 TextureHandle PassBuilder::sample(TextureHandle t, SubresourceRange r) {
@@ -110,14 +114,46 @@ RenderGraph::RenderGraph(Extent outputExtent) {
     desc_.outputExtent = outputExtent;
 }
 
-ResourceId RenderGraph::addResource(ResourceDecl decl) {
+void RenderGraph::reset(Extent outputExtent) {
+    if (setupDepth_ > 0)
+        throw GraphError("render graph: reset() inside a pass's setup");
+    // Backwards, so that back() of the spares is this frame's first declaration.
+    for (std::size_t i = desc_.resources.size(); i-- > 0;)
+        spareResources_.push_back(std::move(desc_.resources[i]));
+    for (std::size_t i = desc_.passes.size(); i-- > 0;)
+        sparePasses_.push_back(std::move(desc_.passes[i]));
+    desc_.resources.clear();
+    desc_.passes.clear();
+    desc_.outputs.clear();
+    desc_.outputExtent = outputExtent;
+    latestVersion_.clear();
+    versionUndo_.clear();
+    execute_.clear();
+    callables_.clear();
+    importedImages_.clear();
+    importedBuffers_.clear();
+    externalImages_.clear();
+    externalBuffers_.clear();
+}
+
+ResourceDecl& RenderGraph::addResource(std::string_view name, ResourceKind kind) {
     if (desc_.resources.size() >= kInvalidId)
-        throw GraphError("render graph: too many resources (at '" + decl.name + "')");
-    desc_.resources.push_back(std::move(decl));
+        throw GraphError("render graph: too many resources (at '" + std::string(name) + "')");
+    if (spareResources_.empty()) {
+        desc_.resources.emplace_back();
+    } else {
+        // Every field back to its default except the name's buffer.
+        std::string keep = std::move(spareResources_.back().name);
+        spareResources_.pop_back();
+        desc_.resources.emplace_back().name = std::move(keep);
+    }
+    ResourceDecl& d = desc_.resources.back();
+    d.name.assign(name);
+    d.kind = kind;
     importedImages_.push_back(nullptr);
     importedBuffers_.push_back(nullptr);
     latestVersion_.push_back(0);
-    return static_cast<ResourceId>(desc_.resources.size() - 1);
+    return d;
 }
 
 void RenderGraph::setLatestVersion(ResourceId id, uint32_t version) {
@@ -139,33 +175,26 @@ void RenderGraph::rollback(const Mark& mark) {
     latestVersion_.resize(mark.resources);
     desc_.passes.resize(mark.passes);
     execute_.resize(mark.passes);
+    callables_.truncate(mark.callables);
     desc_.outputs.resize(mark.outputs);
 }
 
-TextureHandle RenderGraph::createTexture(std::string name, const TextureDesc& desc) {
+TextureHandle RenderGraph::createTexture(std::string_view name, const TextureDesc& desc) {
     checkTextureDecl(name, desc, desc_.outputExtent);
-    ResourceDecl d;
-    d.name = std::move(name);
-    d.kind = ResourceKind::Texture;
-    d.texture = desc;
-    return {addResource(std::move(d)), 0};
+    addResource(name, ResourceKind::Texture).texture = desc;
+    return {lastResource(), 0};
 }
 
-BufferHandle RenderGraph::createBuffer(std::string name, const BufferDesc& desc) {
+BufferHandle RenderGraph::createBuffer(std::string_view name, const BufferDesc& desc) {
     checkBufferDecl(name, desc);
-    ResourceDecl d;
-    d.name = std::move(name);
-    d.kind = ResourceKind::Buffer;
-    d.buffer = desc;
-    return {addResource(std::move(d)), 0};
+    addResource(name, ResourceKind::Buffer).buffer = desc;
+    return {lastResource(), 0};
 }
 
-TextureHandle RenderGraph::importTexture(std::string name, VkFormat format, Extent extent, uint32_t mips,
+TextureHandle RenderGraph::importTexture(std::string_view name, VkFormat format, Extent extent, uint32_t mips,
                                          const ImportedState& state) {
     checkImportedTextureShape(name, format, extent, mips, 1);
-    ResourceDecl d;
-    d.name = std::move(name);
-    d.kind = ResourceKind::Texture;
+    ResourceDecl& d = addResource(name, ResourceKind::Texture);
     d.texture.format = format;
     d.texture.size = TextureSize::absolute(extent.width, extent.height);
     d.texture.mipLevels = mips;
@@ -173,58 +202,62 @@ TextureHandle RenderGraph::importTexture(std::string name, VkFormat format, Exte
     d.importedState = state;
     d.importedExtent = extent;
     d.importedMips = mips;
-    return {addResource(std::move(d)), 0};
+    return {lastResource(), 0};
 }
 
-TextureHandle RenderGraph::importTexture(std::string name, gpu::Image& image, const ImportedState& state) {
+TextureHandle RenderGraph::importTexture(std::string_view name, gpu::Image& image,
+                                         const ImportedState& state) {
     const gpu::ImageDesc& i = image.desc();
     checkImportedTextureShape(name, i.format, {i.width, i.height}, i.mipLevels, i.arrayLayers);
-    const TextureHandle handle =
-        importTexture(std::move(name), i.format, {i.width, i.height}, i.mipLevels, state);
+    const TextureHandle handle = importTexture(name, i.format, {i.width, i.height}, i.mipLevels, state);
     desc_.resources[handle.id].texture.layers = i.arrayLayers;
     desc_.resources[handle.id].importedImageUsage = i.usage;
     importedImages_[handle.id] = &image;
     return handle;
 }
 
-BufferHandle RenderGraph::importBuffer(std::string name, gpu::Buffer& buffer, const ImportedState& state) {
+BufferHandle RenderGraph::importBuffer(std::string_view name, gpu::Buffer& buffer,
+                                       const ImportedState& state) {
     checkBufferDecl(name, {buffer.size()});
-    ResourceDecl d;
-    d.name = std::move(name);
-    d.kind = ResourceKind::Buffer;
+    ResourceDecl& d = addResource(name, ResourceKind::Buffer);
     d.buffer.size = buffer.size();
     d.imported = true;
     d.importedState = state;
-    const ResourceId id = addResource(std::move(d));
+    const ResourceId id = lastResource();
     importedBuffers_[id] = &buffer;
     return {id, 0};
 }
 
-HistoryTexture RenderGraph::createHistoryTexture(std::string name, const TextureDesc& desc,
+HistoryTexture RenderGraph::createHistoryTexture(std::string_view name, const TextureDesc& desc,
                                                  VkImageLayout historyLayout) {
     checkTextureDecl(name, desc, desc_.outputExtent);
-    ResourceDecl current;
-    current.name = name;
+    ResourceDecl& current = addResource(name, ResourceKind::Texture);
     current.texture = desc;
     current.hasHistory = true;
     current.historyLayout = historyLayout;
-    const ResourceId currentId = addResource(std::move(current));
-    ResourceDecl previous;
-    previous.name = name + "@previous";
+    const ResourceId currentId = lastResource();
+    ResourceDecl& previous = addResource(name, ResourceKind::Texture);
+    previous.name.append("@previous");
     previous.texture = desc;
     previous.historyOf = currentId;
-    const ResourceId previousId = addResource(std::move(previous));
-    return {{currentId, 0}, {previousId, 0}};
+    return {{currentId, 0}, {lastResource(), 0}};
 }
 
 // Transactional: the pass and its accesses are staged and committed only when setup
 // returns. A setup that throws leaves the graph as it was (including anything it declared
 // itself), so the pass list and the execute callbacks can never get out of step.
-PassId RenderGraph::addPass(std::string name, PassKind kind, const std::function<void(PassBuilder&)>& setup,
-                            ExecuteFn execute) {
-    const Mark mark{desc_.resources.size(), desc_.passes.size(), desc_.outputs.size(), versionUndo_.size()};
+PassId RenderGraph::addPassErased(std::string_view name, PassKind kind, SetupRef setup,
+                                  StoreExecute storeExecute) {
+    const Mark mark{desc_.resources.size(), desc_.passes.size(), desc_.outputs.size(), versionUndo_.size(),
+                    callables_.size()};
     PassDecl staged;
-    staged.name = std::move(name);
+    if (!sparePasses_.empty()) {
+        staged.name = std::move(sparePasses_.back().name);
+        staged.accesses = std::move(sparePasses_.back().accesses);
+        staged.accesses.clear();
+        sparePasses_.pop_back();
+    }
+    staged.name.assign(name);
     staged.kind = kind;
     PassBuilder builder(*this, staged);
     ++setupDepth_;
@@ -241,13 +274,20 @@ PassId RenderGraph::addPass(std::string name, PassKind kind, const std::function
     --setupDepth_;
     if (desc_.passes.size() >= kInvalidId)
         throw GraphError("render graph: too many passes (at '" + staged.name + "')");
-    for (const auto& [id, version] : builder.produced_)
-        if (version > latestVersion_[id])
-            setLatestVersion(id, version);
+    uint32_t entry = PassCallables::kNone;
+    try {
+        entry = storeExecute();
+    } catch (...) {
+        rollback(mark);
+        throw;
+    }
+    for (const AccessDecl& a : staged.accesses)
+        if (isWrite(a.access) && a.version + 1 > latestVersion_[a.resource])
+            setLatestVersion(a.resource, a.version + 1);
     if (setupDepth_ == 0)
         versionUndo_.clear();
     desc_.passes.push_back(std::move(staged));
-    execute_.push_back(std::move(execute));
+    execute_.push_back(entry);
     return static_cast<PassId>(desc_.passes.size() - 1);
 }
 
@@ -263,8 +303,7 @@ void RenderGraph::checkHandle(const char* what, ResourceKind kind, ResourceId id
     // with the output if that setup throws).
     uint32_t latest = latestVersion_[id];
     for (const PassBuilder* builder : activeBuilders_)
-        if (auto it = builder->produced_.find(id); it != builder->produced_.end())
-            latest = std::max(latest, it->second);
+        latest = std::max(latest, builder->produced(id));
     if (version > latest)
         throw GraphError(std::string("render graph: ") + what + " of resource '" + r.name +
                          "': handle version " + std::to_string(version) + " was never produced (latest is " +

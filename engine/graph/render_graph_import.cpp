@@ -7,19 +7,21 @@
 
 namespace glint::graph {
 
-TextureHandle RenderGraph::importTexture(std::string name, const ExternalImage& image,
+TextureHandle RenderGraph::importTexture(std::string_view name, const ExternalImage& image,
                                          const ImportedState& state) {
     if (image.image == VK_NULL_HANDLE || image.view == VK_NULL_HANDLE)
-        throw Error("render graph: external image '" + name + "' needs a VkImage and a VkImageView");
+        throw Error("render graph: external image '" + std::string(name) +
+                    "' needs a VkImage and a VkImageView");
     if (image.format == VK_FORMAT_UNDEFINED || image.extent.width == 0 || image.extent.height == 0 ||
         image.mipLevels == 0 || image.arrayLayers == 0)
-        throw Error("render graph: external image '" + name +
+        throw Error("render graph: external image '" + std::string(name) +
                     "' needs its format, a non-zero extent, mip count and layer count");
     if (image.mipLevels > 1 && !image.mipViews.empty() && image.mipViews.size() != image.mipLevels)
-        throw Error("render graph: external image '" + name + "' has " + std::to_string(image.mipLevels) +
-                    " mips but " + std::to_string(image.mipViews.size()) + " mip views");
+        throw Error("render graph: external image '" + std::string(name) + "' has " +
+                    std::to_string(image.mipLevels) + " mips but " + std::to_string(image.mipViews.size()) +
+                    " mip views");
     gpu::ImageDesc desc;
-    desc.name = name;
+    desc.name = std::string(name);
     desc.format = image.format;
     desc.width = image.extent.width;
     desc.height = image.extent.height;
@@ -29,17 +31,18 @@ TextureHandle RenderGraph::importTexture(std::string name, const ExternalImage& 
     auto wrapper =
         std::make_shared<gpu::Image>(VK_NULL_HANDLE, desc, image.image, image.view,
                                      image.mipLevels > 1 ? image.mipViews : std::vector<VkImageView>{});
-    const TextureHandle handle = importTexture(std::move(name), *wrapper, state);
+    const TextureHandle handle = importTexture(name, *wrapper, state);
     externalImages_.push_back(std::move(wrapper));
     return handle;
 }
 
-BufferHandle RenderGraph::importBuffer(std::string name, const ExternalBuffer& buffer,
+BufferHandle RenderGraph::importBuffer(std::string_view name, const ExternalBuffer& buffer,
                                        const ImportedState& state) {
     if (buffer.buffer == VK_NULL_HANDLE || buffer.size == 0)
-        throw Error("render graph: external buffer '" + name + "' needs a VkBuffer and its size in bytes");
+        throw Error("render graph: external buffer '" + std::string(name) +
+                    "' needs a VkBuffer and its size in bytes");
     auto wrapper = std::make_shared<gpu::Buffer>(VK_NULL_HANDLE, buffer.buffer, buffer.size);
-    const BufferHandle handle = importBuffer(std::move(name), *wrapper, state);
+    const BufferHandle handle = importBuffer(name, *wrapper, state);
     externalBuffers_.push_back(std::move(wrapper));
     return handle;
 }

@@ -43,13 +43,15 @@ struct BenchRunner::Impl {
                          gpu::MemoryUsage::Upload};
     gpu::Buffer statistics{ctx, sizeof(passes::SsrStatistics), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                            gpu::MemoryUsage::Readback};
+    graph::RenderGraph frameGraph{{1, 1}}; // reset and declared again every frame: keeps its storage
 
     Impl(gpu::Context& c, const scene::Scene& s, PipelineKind p, const passes::EnvironmentMap* e)
         : ctx(c), sceneGpu(c, s), pipeline(p), environment(e) {}
 
     void frame(graph::GraphExecutor& executor, gpu::Image& output,
                std::optional<passes::SsrSettings> settings, passes::HiZBuild hizBuild, uint32_t index) {
-        graph::RenderGraph graph({output.desc().width, output.desc().height});
+        graph::RenderGraph& graph = frameGraph;
+        graph.reset({output.desc().width, output.desc().height});
         passes::SceneFrameRequest request;
         request.pipeline = pipeline;
         request.hizBuild = hizBuild;

@@ -79,23 +79,47 @@ void BM_Compile(benchmark::State& state) {
                                                   static_cast<double>(plan.memory.bytesWithoutAliasing);
 }
 
-// What a frame pays in all: declaring the graph (RenderGraph, as an engine's frame code
-// would) and compiling it with the reused compiler.
-void BM_SetupAndCompile(benchmark::State& state) {
+// Declaring the frame alone: RenderGraph::reset and every createTexture / addPass /
+// PassBuilder call of the frame code, on a graph reused from the last frame.
+void BM_Setup(benchmark::State& state) {
     const auto passes = static_cast<uint32_t>(state.range(0));
-    graph::GraphCompiler compiler;
-    graph::CompiledGraph plan;
-    compiler.compile(bench::syntheticGraph(passes, 4, 42).desc(), {}, bench::syntheticRequirements, plan);
+    const bench::SyntheticFrame frame(passes, 4, 42);
+    graph::RenderGraph g({1920, 1080});
+    frame.declare(g); // the first two frames size everything (the second, the spares)
+    frame.declare(g);
     const bench::InstructionCounter counter;
     PerCompile count;
     count.instructionsStart = counter.read();
     for (auto _ : state) {
-        const graph::RenderGraph g = bench::syntheticGraph(passes, 4, 42);
+        frame.declare(g);
+        benchmark::DoNotOptimize(g);
+    }
+    count.report(state, counter);
+    describe(state, g, passes);
+}
+
+// What a frame pays in all when its graph changed: declaring it (RenderGraph, as an
+// engine's frame code does) and compiling it with the reused compiler.
+void BM_SetupAndCompile(benchmark::State& state) {
+    const auto passes = static_cast<uint32_t>(state.range(0));
+    const bench::SyntheticFrame frame(passes, 4, 42);
+    graph::RenderGraph g({1920, 1080});
+    graph::GraphCompiler compiler;
+    graph::CompiledGraph plan;
+    for (int warm = 0; warm < 2; ++warm) { // the second frame sizes the spares
+        frame.declare(g);
+        compiler.compile(g.desc(), {}, bench::syntheticRequirements, plan);
+    }
+    const bench::InstructionCounter counter;
+    PerCompile count;
+    count.instructionsStart = counter.read();
+    for (auto _ : state) {
+        frame.declare(g);
         compiler.compile(g.desc(), {}, bench::syntheticRequirements, plan);
         benchmark::DoNotOptimize(plan);
     }
     count.report(state, counter);
-    state.counters["passes"] = passes;
+    describe(state, g, passes);
 }
 
 // The old path: compileGraph() with fresh storage every time.
@@ -136,6 +160,7 @@ void BM_PlanReuse(benchmark::State& state) {
 } // namespace
 
 BENCHMARK(BM_Compile)->Arg(10)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Setup)->Arg(10)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SetupAndCompile)->Arg(10)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_FreshCompile)->Arg(10)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PlanReuse)->Arg(10)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);

@@ -14,11 +14,11 @@ namespace {
     throw GraphError("render graph: " + message);
 }
 
-std::string label(const std::string& name) {
-    return "resource '" + name + "'";
+std::string label(std::string_view name) {
+    return "resource '" + std::string(name) + "'";
 }
 
-void checkFormat(const std::string& name, VkFormat format) {
+void checkFormat(std::string_view name, VkFormat format) {
     try {
         (void)gpu::formatInfo(format);
     } catch (const Error& e) {
@@ -26,7 +26,7 @@ void checkFormat(const std::string& name, VkFormat format) {
     }
 }
 
-void checkExtent(const std::string& name, Extent e) {
+void checkExtent(std::string_view name, Extent e) {
     if (e.width == 0 || e.height == 0)
         fail(label(name) + ": texture extent " + std::to_string(e.width) + "x" + std::to_string(e.height) +
              " is empty");
@@ -35,7 +35,7 @@ void checkExtent(const std::string& name, Extent e) {
              " exceeds " + std::to_string(kMaxDeclaredTextureDimension) + " per side");
 }
 
-void checkMipsAndLayers(const std::string& name, Extent e, uint32_t mips, uint32_t layers) {
+void checkMipsAndLayers(std::string_view name, Extent e, uint32_t mips, uint32_t layers) {
     if (layers == 0)
         fail(label(name) + ": texture with 0 array layers");
     if (layers > kMaxDeclaredTextureLayers)
@@ -49,7 +49,7 @@ void checkMipsAndLayers(const std::string& name, Extent e, uint32_t mips, uint32
              "x" + std::to_string(e.height) + " texture has only " + std::to_string(chain));
 }
 
-void checkScale(const std::string& name, const char* axis, float scale, uint32_t output) {
+void checkScale(std::string_view name, const char* axis, float scale, uint32_t output) {
     if (!std::isfinite(scale) || scale <= 0.0f)
         fail(label(name) + ": relative size " + axis + " scale " + std::to_string(scale) +
              " must be finite and positive");
@@ -62,7 +62,7 @@ void checkScale(const std::string& name, const char* axis, float scale, uint32_t
 
 } // namespace
 
-void checkTextureDecl(const std::string& name, const TextureDesc& desc, Extent outputExtent) {
+void checkTextureDecl(std::string_view name, const TextureDesc& desc, Extent outputExtent) {
     checkFormat(name, desc.format);
     const TextureSize& s = desc.size;
     if (s.mode == TextureSize::Mode::OutputRelative) {
@@ -84,7 +84,7 @@ void checkTextureDecl(const std::string& name, const TextureDesc& desc, Extent o
     checkMipsAndLayers(name, e, desc.mipLevels, desc.layers);
 }
 
-void checkImportedTextureShape(const std::string& name, VkFormat format, Extent extent, uint32_t mips,
+void checkImportedTextureShape(std::string_view name, VkFormat format, Extent extent, uint32_t mips,
                                uint32_t layers) {
     checkFormat(name, format);
     checkExtent(name, extent);
@@ -93,7 +93,7 @@ void checkImportedTextureShape(const std::string& name, VkFormat format, Extent 
     checkMipsAndLayers(name, extent, mips, layers);
 }
 
-void checkBufferDecl(const std::string& name, const BufferDesc& desc) {
+void checkBufferDecl(std::string_view name, const BufferDesc& desc) {
     if (desc.size == 0)
         fail(label(name) + ": buffer of size 0");
     // Leaves room for alignment in the memory plan's sums without wrapping.

@@ -5,6 +5,7 @@
 #include "graph/graph_desc.h"
 
 #include <string>
+#include <string_view>
 
 namespace glint::graph {
 
@@ -17,11 +18,11 @@ constexpr uint32_t kMaxDeclaredTextureLayers = 1u << 16;
 // Throws GraphError naming `name` if the texture cannot exist: zero or absurd size,
 // non-finite or non-positive relative scale, zero layers or mips, more mips than the
 // extent has levels, an unknown format.
-void checkTextureDecl(const std::string& name, const TextureDesc& desc, Extent outputExtent);
+void checkTextureDecl(std::string_view name, const TextureDesc& desc, Extent outputExtent);
 // An import by shape: extent and mips as for created textures.
-void checkImportedTextureShape(const std::string& name, VkFormat format, Extent extent, uint32_t mips,
+void checkImportedTextureShape(std::string_view name, VkFormat format, Extent extent, uint32_t mips,
                                uint32_t layers);
-void checkBufferDecl(const std::string& name, const BufferDesc& desc);
+void checkBufferDecl(std::string_view name, const BufferDesc& desc);
 
 // A mip range against a texture with `mips` levels: mipCount 0, a range that wraps
 // (base + count overflows) or one past the last level is rejected. `where` names the pass
