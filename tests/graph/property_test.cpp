@@ -3,6 +3,7 @@
 // and culled writers in between. Every graph that compiles must pass the independent
 // plan checker (plan_checker.h), with aliasing on and off. GLINT_PROPERTY_SEEDS=N runs
 // N seeds (default 10000, the fast CI run).
+#include "graph/detail/compile_phases.h"
 #include "graph/graph_export.h"
 #include "graph_fixtures.h"
 #include "plan_checker.h"
@@ -226,4 +227,30 @@ TEST(GraphProperty, ReusedCompilerAndPlanMatchAFreshCompile) {
         }
     }
     EXPECT_GT(compared, 1000u);
+}
+
+// order() builds its edges from validate()'s instead of a second dependencyEdges() pass
+// with the culled passes left out; on every random graph (culled writers between readers
+// and the next surviving writer included) both give the same edge lists.
+TEST(GraphProperty, OrderEdgesFromValidateEqualAFreshBuildWithCulling) {
+    Stats stats;
+    uint32_t withCulling = 0;
+    for (uint32_t seed = 1; seed <= std::min(seedCount(), 3000u); ++seed) {
+        const RenderGraph g = randomGraph(seed, stats);
+        detail::Workspace ws;
+        try {
+            detail::validate(g.desc(), ws);
+        } catch (const GraphError&) {
+            continue;
+        }
+        CompiledGraph c;
+        detail::cull(g.desc(), ws, c.culled);
+        detail::order(g.desc(), ws, c.culled, c);
+        detail::Workspace scratch;
+        std::vector<std::vector<PassId>> expected;
+        detail::dependencyEdges(g.desc(), ws.index, c.culled, scratch, expected);
+        ASSERT_EQ(ws.orderEdges, expected) << "seed " << seed;
+        withCulling += std::count(c.culled.begin(), c.culled.end(), true) > 0;
+    }
+    EXPECT_GT(withCulling, 100u);
 }

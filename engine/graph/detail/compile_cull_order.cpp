@@ -111,11 +111,78 @@ void cull(const GraphDesc& desc, Workspace& ws, std::vector<bool>& culled) {
         culled[p] = !kept[p];
 }
 
+namespace {
+
+// The edges between surviving passes, from validate()'s edges (built with nothing culled)
+// instead of a second build. They differ only where a culled pass overwrote a version:
+// validate()'s write-after-read and write-after-write edges then end at that culled
+// writer, and here they go on to the next surviving writer. Every other edge between two
+// survivors is the same in both, so filtering validate()'s lists and adding those few gives
+// exactly what dependencyEdges(culled) would, in the same sorted order.
+void survivorEdges(const GraphDesc& desc, Workspace& ws, const std::vector<bool>& culled) {
+    const auto& full = ws.index.edges;
+    auto& edges = ws.orderEdges;
+    resetRows(edges, desc.passes.size());
+    for (PassId p = 0; p < desc.passes.size(); ++p)
+        if (!culled[p])
+            for (PassId to : full[p])
+                if (!culled[to])
+                    edges[p].push_back(to);
+    std::vector<uint8_t>& touched = ws.kept; // rows that gained an edge (cull is done with it)
+    touched.assign(desc.passes.size(), 0);
+    bool anyTouched = false;
+    auto add = [&](PassId from, PassId to) {
+        if (from != kInvalidId && to != kInvalidId && from != to && !culled[from] && !culled[to]) {
+            edges[from].push_back(to);
+            touched[from] = 1;
+            anyTouched = true;
+        }
+    };
+    std::vector<PassId>& nextWriter = ws.nextWriter; // per version, as in dependencyEdges()
+    std::vector<PassId>& nextAnyWriter = ws.work;    // the same with nothing culled
+    for (const auto& versions : ws.index.versions) {
+        bool culledWriter = false;
+        for (const VersionUse& use : versions)
+            for (PassId w : use.overwriters)
+                culledWriter = culledWriter || culled[w];
+        if (!culledWriter)
+            continue;
+        nextWriter.assign(versions.size() + 1, kInvalidId);
+        nextAnyWriter.assign(versions.size() + 1, kInvalidId);
+        for (std::size_t v = versions.size(); v-- > 0;) {
+            nextWriter[v] = nextWriter[v + 1];
+            nextAnyWriter[v] = nextAnyWriter[v + 1];
+            for (PassId w : versions[v].overwriters) {
+                nextAnyWriter[v] = w;
+                if (!culled[w])
+                    nextWriter[v] = w;
+            }
+        }
+        for (std::size_t v = 0; v < versions.size(); ++v) {
+            const VersionUse& use = versions[v];
+            if (nextWriter[v] != nextAnyWriter[v])
+                for (PassId reader : use.readers)
+                    add(reader, nextWriter[v]);
+            if (nextWriter[v + 1] != nextAnyWriter[v + 1])
+                for (PassId writer : use.overwriters)
+                    add(writer, nextWriter[v + 1]);
+        }
+    }
+    if (anyTouched)
+        for (PassId p = 0; p < desc.passes.size(); ++p)
+            if (touched[p]) {
+                std::sort(edges[p].begin(), edges[p].end());
+                edges[p].erase(std::unique(edges[p].begin(), edges[p].end()), edges[p].end());
+            }
+}
+
+} // namespace
+
 void order(const GraphDesc& desc, Workspace& ws, const std::vector<bool>& culled, CompiledGraph& graph) {
-    // Edges again, now that culling is known: a reader's write-after-read edge goes to the
+    // The edges now that culling is known: a reader's write-after-read edge goes to the
     // next *surviving* writer. validate()'s edges (nothing culled) reach the same passes
     // through chains, so a graph without cycles there has none here.
-    dependencyEdges(desc, ws.index, culled, ws, ws.orderEdges);
+    survivorEdges(desc, ws, culled);
     const auto& edges = ws.orderEdges;
     std::vector<uint32_t>& indegree = ws.indegree;
     indegree.assign(desc.passes.size(), 0);
