@@ -196,24 +196,17 @@ ViewApp::FrameResult ViewApp::frame(bool last) {
     const scene::FrameUniforms uniforms = uniformsFor(sceneData_, camera, extent);
     slot.uniforms->upload(&uniforms, sizeof(uniforms));
 
-    RenderGraph graph({extent.width, extent.height});
+    // One graph, reset every frame: a frame like the last one declares without allocating.
+    // The executor has recorded the previous frame's graph before this point.
+    frameGraph_.reset({extent.width, extent.height});
+    RenderGraph& graph = frameGraph_;
     const auto uniformHandle =
         graph.importBuffer("frame-uniforms", *slot.uniforms, ImportedState::hostWritten());
     auto target = swapchain_->importImage(graph, image);
-    // The composite writes an image of the slot's own, imported like the headless samples'
-    // output. As a transient it would alias: with an instrumented SSR view the 20-byte
-    // statistics buffer takes the freed G-buffer albedo slot, the output then takes that
-    // slot waiting only for the buffer, whose barrier covers 20 bytes, and sync validation
-    // reports the lighting pass's sampled reads of the rest (a memory-plan gap, reported).
-    if (!slot.output || slot.output->extent().width != extent.width ||
-        slot.output->extent().height != extent.height)
-        slot.output = std::make_unique<gpu::Image>(
-            device_.context(),
-            gpu::ImageDesc{"view-output", passes::kOutputFormat, extent.width, extent.height, 1, 1,
-                           VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT});
-    ImportedState outputState;
-    outputState.hasContent = false;
-    const auto output = graph.importTexture("view-output", *slot.output, outputState);
+    // The composite's output is a transient; its memory aliases freed G-buffer targets. (An
+    // earlier memory plan let it take over a slot waiting only for the SSR statistics buffer
+    // that had taken that slot before it; the take-over now waits for every earlier occupant.)
+    const auto output = graph.createTexture("view-output", {passes::kOutputFormat, TextureSize::relative()});
     std::optional<passes::SsrSettings> ssr;
     if (panel_.ssrOn)
         ssr = panel_.ssr;

@@ -33,8 +33,6 @@ public:
 private:
     struct Slot {
         std::unique_ptr<gpu::Buffer> uniforms;
-        // The composite's target, imported (not transient): see ViewApp::frame.
-        std::unique_ptr<gpu::Image> output;
         std::unique_ptr<gpu::Buffer> readback; // screenshot pixels, while a capture is pending
         std::string capturePath;               // written once the slot's frame has completed
         VkFormat captureFormat = VK_FORMAT_UNDEFINED;
@@ -58,6 +56,7 @@ private:
     std::unique_ptr<FrameSync> sync_;
     std::unique_ptr<graph::GraphExecutor> executor_;
     std::unique_ptr<passes::SceneFrame> sceneFrame_;
+    graph::RenderGraph frameGraph_{{1, 1}}; // reset and declared again every frame
     std::unique_ptr<ImGuiSession> imgui_;
     std::unique_ptr<ImGuiPass> imguiPass_;
     std::vector<Slot> slots_;
