@@ -145,8 +145,9 @@ public:
         using E = std::decay_t<Execute>;
         static_assert(std::is_invocable_v<E&, PassContext&>, "execute must take PassContext&");
         static_assert(std::is_invocable_v<Setup&, PassBuilder&>, "setup must take PassBuilder&");
+        auto run = [&setup](PassBuilder& b) { setup(b); }; // also for a plain function
         auto store = [&] { return callables_.add(std::forward<Execute>(execute)); };
-        return addPassErased(name, kind, SetupRef(setup), StoreExecute(store));
+        return addPassErased(name, kind, SetupRef(run), StoreExecute(store));
     }
 
     // The passes producing this resource's last version survive culling.

@@ -6,6 +6,7 @@
 #include "graph_fixtures.h"
 
 #include <array>
+#include <cstdint>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -131,6 +132,45 @@ TEST(RenderGraphReuse, ExecuteCallbacksLiveUntilResetAndCopyWithTheGraph) {
     EXPECT_EQ(alive.use_count(), 101);
     moved.reset({64, 36});
     EXPECT_EQ(alive.use_count(), 1);
+}
+
+void sampleNothing(PassBuilder& b) {
+    b.sideEffect();
+}
+
+// Over-aligned captures get their alignment in the arena: each copy checks its own
+// address when it is destroyed (at reset, for the arena's copies).
+struct alignas(64) AlignedCallable {
+    std::shared_ptr<int> alive;
+    std::shared_ptr<int> misaligned;
+    AlignedCallable(std::shared_ptr<int> a, std::shared_ptr<int> m)
+        : alive(std::move(a)), misaligned(std::move(m)) {}
+    AlignedCallable(const AlignedCallable&) = default;
+    AlignedCallable(AlignedCallable&&) = default;
+    ~AlignedCallable() {
+        if (misaligned && reinterpret_cast<std::uintptr_t>(this) % 64 != 0)
+            ++*misaligned;
+    }
+    void operator()(PassContext&) const {}
+};
+
+TEST(RenderGraphReuse, PlainFunctionsAndOverAlignedCallablesAreAccepted) {
+    const auto alive = std::make_shared<int>(0);
+    const auto misaligned = std::make_shared<int>(0);
+    RenderGraph g({64, 36});
+    for (int frame = 0; frame < 3; ++frame) {
+        g.reset({64, 36});
+        for (int i = 0; i < 300; ++i) // past one arena block of 16 KiB
+            g.addPass("aligned" + std::to_string(i), PassKind::Compute, sampleNothing,
+                      AlignedCallable{alive, misaligned});
+        g.addPass("function", PassKind::Compute, sampleNothing, noop);
+        EXPECT_EQ(alive.use_count(), 301);
+        EXPECT_TRUE(g.desc().passes.back().sideEffect);
+        EXPECT_TRUE(static_cast<bool>(g.executeFn(300)));
+    }
+    g.reset({64, 36});
+    EXPECT_EQ(alive.use_count(), 1);
+    EXPECT_EQ(*misaligned, 0);
 }
 
 TEST(RenderGraphReuse, AFailedSetupDropsTheCallbacksItsNestedPassesStored) {
