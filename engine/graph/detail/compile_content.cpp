@@ -17,7 +17,7 @@ bool hasInitialContent(const ResourceDecl& r) {
     return (r.imported && r.importedState.hasContent) || r.historyOf != kInvalidId;
 }
 
-void trackContent(const GraphDesc& desc, GraphIndex& index) {
+void trackContent(const GraphDesc& desc, const std::vector<ResourceFacts>& facts, GraphIndex& index) {
     for (ResourceId r = 0; r < desc.resources.size(); ++r) {
         auto& versions = index.versions[r];
         const uint32_t mips = index.mips[r];
@@ -27,19 +27,24 @@ void trackContent(const GraphDesc& desc, GraphIndex& index) {
                 continue;
             }
             const VersionUse& before = versions[v - 1];
-            versions[v].content = before.content;
-            if (versions[v].producer == kInvalidId)
+            VersionUse& now = versions[v];
+            // Element by element: most resources have one mip, where a copy assignment's
+            // memmove call costs more than the copy.
+            now.content.resize(mips);
+            const PassId producer = now.producer;
+            for (uint32_t m = 0; m < mips; ++m)
+                now.content[m] = before.content[m];
+            if (producer == kInvalidId)
                 continue;
             for (uint32_t m = 0; m < before.overwritten.size(); ++m)
                 if (before.overwritten[m])
-                    versions[v].content[m] = versions[v].producer;
+                    now.content[m] = producer;
         }
     }
     for (PassId p = 0; p < desc.passes.size(); ++p)
         for (const AccessDecl& a : desc.passes[p].accesses) {
             if (!needsContent(a))
                 continue;
-            const ResourceDecl& res = desc.resources[a.resource];
             const VersionUse& version = index.versions[a.resource][a.version];
             if (a.version > 0 && version.producer == kInvalidId)
                 fail(passLabel(desc, p) + " uses version " + std::to_string(a.version) + " of " +
@@ -49,7 +54,7 @@ void trackContent(const GraphDesc& desc, GraphIndex& index) {
                      " of " + resourceLabel(desc, a.resource) +
                      " is written by this same pass (read the handle it was given, or write all mips "
                      "through one handle)");
-            if (!readsContent(a) || hasInitialContent(res))
+            if (!readsContent(a) || facts[a.resource].initialContent)
                 continue;
             for (uint32_t m = a.range.baseMip; m < mipEnd(a, index.mips[a.resource]); ++m) {
                 if (version.content[m] != kInvalidId)

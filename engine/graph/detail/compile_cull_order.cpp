@@ -7,11 +7,22 @@
 
 namespace glint::graph::detail {
 
-void dependencyEdges(const GraphDesc& desc, const GraphIndex& index, const std::vector<bool>& culled,
-                     Workspace& ws, std::vector<std::vector<PassId>>& edges) {
+namespace {
+
+// kAnyCulled false: validate()'s build, where nothing is culled yet; the culled tests drop
+// out at compile time (a std::vector<bool> bit read per endpoint of every edge otherwise).
+template <bool kAnyCulled>
+void buildEdges(const GraphDesc& desc, const GraphIndex& index, const std::vector<bool>* culledPasses,
+                Workspace& ws, std::vector<std::vector<PassId>>& edges) {
     resetRows(edges, desc.passes.size());
+    auto culled = [&](PassId p) {
+        if constexpr (kAnyCulled)
+            return bool((*culledPasses)[p]);
+        else
+            return false;
+    };
     auto add = [&](PassId from, PassId to) {
-        if (from != kInvalidId && to != kInvalidId && from != to && !culled[from] && !culled[to])
+        if (from != kInvalidId && to != kInvalidId && from != to && !culled(from) && !culled(to))
             edges[from].push_back(to); // duplicates removed at the end: no scan per edge
     };
     std::vector<PassId>& nextWriter = ws.nextWriter; // per version: the first surviving writer of it or later
@@ -22,7 +33,7 @@ void dependencyEdges(const GraphDesc& desc, const GraphIndex& index, const std::
         for (std::size_t v = versions.size(); v-- > 0;) {
             nextWriter[v] = nextWriter[v + 1];
             for (PassId w : versions[v].overwriters)
-                if (!culled[w])
+                if (!culled(w))
                     nextWriter[v] = w;
         }
         for (std::size_t v = 0; v < versions.size(); ++v) {
@@ -53,6 +64,18 @@ void dependencyEdges(const GraphDesc& desc, const GraphIndex& index, const std::
         std::sort(out.begin(), out.end());
         out.erase(std::unique(out.begin(), out.end()), out.end());
     }
+}
+
+} // namespace
+
+void dependencyEdges(const GraphDesc& desc, const GraphIndex& index, const std::vector<bool>& culled,
+                     Workspace& ws, std::vector<std::vector<PassId>>& edges) {
+    buildEdges<true>(desc, index, &culled, ws, edges);
+}
+
+void dependencyEdges(const GraphDesc& desc, const GraphIndex& index, Workspace& ws,
+                     std::vector<std::vector<PassId>>& edges) {
+    buildEdges<false>(desc, index, nullptr, ws, edges);
 }
 
 std::size_t edgeCount(const std::vector<std::vector<PassId>>& edges) {

@@ -3,13 +3,32 @@
 #include "graph/detail/access_info.h"
 #include "graph/detail/compile_phases.h"
 
-#include <functional>
+#include <cstdint>
+#include <cstring>
 
 namespace glint::graph::detail {
 namespace {
 
 [[noreturn]] void fail(const std::string& message) {
     throw GraphError("render graph: " + message);
+}
+
+// Eight bytes per multiply (std::hash<string_view> costs several times more on the short
+// names passes have). Only the slot order depends on it, never which duplicate is reported.
+std::size_t nameHash(std::string_view name) {
+    uint64_t h = name.size() * 0x9E3779B97F4A7C15ull;
+    std::size_t i = 0;
+    for (; i + 8 <= name.size(); i += 8) {
+        uint64_t word;
+        std::memcpy(&word, name.data() + i, 8);
+        h = (h ^ word) * 0xBF58476D1CE4E5B9ull;
+        h ^= h >> 31;
+    }
+    uint64_t tail = 0;
+    for (; i < name.size(); ++i)
+        tail = (tail << 8) | static_cast<unsigned char>(name[i]);
+    h = (h ^ tail) * 0x94D049BB133111EBull;
+    return static_cast<std::size_t>(h ^ (h >> 29));
 }
 
 } // namespace
@@ -23,7 +42,7 @@ void NameTable::reset(std::size_t names) {
 }
 
 uint32_t NameTable::insert(std::string_view name, uint32_t id) {
-    for (std::size_t i = std::hash<std::string_view>{}(name)&mask_;; i = (i + 1) & mask_) {
+    for (std::size_t i = nameHash(name) & mask_;; i = (i + 1) & mask_) {
         auto& [key, value] = slots_[i];
         if (value == kInvalidId) {
             key = name;

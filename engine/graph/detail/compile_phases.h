@@ -14,6 +14,9 @@ namespace glint::graph::detail {
 // writer (WAR), leaving out culled passes.
 void dependencyEdges(const GraphDesc& desc, const GraphIndex& index, const std::vector<bool>& culled,
                      Workspace& ws, std::vector<std::vector<PassId>>& edges);
+// The same with nothing culled (validate()'s build).
+void dependencyEdges(const GraphDesc& desc, const GraphIndex& index, Workspace& ws,
+                     std::vector<std::vector<PassId>>& edges);
 
 // Whether the access needs the content of the version it names (for the mips it names).
 // Inline: every phase asks it for every access.
@@ -42,7 +45,9 @@ void validate(const GraphDesc& desc, Workspace& ws);
 // A fresh workspace's validate (tests read the index).
 GraphIndex validate(const GraphDesc& desc);
 void checkDeclarations(const GraphDesc& desc, Workspace& ws); // compile_declarations.cpp
-void trackContent(const GraphDesc& desc, GraphIndex& index);  // compile_content.cpp
+// `facts` as validate() filled them.
+void trackContent(const GraphDesc& desc, const std::vector<ResourceFacts>& facts,
+                  GraphIndex& index); // compile_content.cpp
 bool hasInitialContent(const ResourceDecl& resource);
 void cull(const GraphDesc& desc, Workspace& ws, std::vector<bool>& culled);
 // The surviving passes in execution order, into graph.passes (reused in place).

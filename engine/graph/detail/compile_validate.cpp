@@ -73,30 +73,38 @@ void checkAccessAgainstFormat(const GraphDesc& desc, const GraphIndex& index, Pa
         fail(where() + ": an attachment must name exactly one mip");
 }
 
-// `layouts` is scratch space reused across passes (compile runs every frame).
-void checkPassConsistency(const GraphDesc& desc, const GraphIndex& index, PassId p,
-                          std::vector<SubresourceUse>& layouts) {
+// Same subresource in two layouts within one pass is impossible to satisfy. Only accesses
+// to one resource can clash, so an access is compared with the earlier accesses of the pass
+// to its resource, mip by mip, and with nothing when there are none (the common case).
+void checkPassConsistency(const GraphDesc& desc, const Workspace& ws, PassId p) {
     const PassDecl& pass = desc.passes[p];
-    layouts.clear();
-    // Same subresource in two layouts within one pass is impossible to satisfy.
+    const GraphIndex& index = ws.index;
+    const std::vector<AccessDecl>& accesses = pass.accesses;
     std::optional<std::pair<Extent, ResourceId>> attachmentExtent;
-    for (const AccessDecl& a : pass.accesses) {
-        const ResourceDecl& r = desc.resources[a.resource];
-        if (r.kind != ResourceKind::Texture)
+    for (std::size_t i = 0; i < accesses.size(); ++i) {
+        const AccessDecl& a = accesses[i];
+        if (ws.facts[a.resource].kind != ResourceKind::Texture)
             continue;
-        const VkImageLayout layout = accessInfo(a.access, pass.kind, r.kind).layout;
-        const uint32_t mips = index.mips[a.resource];
-        const uint32_t end = a.range.mipCount == kAllMips ? mips : a.range.baseMip + a.range.mipCount;
-        for (uint32_t m = a.range.baseMip; m < end; ++m) {
-            auto it = std::find_if(layouts.begin(), layouts.end(), [&](const SubresourceUse& u) {
-                return u.resource == a.resource && u.mip == m;
-            });
-            if (it == layouts.end())
-                layouts.push_back({a.resource, m, layout, a.access});
-            else if (it->layout != layout)
-                fail(passLabel(desc, p) + " uses mip " + std::to_string(m) + " of " +
-                     resourceLabel(desc, a.resource) + " as both " + accessName(it->access) + " and " +
-                     accessName(a.access) + ", which need different image layouts");
+        std::size_t firstSame = 0;
+        while (firstSame < i && accesses[firstSame].resource != a.resource)
+            ++firstSame;
+        if (firstSame < i) {
+            const VkImageLayout layout = accessInfo(a.access, pass.kind, ResourceKind::Texture).layout;
+            const uint32_t mips = index.mips[a.resource];
+            for (uint32_t m = a.range.baseMip; m < mipEnd(a, mips); ++m) {
+                // The earliest access naming this mip: every later one either matched its
+                // layout or failed here already.
+                for (std::size_t j = firstSame; j < i; ++j) {
+                    const AccessDecl& b = accesses[j];
+                    if (b.resource != a.resource || m < b.range.baseMip || m >= mipEnd(b, mips))
+                        continue;
+                    if (accessInfo(b.access, pass.kind, ResourceKind::Texture).layout != layout)
+                        fail(passLabel(desc, p) + " uses mip " + std::to_string(m) + " of " +
+                             resourceLabel(desc, a.resource) + " as both " + accessName(b.access) + " and " +
+                             accessName(a.access) + ", which need different image layouts");
+                    break;
+                }
+            }
         }
         if (isAttachment(a.access)) {
             const Extent base = index.extents[a.resource];
@@ -245,14 +253,13 @@ void validate(const GraphDesc& desc, Workspace& ws) {
                     readers.push_back(p);
             }
         }
-        checkPassConsistency(desc, index, p, ws.layouts);
+        checkPassConsistency(desc, ws, p);
     }
-    trackContent(desc, index);
+    trackContent(desc, ws.facts, index);
     // Cycles. Versioned handles do not prevent them: a pass that reads an old version of
     // one resource while its producer reads what that pass writes closes a loop.
     const std::size_t passCount = desc.passes.size();
-    ws.noneCulled.assign(passCount, false);
-    dependencyEdges(desc, index, ws.noneCulled, ws, index.edges);
+    dependencyEdges(desc, index, ws, index.edges);
     const auto& edges = index.edges;
     ws.indegree.assign(passCount, 0);
     for (const auto& out : edges)

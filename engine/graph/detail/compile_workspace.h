@@ -62,13 +62,6 @@ struct ResourceFacts {
     bool output = false; // named by an OutputDecl
 };
 
-struct SubresourceUse {
-    ResourceId resource;
-    uint32_t mip;
-    VkImageLayout layout;
-    Access access;
-};
-
 // Barrier-phase state (compile_barriers.cpp).
 struct SyncState {
     VkImageLayout layout = VK_IMAGE_LAYOUT_UNDEFINED; // textures
@@ -133,11 +126,9 @@ struct Workspace {
     // validate
     NameTable names;
     std::vector<uint32_t> versionCount;
-    std::vector<SubresourceUse> layouts;
     std::vector<uint32_t> indegree;
     std::vector<PassId> ready;
     std::vector<uint8_t> remaining;
-    std::vector<bool> noneCulled;
     // edges, cull, order
     std::vector<PassId> nextWriter;
     std::vector<PassId> work;
