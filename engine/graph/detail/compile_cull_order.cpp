@@ -55,13 +55,23 @@ void buildEdges(const GraphDesc& desc, const GraphIndex& index, const std::vecto
             if (!needsContent(a))
                 continue;
             const VersionUse& use = index.versions[a.resource][a.version];
+            // The version's producer -> p edge came with its readers above: a mip that
+            // holds the producer's write adds nothing (and would only be sorted away).
             PassId last = kInvalidId;
             for (uint32_t m = a.range.baseMip; m < mipEnd(a, index.mips[a.resource]); ++m)
-                if (use.content[m] != last)
-                    add(last = use.content[m], p);
+                if (const PassId writer = use.content[m]; writer != last) {
+                    last = writer;
+                    if (writer != use.producer)
+                        add(writer, p);
+                }
         }
     for (auto& out : edges) {
-        std::sort(out.begin(), out.end());
+        if (out.size() <= 16) // most passes have a few edges: no introsort call for them
+            for (std::size_t i = 1; i < out.size(); ++i)
+                for (std::size_t j = i; j > 0 && out[j - 1] > out[j]; --j)
+                    std::swap(out[j - 1], out[j]);
+        else
+            std::sort(out.begin(), out.end());
         out.erase(std::unique(out.begin(), out.end()), out.end());
     }
 }
