@@ -33,7 +33,14 @@ uint32_t textureMips(const GraphDesc& desc, const ResourceDecl& r) {
         return r.importedMips;
     if (r.texture.mipLevels != kAllMips)
         return r.texture.mipLevels;
-    const Extent e = textureExtent(desc, r);
+    return textureMips(r, textureExtent(desc, r));
+}
+
+uint32_t textureMips(const ResourceDecl& r, Extent e) {
+    if (r.imported)
+        return r.importedMips;
+    if (r.texture.mipLevels != kAllMips)
+        return r.texture.mipLevels;
     return static_cast<uint32_t>(std::bit_width(std::max(e.width, e.height)));
 }
 

@@ -67,5 +67,7 @@ CompiledGraph compileGraph(const GraphDesc& desc, const CompileOptions& options,
 // Extent and mip count of a texture as the graph will create it.
 Extent textureExtent(const GraphDesc& desc, const ResourceDecl& resource);
 uint32_t textureMips(const GraphDesc& desc, const ResourceDecl& resource);
+// The same for a texture whose textureExtent() is already known to be `extent`.
+uint32_t textureMips(const ResourceDecl& resource, Extent extent);
 
 } // namespace glint::graph

@@ -23,24 +23,35 @@ namespace {
     throw GraphError("render graph: " + message);
 }
 
-void checkAccessAgainstFormat(const GraphDesc& desc, const GraphIndex& index, PassId p, const AccessDecl& a) {
-    const ResourceDecl& r = desc.resources[a.resource];
+const gpu::FormatInfo* knownFormat(VkFormat format) {
+    try {
+        return &gpu::formatInfo(format);
+    } catch (const Error&) {
+        return nullptr;
+    }
+}
+
+void checkAccessAgainstFormat(const GraphDesc& desc, const Workspace& ws, PassId p, const AccessDecl& a) {
+    const GraphIndex& index = ws.index;
+    const ResourceKind kind = ws.facts[a.resource].kind;
     // Messages are built only on failure: this runs for every access of every frame.
     auto where = [&] {
         return passLabel(desc, p) + " " + accessName(a.access) + " of " + resourceLabel(desc, a.resource);
     };
-    if (!validFor(a.access, r.kind))
+    if (!validFor(a.access, kind))
         fail(where() + ": access is not valid for a " +
-             (r.kind == ResourceKind::Texture ? "texture" : "buffer"));
+             (kind == ResourceKind::Texture ? "texture" : "buffer"));
     if (isAttachment(a.access) && desc.passes[p].kind != PassKind::Graphics)
         fail(where() + ": attachments need a graphics pass");
-    if (r.kind != ResourceKind::Texture)
+    if (kind != ResourceKind::Texture)
         return;
-    const gpu::FormatInfo* info = nullptr;
-    try {
-        info = &gpu::formatInfo(r.texture.format);
-    } catch (const Error& e) {
-        fail(resourceLabel(desc, a.resource) + ": " + e.what());
+    const gpu::FormatInfo* info = ws.formats[a.resource];
+    if (info == nullptr) {
+        try {
+            info = &gpu::formatInfo(desc.resources[a.resource].texture.format);
+        } catch (const Error& e) {
+            fail(resourceLabel(desc, a.resource) + ": " + e.what());
+        }
     }
     auto fmt = [&] { return std::string(info->name); };
     switch (a.access) {
@@ -164,13 +175,15 @@ void validate(const GraphDesc& desc, Workspace& ws) {
     index.extents.assign(resourceCount, Extent{});
     index.mips.assign(resourceCount, 1);
     ws.facts.assign(resourceCount, ResourceFacts{});
+    ws.formats.assign(resourceCount, nullptr);
     for (ResourceId r = 0; r < resourceCount; ++r) {
         const ResourceDecl& res = desc.resources[r];
         if (res.kind == ResourceKind::Texture) {
             // A history pair swaps its two images every frame, so both take the shape of `current`.
             const ResourceDecl& shape = res.historyOf < resourceCount ? desc.resources[res.historyOf] : res;
             index.extents[r] = textureExtent(desc, shape);
-            index.mips[r] = textureMips(desc, shape);
+            index.mips[r] = textureMips(shape, index.extents[r]);
+            ws.formats[r] = knownFormat(res.texture.format);
         }
         if (res.historyOf != kInvalidId &&
             (res.historyOf >= resourceCount || desc.resources[res.historyOf].kind != ResourceKind::Texture))
@@ -229,7 +242,7 @@ void validate(const GraphDesc& desc, Workspace& ws) {
                      resourceLabel(desc, a.resource) + ": version " + std::to_string(a.version) +
                      " cannot exist (the graph has " + std::to_string(accessCount) +
                      " access(es), so no chain of writes reaches it)");
-            checkAccessAgainstFormat(desc, index, p, a);
+            checkAccessAgainstFormat(desc, ws, p, a);
             if (isWrite(a.access)) {
                 VersionUse& next = use(a.resource, a.version + 1);
                 if (next.producer != kInvalidId && next.producer != p)

@@ -9,6 +9,10 @@
 #include <utility>
 #include <vector>
 
+namespace glint::gpu {
+struct FormatInfo;
+}
+
 namespace glint::graph::detail {
 
 // Who produces, reads and overwrites each version of each resource.
@@ -123,6 +127,9 @@ struct StageAccess {
 struct Workspace {
     GraphIndex index;
     std::vector<ResourceFacts> facts;
+    // Per texture: its format's facts, looked up once per resource instead of per access;
+    // null for a format glint does not know (reported at the first access, as before).
+    std::vector<const gpu::FormatInfo*> formats;
     // validate
     NameTable names;
     std::vector<uint32_t> versionCount;
