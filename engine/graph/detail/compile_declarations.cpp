@@ -25,8 +25,14 @@ std::size_t nameHash(std::string_view name) {
         h ^= h >> 31;
     }
     uint64_t tail = 0;
-    for (; i < name.size(); ++i)
-        tail = (tail << 8) | static_cast<unsigned char>(name[i]);
+    if (name.size() - i >= 4) { // two overlapping 4-byte loads instead of a byte loop
+        uint32_t first, last;
+        std::memcpy(&first, name.data() + i, 4);
+        std::memcpy(&last, name.data() + name.size() - 4, 4);
+        tail = (uint64_t(first) << 32) | last;
+    } else
+        for (; i < name.size(); ++i)
+            tail = (tail << 8) | static_cast<unsigned char>(name[i]);
     h = (h ^ tail) * 0x94D049BB133111EBull;
     return static_cast<std::size_t>(h ^ (h >> 29));
 }
@@ -37,20 +43,21 @@ void NameTable::reset(std::size_t names) {
     std::size_t capacity = 16;
     while (capacity < names * 2)
         capacity *= 2;
-    slots_.assign(capacity, {std::string_view{}, kInvalidId});
+    slots_.assign(capacity, Slot{});
     mask_ = capacity - 1;
 }
 
 uint32_t NameTable::insert(std::string_view name, uint32_t id) {
-    for (std::size_t i = nameHash(name) & mask_;; i = (i + 1) & mask_) {
-        auto& [key, value] = slots_[i];
-        if (value == kInvalidId) {
-            key = name;
-            value = id;
+    const std::size_t hash = nameHash(name);
+    const auto hash32 = static_cast<uint32_t>(hash >> 32);
+    for (std::size_t i = hash & mask_;; i = (i + 1) & mask_) {
+        Slot& slot = slots_[i];
+        if (slot.id == kInvalidId) {
+            slot = {name, id, hash32};
             return kInvalidId;
         }
-        if (key == name)
-            return value;
+        if (slot.hash == hash32 && slot.key == name)
+            return slot.id;
     }
 }
 
@@ -62,7 +69,10 @@ void checkDeclarations(const GraphDesc& desc, Workspace& ws) {
             fail("two passes are named '" + desc.passes[p].name + "' (passes " + std::to_string(first) +
                  " and " + std::to_string(p) + "); pass names must be unique");
     // A history's name is its identity across frames (the executor keeps its images by it).
-    ws.names.reset(desc.resources.size());
+    std::size_t histories = 0;
+    for (const ResourceDecl& res : desc.resources)
+        histories += res.hasHistory;
+    ws.names.reset(histories);
     for (ResourceId r = 0; r < desc.resources.size(); ++r) {
         const ResourceDecl& res = desc.resources[r];
         if (res.hasHistory && ws.names.insert(res.name, r) != kInvalidId)

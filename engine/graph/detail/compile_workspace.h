@@ -51,7 +51,12 @@ public:
     uint32_t insert(std::string_view name, uint32_t id);
 
 private:
-    std::vector<std::pair<std::string_view, uint32_t>> slots_;
+    struct Slot {
+        std::string_view key;
+        uint32_t id = kInvalidId;
+        uint32_t hash = 0; // compared before the names: equal-length names would cost a memcmp
+    };
+    std::vector<Slot> slots_;
     std::size_t mask_ = 0;
 };
 
