@@ -23,7 +23,9 @@ void trackContent(const GraphDesc& desc, const std::vector<ResourceFacts>& facts
         const uint32_t mips = index.mips[r];
         for (std::size_t v = 0; v < versions.size(); ++v) {
             if (v == 0) {
-                versions[0].content.assign(mips, kInvalidId);
+                versions[0].content.resize(mips);
+                for (uint32_t m = 0; m < mips; ++m)
+                    versions[0].content[m] = kInvalidId;
                 continue;
             }
             const VersionUse& before = versions[v - 1];

@@ -26,11 +26,12 @@ struct VersionUse {
     std::vector<PassId> content;
     std::vector<uint8_t> overwritten; // per mip: whether the write of this version covers it
 
+    // `content` keeps its size: trackContent() writes every entry of every version before
+    // anything reads it, and a size that repeats from frame to frame costs no resize call.
     void reset() {
         producer = kInvalidId;
         readers.clear();
         overwriters.clear();
-        content.clear();
         overwritten.clear();
     }
 };
