@@ -41,7 +41,7 @@ layout(set = 0, binding = 6) uniform sampler2D previousNormal;
 layout(set = 0, binding = 7, rgba16f) uniform writeonly image2D colorOut;
 layout(set = 0, binding = 8, rgba32f) uniform writeonly image2D infoOut;
 layout(set = 0, binding = 9, rgba16f) uniform writeonly image2D normalOut;
-// The instrumented trace's hit buffer: hit uv, status (3: hit). Hit reprojection only.
+// The trace's hit buffer (ssr_hits.comp): hit uv, status (3: hit). Hit reprojection only.
 layout(set = 0, binding = 10) uniform sampler2D hitTexture;
 
 float luminance(vec3 c) {

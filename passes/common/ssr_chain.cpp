@@ -12,9 +12,8 @@ SsrChain::Outputs SsrChain::addTo(graph::RenderGraph& graph, const Inputs& input
         return out;
     }
     const SsrGlossy& g = settings.glossy;
-    SsrSettings traceSettings = settings;
-    traceSettings.instrument = settings.instrument || g.hitReprojection; // the hit buffer
-    const SsrPass::Trace traced = ssr_.trace(graph, inputs, traceSettings);
+    // With hitReprojection the trace writes the hit buffer (SsrSettings::writesHits).
+    const SsrPass::Trace traced = ssr_.trace(graph, inputs, settings);
     const SsrCamera& camera = inputs.camera;
     const SsrTemporalPass::Inputs temporal{
         .raw = traced.reflection,

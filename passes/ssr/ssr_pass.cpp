@@ -47,14 +47,17 @@ void dispatchFor(VkCommandBuffer cmd, Extent e, uint32_t groupWidth = 8, uint32_
 SsrPass::SsrPass(gpu::Context& context) : context_(context), tiles_(context), upsampler_(context) {}
 SsrPass::~SsrPass() = default;
 
-const gpu::ComputePipeline& SsrPass::tracePipeline(const SsrSettings& settings, bool instrumented,
+const gpu::ComputePipeline& SsrPass::tracePipeline(const SsrSettings& settings,
                                                    const EnvironmentMap* environment) const {
+    const bool instrumented = settings.instrumented();
+    const bool hitsOnly = !instrumented && settings.writesHits(); // the hit buffer without statistics
     const uint32_t tracer = static_cast<uint32_t>(settings.tracer);
     const bool hiz = settings.tracer == SsrTracer::HiZ;
     // Everything that makes a different pipeline is part of the cache key (workgroup sides
     // <= 1024: 11 bits each; bits 62-63 are the other pipelines').
     const uint64_t key =
-        uint64_t(tracer) | (instrumented ? 0x10u : 0u) | (settings.traceTowardCamera ? 0x20u : 0u) |
+        uint64_t(tracer) | (hitsOnly ? 0x4u : 0u) | (instrumented ? 0x10u : 0u) |
+        (settings.traceTowardCamera ? 0x20u : 0u) |
         (settings.thicknessMode == SsrThickness::ViewSpace ? 0x40u : 0u) |
         (settings.rejectBackFaces ? 0x80u : 0u) | (settings.glossy.enabled ? 1ull << 59 : 0ull) |
         (hiz ? (uint64_t(settings.hizStartLevel) << 8 | uint64_t(settings.hizStopLevel) << 16) : 0ull) |
@@ -65,8 +68,10 @@ const gpu::ComputePipeline& SsrPass::tracePipeline(const SsrSettings& settings, 
         (settings.depthPlaneTest ? 1ull << 60 : 0ull) | (environment ? 1ull << 61 : 0ull);
     auto& slot = pipelines_[key];
     if (!slot) {
-        const std::string shader = std::string(settings.classifyTiles ? "ssr_tiled" : "ssr") +
-                                   (instrumented ? "_instrumented.comp" : ".comp");
+        const std::string shader =
+            std::string(settings.classifyTiles ? "ssr_tiled" : "ssr") + (instrumented ? "_instrumented.comp"
+                                                                         : hitsOnly   ? "_hits.comp"
+                                                                                      : ".comp");
         slot = std::make_unique<gpu::ComputePipeline>(
             context_, shader,
             std::vector<gpu::SpecializationConstant>{
@@ -156,13 +161,15 @@ SsrPass::Trace SsrPass::trace(RenderGraph& graph, const Inputs& inputs, const Ss
         throw Error("SSR pass: the Fresnel composite needs Inputs::specular (the lighting or forward pass's "
                     "specular output)");
     const bool instrumented = settings.instrumented();
-    const gpu::ComputePipeline& trace = tracePipeline(settings, instrumented, in.environment);
+    const bool writesHits = settings.writesHits();
+    const gpu::ComputePipeline& trace = tracePipeline(settings, in.environment);
 
     Outputs out;
     out.reflection = graph.createTexture("ssr-reflection", {kSceneColorFormat});
+    if (writesHits)
+        out.hits = graph.createTexture("ssr-hits", {VK_FORMAT_R32G32B32A32_SFLOAT});
     BufferHandle statistics;
     if (instrumented) {
-        out.hits = graph.createTexture("ssr-hits", {VK_FORMAT_R32G32B32A32_SFLOAT});
         statistics = graph.createBuffer("ssr-statistics", {kStatisticsBytes});
         graph.addPass(
             "ssr-statistics-clear", PassKind::Transfer,
@@ -180,7 +187,7 @@ SsrPass::Trace SsrPass::trace(RenderGraph& graph, const Inputs& inputs, const Ss
     if (half) {
         const TextureSize size = TextureSize::absolute(traceSize.width, traceSize.height);
         target.reflection = graph.createTexture("ssr-reflection-half", {kSceneColorFormat, size});
-        if (instrumented)
+        if (writesHits)
             target.hits = graph.createTexture("ssr-hits-half", {VK_FORMAT_R32G32B32A32_SFLOAT, size});
     }
     std::optional<SsrTileList> tileList;
@@ -214,16 +221,16 @@ SsrPass::Trace SsrPass::trace(RenderGraph& graph, const Inputs& inputs, const Ss
             // Tiled, the trace writes the listed tiles only: the rest is the classification's.
             target.reflection =
                 tileList ? b.readWriteStorage(target.reflection) : b.writeStorage(target.reflection);
-            if (instrumented) {
+            if (writesHits)
                 target.hits = tileList ? b.readWriteStorage(target.hits) : b.writeStorage(target.hits);
+            if (instrumented)
                 statistics = b.write(statistics, Access::StorageReadWrite);
-            }
             if (tileList) {
                 b.read(tileList->arguments, Access::IndirectRead);
                 b.read(tileList->tiles, Access::StorageRead);
             }
         },
-        [&trace, in, target, statistics, params, camera, instrumented, hiz, tileList,
+        [&trace, in, target, statistics, params, camera, instrumented, writesHits, hiz, tileList,
          groupW = settings.workgroupWidth, groupH = settings.workgroupHeight](PassContext& ctx) {
             PassBindings bindings = ctx.bindPipeline(trace);
             // Without a map the trace never reads these bindings; scene colour stands in.
@@ -236,8 +243,10 @@ SsrPass::Trace SsrPass::trace(RenderGraph& graph, const Inputs& inputs, const Ss
                 .bind("reflectionImage", target.reflection)
                 // Linear tracers never read the pyramid; the depth buffer stands in for it.
                 .bind("hizTexture", hiz ? in.hiz : in.depth);
+            if (writesHits)
+                bindings.bind("hitImage", target.hits);
             if (instrumented)
-                bindings.bind("hitImage", target.hits).bind("SsrStatistics", statistics);
+                bindings.bind("SsrStatistics", statistics);
             if (tileList)
                 bindings.bind("SsrTileList", tileList->tiles);
             bindings.pushConstants(params).commit();

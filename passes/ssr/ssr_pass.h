@@ -63,13 +63,13 @@ public:
     struct Outputs {
         graph::TextureHandle color;      // what settings.view asks for (the composited scene by default)
         graph::TextureHandle reflection; // RGBA16F: reflection colour (environment on a miss), confidence
-        graph::TextureHandle hits;       // RGBA32F: hit uv, status, samples (instrumented only)
+        graph::TextureHandle hits;       // RGBA32F: hit uv, status, samples (SsrSettings::writesHits only)
         SsrTileList tiles;               // with classifyTiles: the traced tiles and their dispatch arguments
     };
     // What the tracing pass made: the inputs of the composite, the temporal and denoise passes.
     struct Trace {
         graph::TextureHandle reflection; // RGBA16F: reflection colour (environment on a miss), confidence
-        graph::TextureHandle hits;       // instrumented only
+        graph::TextureHandle hits;       // SsrSettings::writesHits only
         graph::BufferHandle statistics;  // instrumented only
         graph::TextureHandle depth;      // the depth the tracer compared (standard convention)
         SsrCameraUniforms camera;        // the standard-convention camera it traced with
@@ -103,7 +103,7 @@ public:
                     const SsrSettings& settings) const;
 
 private:
-    const gpu::ComputePipeline& tracePipeline(const SsrSettings& settings, bool instrumented,
+    const gpu::ComputePipeline& tracePipeline(const SsrSettings& settings,
                                               const EnvironmentMap* environment) const;
     const gpu::ComputePipeline& compositePipeline(SsrComposite mode, const EnvironmentMap* environment) const;
     const gpu::ComputePipeline& debugViewPipeline(SsrView view) const;

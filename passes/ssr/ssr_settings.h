@@ -43,7 +43,8 @@ struct SsrGlossy {
     float jumpDistance = 2.0f;
     float jumpAngle = 30.0f;
     // Reproject the history also by the reflected hit's motion (SsrTemporalSettings::
-    // hitReprojection). Needs the hit buffer, so the trace runs its instrumented variant.
+    // hitReprojection). Needs the hit buffer: the trace writes it (its hit-buffer variant,
+    // without the instrumented one's statistics).
     bool hitReprojection = false;
 };
 
@@ -95,6 +96,8 @@ struct SsrSettings {
     bool instrument = false;
     // Whether the pass runs its instrumented variant (asked for, or needed by the view).
     bool instrumented() const { return instrument || view == SsrView::HitMask || view == SsrView::Steps; }
+    // Whether the trace writes the hit buffer: instrumented, or for the glossy chain's hit reprojection.
+    bool writesHits() const { return instrumented() || (glossy.enabled && glossy.hitReprojection); }
     // Whether the view is one of the glossy chain's (needs SsrChain and glossy.enabled).
     bool glossyView() const { return view >= SsrView::Raw; }
 

@@ -38,8 +38,7 @@ SsrTemporalPass::Outputs SsrTemporalPass::addTo(RenderGraph& graph, const Inputs
     if (settings.maxHistory < 1 || settings.maxHistory > 255)
         throw Error("SSR temporal pass: maxHistory must be within [1, 255] frames");
     if (settings.hitReprojection && !in.hits.valid())
-        throw Error(
-            "SSR temporal pass: hit reprojection needs Inputs::hits (the instrumented trace's hit buffer)");
+        throw Error("SSR temporal pass: hit reprojection needs Inputs::hits (the trace's hit buffer)");
     const Extent e = graph.desc().outputExtent;
     // The history is the pass's own across frames: names identify it to the executor.
     HistoryTexture color = graph.createHistoryTexture("ssr-history-color", {VK_FORMAT_R16G16B16A16_SFLOAT});

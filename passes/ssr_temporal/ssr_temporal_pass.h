@@ -29,7 +29,7 @@ public:
         glm::mat4 viewProjection{1.0f};  // this frame's, standard depth
         glm::mat4 previousViewProjection{1.0f};
         bool resetHistory = false; // first frame or a camera cut: ignore the history
-        // Hit reprojection only: the instrumented trace's hit buffer (RGBA32F: hit uv,
+        // Hit reprojection only: the trace's hit buffer (RGBA32F: hit uv,
         // status) and this frame's camera position (world space).
         graph::TextureHandle hits;
         glm::vec3 cameraPosition{0.0f};

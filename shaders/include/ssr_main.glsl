@@ -34,7 +34,12 @@ layout(constant_id = 11) const bool kHalfResolution = false;
 #endif
 // SSR_INSTRUMENTED: also write the hit buffer and step statistics. A compile-time
 // switch (thin wrapper files) rather than a specialization constant so that a variant
-// has no bindings it does not use.
+// has no bindings it does not use. SSR_HIT_BUFFER alone (ssr_hits.comp): the hit buffer
+// without the statistics' atomics, for what reads the hits (the glossy chain's hit
+// reprojection).
+#ifndef SSR_HIT_BUFFER
+#define SSR_HIT_BUFFER SSR_INSTRUMENTED
+#endif
 
 layout(set = 0, binding = 1) uniform sampler2D sceneColorTexture;
 layout(set = 0, binding = 5, rgba16f) uniform writeonly image2D reflectionImage;
@@ -45,9 +50,11 @@ layout(set = 0, binding = 9, std430) readonly buffer SsrTileList {
 }
 tileList;
 #endif
-#if SSR_INSTRUMENTED
+#if SSR_HIT_BUFFER
 // x, y: hit position (texture space); z: status; w: depth samples taken.
 layout(set = 0, binding = 6, rgba32f) uniform writeonly image2D hitImage;
+#endif
+#if SSR_INSTRUMENTED
 layout(set = 0, binding = 7, std430) buffer SsrStatistics {
     uint maxSamples;
     uint tracedPixels;
@@ -151,7 +158,7 @@ void main() {
     float roughness = 1.0 - normalAndSmoothness.w;
     if (!ssrTraces(normalAndSmoothness, params.maxRoughness)) {
         imageStore(reflectionImage, texel, vec4(0.0));
-#if SSR_INSTRUMENTED
+#if SSR_HIT_BUFFER
         imageStore(hitImage, texel, vec4(0.0, 0.0, kStatusNotReflective, 0.0));
 #endif
         return;
@@ -196,9 +203,11 @@ void main() {
         }
     }
     imageStore(reflectionImage, texel, vec4(reflection, confidence));
+#if SSR_HIT_BUFFER
+    imageStore(hitImage, texel, vec4(hitUv, status, float(samples)));
+#endif
 #if SSR_INSTRUMENTED
     {
-        imageStore(hitImage, texel, vec4(hitUv, status, float(samples)));
         atomicMax(statistics.maxSamples, samples);
         if (status != kStatusNotTraced)
             atomicAdd(statistics.tracedPixels, 1u);

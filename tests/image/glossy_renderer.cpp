@@ -59,6 +59,8 @@ GlossyFrame GlossyRenderer::render(const scene::Camera& camera, uint32_t frameIn
         if (t.ssr.hits.valid())
             captures[8].add(ctx_, graph, t.ssr.hits, VK_FORMAT_R32G32B32A32_SFLOAT, "hits-copy");
     }
+    for (const graph::PassDecl& pass : graph.desc().passes)
+        frame.passes.push_back(pass.name);
     executor_->execute(graph);
     hasPrevious_ = true;
     previous_ = frame.uniforms;

@@ -12,6 +12,8 @@
 #include "scene/scene_gpu.h"
 
 #include <memory>
+#include <string>
+#include <vector>
 
 namespace glint::testing {
 
@@ -26,7 +28,8 @@ struct GlossyFrame {
     gpu::HostImage color; // SSR's HDR output (settings.view)
     // For the ray-traced reference comparison (reference_comparison.h):
     gpu::HostImage sceneColor, specular; // lit HDR colour before SSR; specular weight + roughness
-    gpu::HostImage hits;                 // this frame's trace status (settings.instrumented() only)
+    gpu::HostImage hits;                 // this frame's trace status (settings.writesHits() only)
+    std::vector<std::string> passes;     // the frame graph's pass names, in declaration order
 };
 
 enum class GlossyCapture { Everything, RawOnly };

@@ -8,6 +8,7 @@
 #include "io/image_convert.h"
 #include "scene/builtin_scenes.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <glm/gtc/matrix_transform.hpp>
@@ -100,9 +101,50 @@ TEST_F(GpuTest, SsrGlossyHitReprojectionOnTheOrbitPath) {
                 "reprojection\n",
                 double(kDegreesPerFrame), kMoving, kSettle, kTruthFrames, bySurface.pixels, bySurface.mean,
                 byHit.mean);
-    // Measured on lavapipe: 0.0175 by the surface's motion, 0.0140 with hit reprojection
+    // Measured on lavapipe: 0.0171 by the surface's motion, 0.0136 with hit reprojection
     // (a static camera's chain after 20 frames: about 0.006).
     ASSERT_GT(bySurface.pixels, 10000u);
     EXPECT_EQ(bySurface.pixels, byHit.pixels);
     EXPECT_LT(byHit.mean, 0.9 * bySurface.mean);
+}
+
+// Hit reprojection takes the hit buffer from the trace's hit-buffer variant (ssr_hits.comp),
+// not the instrumented one: no statistics buffer, no atomics, and the same images bit for
+// bit as with the instrumented trace (same hits, same history) over a few orbit frames.
+TEST_F(GpuTest, SsrGlossyHitReprojectionNeedsNoInstrumentedTrace) {
+    constexpr uint32_t kSmallWidth = 160, kSmallHeight = 90, kFrames = 4;
+    const scene::Scene temple = scene::makeTempleScene();
+    for (passes::SsrTracer tracer : {passes::SsrTracer::LinearV2, passes::SsrTracer::HiZ}) {
+        SCOPED_TRACE(passes::tracerName(tracer));
+        passes::SsrSettings plain;
+        plain.glossy.enabled = true;
+        plain.glossy.hitReprojection = true;
+        plain.tracer = tracer;
+        passes::SsrSettings instrumented = plain;
+        instrumented.instrument = true;
+        ASSERT_TRUE(plain.writesHits());
+        ASSERT_FALSE(plain.instrumented());
+        GlossyRenderer a(context(), temple, kSmallWidth, kSmallHeight);
+        GlossyRenderer b(context(), temple, kSmallWidth, kSmallHeight);
+        for (uint32_t i = 0; i < kFrames; ++i) {
+            const scene::Camera camera = orbit(temple.camera, kDegreesPerFrame * float(i));
+            const GlossyFrame p = a.render(camera, i, plain);
+            const GlossyFrame q = b.render(camera, i, instrumented);
+            auto has = [](const GlossyFrame& f, const char* pass) {
+                return std::find(f.passes.begin(), f.passes.end(), pass) != f.passes.end();
+            };
+            EXPECT_FALSE(has(p, "ssr-statistics-clear"));
+            EXPECT_TRUE(has(q, "ssr-statistics-clear"));
+            ASSERT_EQ(p.hits.bytes.size(), std::size_t(kSmallWidth) * kSmallHeight * 16);
+            EXPECT_TRUE(p.hits.bytes == q.hits.bytes) << "frame " << i;
+            EXPECT_TRUE(p.reflection.bytes == q.reflection.bytes) << "frame " << i;
+            EXPECT_TRUE(p.historyInfo.bytes == q.historyInfo.bytes) << "frame " << i;
+            EXPECT_TRUE(p.color.bytes == q.color.bytes) << "frame " << i;
+            std::size_t hitPixels = 0;
+            for (uint32_t y = 0; y < kSmallHeight; ++y)
+                for (uint32_t x = 0; x < kSmallWidth; ++x)
+                    hitPixels += p.hits.texel<float>(x, y)[2] == 3.0f ? 1 : 0;
+            EXPECT_GT(hitPixels, std::size_t(kSmallWidth) * kSmallHeight / 20) << "frame " << i;
+        }
+    }
 }
