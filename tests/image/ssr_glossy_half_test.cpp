@@ -112,8 +112,9 @@ TEST_F(GpuTest, SsrGlossyHalfResolutionConvergesCloseToFullResolution) {
             passes::tracerName(tracer), halfChain.pixels, kTruthFrames, kFrames, halfChain.mean,
             fullChain.mean, halfRaw.mean, 100.0 * double(halfChain.far) / double(halfChain.pixels),
             100.0 * double(fullChain.far) / double(fullChain.pixels));
-        // Measured on lavapipe (both tracers): 0.0125 half resolution, 0.0064 full resolution,
-        // 0.0169 one raw half-resolution frame; 2.0-2.2 % of pixels over 0.1 (full: 0.4 %).
+        // Measured on lavapipe (both tracers): 0.0121-0.0122 half resolution, 0.0062-0.0064
+        // full resolution, 0.0165 one raw half-resolution frame; 1.9-2.1 % of pixels over 0.1
+        // (full: 0.4 %).
         // The half-resolution floor is the upsample's, not noise: each pixel blends the rays
         // of its own and three neighbouring quads, traced from fixed pixels (a bias of a
         // pixel or two where the reflection changes fast, at reflected edges); the

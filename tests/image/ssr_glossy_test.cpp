@@ -187,8 +187,8 @@ TEST_F(GpuTest, SsrGlossyStaticCameraConvergesToTheManySampleAverage) {
                 "off by more than 0.1\n",
                 pixels, kReferenceSamples, denoisedError, kFrames, rawError, plainError, kFrames,
                 100.0 * double(far) / double(pixels));
-    // Measured on lavapipe: 0.0059, one raw frame 0.0190, a plain average of 24 frames
-    // 0.0049 (the clamp and the near-mirror history cap cost a little convergence, the
+    // Measured on lavapipe: 0.0058, one raw frame 0.0186, a plain average of 24 frames
+    // 0.0048 (the clamp and the near-mirror history cap cost a little convergence, the
     // price of not ghosting under motion).
     EXPECT_LT(denoisedError, 0.01);
     EXPECT_LT(denoisedError, rawError * 0.4);
