@@ -163,8 +163,8 @@ TEST_F(GpuTest, ReferenceGlossySsrIsCloserToTheGgxTruthThanMirrorSsr) {
             std::printf("[ reference ] GGX 0.25, %s, %s: %zu pixels, mean error %.2f, FLIP %.4f\n",
                         c == &mirrorResult ? "mirror SSR" : "glossy SSR", glint::testing::groupName(g),
                         (*c)[g].pixels, (*c)[g].meanError, (*c)[g].flipMean);
-    // Measured on lavapipe (visible: mean error / FLIP): mirror SSR 44.9 / 0.451, glossy SSR
-    // 32.8 / 0.386. The sky (most of the can-know pixels) is the pre-filtered environment in
+    // Measured on lavapipe (visible: mean error / FLIP): mirror SSR 44.8 / 0.455, glossy SSR
+    // 32.4 / 0.382. The sky (most of the can-know pixels) is the pre-filtered environment in
     // both, 12 units off the lobe's Monte Carlo average: the split-sum sky, not the tracer.
     const auto& glossyVisible = glossyResult[ComparisonGroup::Visible];
     const auto& mirrorVisible = mirrorResult[ComparisonGroup::Visible];
