@@ -33,7 +33,9 @@ glint_discover_tests(glint_unit_tests)
 
 # Graph compiler tests: plain data in, plan out, no GPU.
 file(GLOB glint_graph_tests CONFIGURE_DEPENDS graph/*.cpp)
-add_executable(glint_graph_tests ${glint_graph_tests})
+# The benchmark's synthetic frames (plain graph declarations) are compiled by the digest test too.
+add_executable(glint_graph_tests ${glint_graph_tests} ${PROJECT_SOURCE_DIR}/tools/bench/synthetic_graph.cpp)
+target_include_directories(glint_graph_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools/bench)
 target_compile_definitions(glint_graph_tests PRIVATE GLINT_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 find_package(nlohmann_json REQUIRED)
 target_link_libraries(glint_graph_tests PRIVATE glint::engine GTest::gtest_main nlohmann_json::nlohmann_json glint_warnings)

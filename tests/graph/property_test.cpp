@@ -7,6 +7,7 @@
 #include "graph/graph_export.h"
 #include "graph_fixtures.h"
 #include "plan_checker.h"
+#include "synthetic_graph.h"
 
 #include <algorithm>
 #include <cstdlib>
@@ -253,4 +254,48 @@ TEST(GraphProperty, OrderEdgesFromValidateEqualAFreshBuildWithCulling) {
         withCulling += std::count(c.culled.begin(), c.culled.end(), true) > 0;
     }
     EXPECT_GT(withCulling, 100u);
+}
+
+// The compiler is reworked for speed (issue 13) under the rule that its outputs stay as
+// they are: every plan text (aliasing on and off) and every error message of the random
+// graphs and of the benchmark's synthetic frames, folded into one FNV-1a digest. A change that alters a plan
+// or a message on purpose updates kPlanDigest (GLINT_PRINT_PLAN_DIGEST=1 prints the new value) and says why
+// in its commit; the plan checker above says whether the new plans are still right.
+TEST(GraphProperty, PlanTextsAndErrorsOfRandomGraphsAreUnchanged) {
+    constexpr uint64_t kPlanDigest = 0x6d470abf156f81b2ull;
+    uint64_t digest = 1469598103934665603ull;
+    auto fold = [&](const std::string& text) {
+        for (const char c : text)
+            digest = (digest ^ static_cast<unsigned char>(c)) * 1099511628211ull;
+        digest = (digest ^ 0xffu) * 1099511628211ull; // a separator: "ab"+"c" differs from "a"+"bc"
+    };
+    Stats stats;
+    GraphCompiler compiler;
+    CompiledGraph plan;
+    const uint32_t seeds = 10000; // fixed, whatever GLINT_PROPERTY_SEEDS says: the digest covers these
+    for (uint32_t seed = 1; seed <= seeds; ++seed) {
+        const RenderGraph g = randomGraph(seed, stats);
+        for (const bool aliasing : {true, false}) {
+            CompileOptions options;
+            options.aliasing = aliasing;
+            try {
+                compiler.compile(g.desc(), options, glint::testing::fakeRequirements, plan);
+                fold(planText(g.desc(), plan));
+            } catch (const GraphError& e) {
+                fold(std::string("error: ") + e.what());
+            }
+        }
+    }
+    for (const uint32_t passes : {10u, 100u, 1000u, 3000u}) { // edge lists and free lists past any small size
+        const RenderGraph g = glint::bench::syntheticGraph(passes, 4, 42);
+        for (const bool aliasing : {true, false}) {
+            CompileOptions options;
+            options.aliasing = aliasing;
+            compiler.compile(g.desc(), options, glint::bench::syntheticRequirements, plan);
+            fold(planText(g.desc(), plan));
+        }
+    }
+    if (std::getenv("GLINT_PRINT_PLAN_DIGEST"))
+        std::printf("plan digest: 0x%016llx\n", static_cast<unsigned long long>(digest));
+    EXPECT_EQ(digest, kPlanDigest) << "a plan text or an error message of the random graphs changed";
 }
