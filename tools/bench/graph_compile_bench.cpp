@@ -13,6 +13,9 @@
 #include <algorithm>
 #include <benchmark/benchmark.h>
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string_view>
 #include <vector>
 
 namespace {
@@ -165,9 +168,63 @@ BENCHMARK(BM_Setup)->Arg(10)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::k
 BENCHMARK(BM_SetupAndCompile)->Arg(10)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_FreshCompile)->Arg(10)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PlanReuse)->Arg(10)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
+namespace {
+
+// Profile mode for callgrind or perf, without Google Benchmark's changing iteration counts:
+// `--profile-frames N [--profile-passes P]` declares, compiles and keys the P-pass frame
+// (default 1000) N times on reused storage. Two runs of different N give the steady-state
+// cost per frame of each phase (scripts/graph-instructions.sh does that).
+int profileFrames(uint32_t frames, uint32_t passes) {
+    const bench::SyntheticFrame frame(passes, 4, 42);
+    graph::RenderGraph g({1920, 1080});
+    graph::GraphCompiler compiler;
+    graph::CompiledGraph plan;
+    uint64_t keys = 0;
+    for (uint32_t f = 0; f < frames; ++f) {
+        frame.declare(g);
+        compiler.compile(g.desc(), {}, bench::syntheticRequirements, plan);
+        keys ^= graph::planKey(g.desc(), {});
+        benchmark::DoNotOptimize(plan);
+    }
+    benchmark::DoNotOptimize(keys);
+    return glint::cli::kExitOk;
+}
+
+// Reads and removes `--name VALUE` from argv; false (and `value` untouched) when absent.
+bool takeFlag(int& argc, char** argv, const char* name, uint32_t& value, bool& bad) {
+    for (int i = 1; i < argc; ++i) {
+        if (std::string_view(argv[i]) != name)
+            continue;
+        char* end = nullptr;
+        const unsigned long v = i + 1 < argc ? std::strtoul(argv[i + 1], &end, 10) : 0;
+        if (i + 1 >= argc || *end != '\0' || v == 0 || v > 1000000) {
+            bad = true;
+            return false;
+        }
+        value = static_cast<uint32_t>(v);
+        std::copy(argv + i + 2, argv + argc, argv + i);
+        argc -= 2;
+        return true;
+    }
+    return false;
+}
+
+} // namespace
+
 // BENCHMARK_MAIN() without its exit code 1 for an unknown flag: every glint tool exits 2 on a
 // usage error, before any work (README, "exit codes").
 int main(int argc, char** argv) {
+    uint32_t frames = 0, passes = 1000;
+    bool bad = false;
+    const bool profile = takeFlag(argc, argv, "--profile-frames", frames, bad);
+    const bool sized = takeFlag(argc, argv, "--profile-passes", passes, bad);
+    if (bad || (sized && !profile) || (profile && argc > 1)) {
+        std::fprintf(stderr,
+                     "glint-graph-bench: --profile-frames N (N >= 1) [--profile-passes P (P >= 1)]\n");
+        return glint::cli::kExitUsage;
+    }
+    if (profile)
+        return profileFrames(frames, passes);
     benchmark::Initialize(&argc, argv); // --help prints Google Benchmark's flags and exits 0
     if (benchmark::ReportUnrecognizedArguments(argc, argv))
         return glint::cli::kExitUsage;
