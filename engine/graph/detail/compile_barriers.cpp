@@ -106,10 +106,10 @@ void contentRead(const GraphDesc& desc, const GraphIndex& index, const CompiledG
         for (const AccessDecl& a : desc.passes[plan.pass].accesses) {
             if (!needsContent(a))
                 continue;
-            const VersionUse& use = index.versions[a.resource][a.version];
+            const PassId* content = versionContent(index, a.resource, a.version);
             for (uint32_t m = a.range.baseMip; m < mipEnd(a, index.mips[a.resource]); ++m)
-                if (use.content[m] != kInvalidId && use.content[m] != plan.pass)
-                    used.push_back({a.resource, m, use.content[m]});
+                if (content[m] != kInvalidId && content[m] != plan.pass)
+                    used.push_back({a.resource, m, content[m]});
         }
     std::sort(used.begin(), used.end());
 }
@@ -223,7 +223,7 @@ void planBarriers(const GraphDesc& desc, Workspace& ws, CompiledGraph& graph) {
             att.layout = accessInfo(a.access, pass.kind, res.kind).layout;
             // Per mip: at version > 0 the mip may still hold nothing (only other mips written).
             const bool hasContent =
-                index.versions[a.resource][a.version].content[att.mip] != kInvalidId || res.initialContent;
+                versionContent(index, a.resource, a.version)[att.mip] != kInvalidId || res.initialContent;
             if (a.clear) {
                 att.load = VK_ATTACHMENT_LOAD_OP_CLEAR;
                 att.clear = *a.clear;

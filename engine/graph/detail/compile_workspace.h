@@ -43,6 +43,13 @@ struct GraphIndex {
     std::vector<uint32_t> mips;                    // per texture, as created
 };
 
+// The per-mip producers of one version (index.mips[resource] entries; kInvalidId: the
+// resource's initial content). Phases outside validation read content only through this,
+// so the index's layout can change without them.
+inline const PassId* versionContent(const GraphIndex& index, ResourceId resource, uint32_t version) {
+    return index.versions[resource][version].content.data();
+}
+
 // Name -> first id that used it, open addressing over views of the declarations' strings
 // (no node per insert, unlike std::unordered_map). Valid while the declarations live.
 class NameTable {
