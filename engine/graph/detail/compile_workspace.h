@@ -95,11 +95,22 @@ struct MergedUse {
     bool write = false;
 };
 
-struct ContentUse {
-    ResourceId resource;
-    uint32_t mip;
-    PassId producer;
-    auto operator<=>(const ContentUse&) const = default;
+// One pass's merged use of one texture mip; `state` indexes Workspace::states, whose
+// order is (resource, mip) order.
+struct SubresourceUse {
+    uint32_t state = 0;
+    ResourceId resource = kInvalidId;
+    uint32_t mip = 0;
+    MergedUse use;
+};
+
+// An attachment whose store op waits for the end of the plan: stored only if some kept
+// pass other than its own reads what it wrote (`state`: the mip it writes).
+struct PendingStore {
+    uint32_t passIndex = 0; // into CompiledGraph::passes
+    uint32_t attachment = 0;
+    uint32_t state = 0;
+    PassId producer = kInvalidId;
 };
 
 // Memory-phase state (compile_memory.cpp).
@@ -157,9 +168,14 @@ struct Workspace {
     // barriers: one state per buffer, one per mip of a texture, flat (offsets per resource)
     std::vector<uint32_t> stateOffset;
     std::vector<SyncState> states;
-    std::vector<std::pair<std::pair<ResourceId, uint32_t>, MergedUse>> imageUses;
+    // Per state: the one pass whose content of that mip kept passes read, kInvalidId for
+    // none, or kSeveralProducers with the (state, producer) pairs in readOverflow.
+    std::vector<PassId> readProducer;
+    std::vector<std::pair<uint32_t, PassId>> readOverflow;
+    std::vector<PendingStore> pendingStores;
+    std::vector<ResourceId> boundary; // imported or history: states from outside the frame
+    std::vector<SubresourceUse> imageUses;
     std::vector<std::pair<ResourceId, MergedUse>> bufferUses;
-    std::vector<ContentUse> contentRead;
     // memory
     std::vector<ResourceId> transient;
     std::vector<MemoryRequirements> reqs;
