@@ -19,8 +19,11 @@ namespace {
 
 using Use = MergedUse;
 
-// readProducer value of a mip whose content from more than one pass is read.
-constexpr PassId kSeveralProducers = kInvalidId - 1;
+// Workspace::readProducer values besides a producer's PassId. A mip is watched from the
+// first attachment write whose store op waits for it: only then do reads of it matter.
+constexpr PassId kUnwatched = kInvalidId;
+constexpr PassId kNothingRead = kInvalidId - 1;
+constexpr PassId kSeveralProducers = kInvalidId - 2; // the pairs are in readOverflow
 
 // Whether `use` needs a barrier; if so, its masks and layouts go into `b`. Updates the
 // state as if the use happened.
@@ -94,28 +97,52 @@ inline bool bufferTransition(SyncState& s, const Use& use, BufferBarrier& b) {
     return hazard;
 }
 
-// Merges one access of one mip into the pass's uses, kept sorted by state (= by resource,
-// then mip) and unique: scanning from the back, an access in order costs one compare.
-// Merges happen in access order, so the last access's layout wins, as it always did.
-inline void addImageUse(std::vector<SubresourceUse>& uses, uint32_t state, ResourceId resource, uint32_t mip,
-                        const AccessInfo& info) {
-    std::size_t i = uses.size();
-    while (i > 0 && uses[i - 1].state > state)
-        --i;
-    if (i > 0 && uses[i - 1].state == state) {
-        Use& u = uses[i - 1].use;
-        u.stage |= info.stage;
-        u.access |= info.access;
-        u.layout = info.layout;
-        u.write |= info.write;
-        return;
+// The flat per-state arrays, as raw pointers loaded once per compile: vector members
+// would be reloaded after every store the compiler cannot prove unrelated.
+struct Flat {
+    const ResourceFacts* facts;
+    const uint32_t* offsets; // first state of each resource
+    SyncState* states;
+    PassId* readProducer;
+    uint32_t maxMips; // of any texture: bounds the uses one access adds
+};
+
+// One pass's texture uses, in access order, with their sort keys (Workspace::useOrder),
+// in storage sized for the pass up front, so appending is a plain store.
+struct PassUses {
+    SubresourceUse* uses;
+    uint64_t* order;
+    uint32_t count = 0;
+
+    // Room for `most` uses and the sentinel; the vectors only grow.
+    PassUses(Workspace& ws, std::size_t most) {
+        if (ws.useOrder.size() < most + 1) {
+            ws.imageUses.resize(most + 1);
+            ws.useOrder.resize(most + 1);
+        }
+        uses = ws.imageUses.data();
+        order = ws.useOrder.data();
     }
-    const SubresourceUse added{state, resource, mip, {info.stage, info.access, info.layout, info.write}};
-    if (i == uses.size())
-        uses.push_back(added);
-    else
-        uses.insert(uses.begin() + static_cast<std::ptrdiff_t>(i), added);
-}
+
+    void add(uint32_t state, ResourceId resource, uint32_t mip, const AccessInfo& info) {
+        uses[count] = {&info, resource, mip};
+        order[count] = uint64_t{state} << 32 | count;
+        ++count;
+    }
+
+    // Insertion sort (a pass has few uses, mostly in order already), then a sentinel
+    // that no state matches, so the merge loop needs no bounds check.
+    void sort() {
+        for (uint32_t i = 1; i < count; ++i) {
+            const uint64_t key = order[i];
+            uint32_t j = i;
+            for (; j > 0 && order[j - 1] > key; --j)
+                order[j] = order[j - 1];
+            order[j] = key;
+        }
+        order[count] = ~uint64_t{0};
+    }
+};
 
 Use& findOrAddBuffer(std::vector<std::pair<ResourceId, Use>>& uses, ResourceId resource) {
     for (auto& [r, u] : uses)
@@ -126,19 +153,20 @@ Use& findOrAddBuffer(std::vector<std::pair<ResourceId, Use>>& uses, ResourceId r
 }
 
 // A kept pass reads `producer`'s content of the mip behind `state`.
-inline void markRead(Workspace& ws, uint32_t state, PassId producer) {
-    PassId& seen = ws.readProducer[state];
+inline void markRead(PassId* readProducer, std::vector<std::pair<uint32_t, PassId>>& overflow, uint32_t state,
+                     PassId producer) {
+    PassId& seen = readProducer[state];
     if (seen == producer)
         return;
-    if (seen == kInvalidId) {
+    if (seen == kNothingRead) {
         seen = producer;
         return;
     }
     if (seen != kSeveralProducers) {
-        ws.readOverflow.push_back({state, seen});
+        overflow.push_back({state, seen});
         seen = kSeveralProducers;
     }
-    ws.readOverflow.push_back({state, producer});
+    overflow.push_back({state, producer});
 }
 
 // Offsets and initial states: every resource starts unknown (UNDEFINED, nothing pending)
@@ -148,16 +176,20 @@ void initialStates(const GraphDesc& desc, Workspace& ws) {
     ws.stateOffset.resize(resourceCount + 1);
     ws.boundary.clear();
     uint32_t stateCount = 0;
+    uint32_t maxMips = 1;
     for (ResourceId r = 0; r < resourceCount; ++r) {
         const ResourceFacts& f = ws.facts[r];
         ws.stateOffset[r] = stateCount;
-        stateCount += f.kind == ResourceKind::Texture ? ws.index.mips[r] : 1;
+        const uint32_t states = f.kind == ResourceKind::Texture ? ws.index.mips[r] : 1;
+        stateCount += states;
+        maxMips = std::max(maxMips, states);
         if (f.imported || f.hasHistory || f.isHistory)
             ws.boundary.push_back(r);
     }
     ws.stateOffset[resourceCount] = stateCount;
+    ws.maxMips = maxMips;
     ws.states.assign(stateCount, SyncState{});
-    ws.readProducer.assign(stateCount, kInvalidId);
+    ws.readProducer.assign(stateCount, kUnwatched);
     for (const ResourceId r : ws.boundary) {
         const ResourceDecl& res = desc.resources[r];
         SyncState initial;
@@ -212,8 +244,11 @@ void addAttachment(const AccessDecl& a, const AccessInfo& info, uint32_t passInd
         att.store = VK_ATTACHMENT_STORE_OP_STORE;
     } else {
         att.store = VK_ATTACHMENT_STORE_OP_DONT_CARE;
-        ws.pendingStores.push_back({passIndex, static_cast<uint32_t>(passPlan.attachments.size()),
-                                    ws.stateOffset[a.resource] + att.mip, passPlan.pass});
+        const uint32_t state = ws.stateOffset[a.resource] + att.mip;
+        ws.pendingStores.push_back(
+            {passIndex, static_cast<uint32_t>(passPlan.attachments.size()), state, passPlan.pass});
+        if (ws.readProducer[state] == kUnwatched)
+            ws.readProducer[state] = kNothingRead;
     }
     const Extent& e = graph.resources[a.resource].extent;
     passPlan.renderExtent = {std::max(1u, e.width >> att.mip), std::max(1u, e.height >> att.mip)};
@@ -222,17 +257,18 @@ void addAttachment(const AccessDecl& a, const AccessInfo& info, uint32_t passInd
 
 // One pass: merge its accesses per subresource (one pass, one state change), mark the
 // content it reads, plan its attachments, then emit its barriers.
-void planPass(const GraphDesc& desc, uint32_t passIndex, Workspace& ws, CompiledGraph& graph) {
+void planPass(const GraphDesc& desc, uint32_t passIndex, const Flat& flat, Workspace& ws,
+              CompiledGraph& graph) {
     const PassId p = graph.passes[passIndex].pass;
     const PassDecl& pass = desc.passes[p];
-    auto& imageUses = ws.imageUses;
+    const PassKind passKind = pass.kind;
+    PassUses uses(ws, pass.accesses.size() * flat.maxMips);
     auto& bufferUses = ws.bufferUses;
-    imageUses.clear();
     bufferUses.clear();
     for (const AccessDecl& a : pass.accesses) {
         const ResourceId r = a.resource;
-        const ResourceKind kind = ws.facts[r].kind;
-        const AccessInfo& info = accessInfo(a.access, pass.kind, kind);
+        const ResourceKind kind = flat.facts[r].kind;
+        const AccessInfo& info = accessInfo(a.access, passKind, kind);
         if (kind == ResourceKind::Buffer) {
             Use& u = findOrAddBuffer(bufferUses, r);
             u.stage |= info.stage;
@@ -240,33 +276,70 @@ void planPass(const GraphDesc& desc, uint32_t passIndex, Workspace& ws, Compiled
             u.write |= info.write;
             continue;
         }
-        const uint32_t first = ws.stateOffset[r];
-        const uint32_t end = mipEnd(a, ws.stateOffset[r + 1] - first);
-        for (uint32_t m = a.range.baseMip; m < end; ++m)
-            addImageUse(imageUses, first + m, r, m, info);
+        const uint32_t first = flat.offsets[r];
+        const uint32_t mips = flat.offsets[r + 1] - first;
         // A write is stored only if some reader, of any version, sees it (not only the
-        // next version): mark every mip content this pass reads, by its producer.
-        if (needsContent(a)) {
-            const PassId* content = versionContent(ws.index, r, a.version);
-            for (uint32_t m = a.range.baseMip; m < end; ++m)
-                if (content[m] != kInvalidId && content[m] != p)
-                    markRead(ws, first + m, content[m]);
+        // next version): every read of a watched mip marks whose content it sees. The
+        // edges order each mip's producer before its readers, so a mip is watched before
+        // any read that can matter to it.
+        if (mips == 1 && a.range.mipCount != 0) { // most textures: mip 0 (validated), no loops
+            uses.add(first, r, 0, info);
+            if (flat.readProducer[first] != kUnwatched && needsContent(a)) {
+                const PassId producer = versionContent(ws.index, r, a.version)[0];
+                if (producer != kInvalidId && producer != p)
+                    markRead(flat.readProducer, ws.readOverflow, first, producer);
+            }
+        } else {
+            const uint32_t base = a.range.baseMip;
+            const uint32_t end = mipEnd(a, mips);
+            for (uint32_t m = base; m < end; ++m)
+                uses.add(first + m, r, m, info);
+            if (needsContent(a)) {
+                const PassId* content = versionContent(ws.index, r, a.version);
+                for (uint32_t m = base; m < end; ++m)
+                    if (flat.readProducer[first + m] != kUnwatched && content[m] != kInvalidId &&
+                        content[m] != p)
+                        markRead(flat.readProducer, ws.readOverflow, first + m, content[m]);
+            }
         }
-        if (isAttachment(a.access))
-            addAttachment(a, info, passIndex, ws, graph);
     }
+    // Attachments: validation allows them in graphics passes only.
+    if (passKind == PassKind::Graphics)
+        for (const AccessDecl& a : pass.accesses)
+            if (isAttachment(a.access))
+                addAttachment(a, accessInfo(a.access, passKind, flat.facts[a.resource].kind), passIndex, ws,
+                              graph);
+    uses.sort();
     BarrierBatch& barriers = graph.passes[passIndex].barriers;
-    for (const SubresourceUse& u : imageUses) {
+    // Only a barrier of the same resource can merge with the one before it: most skip
+    // the comparison.
+    ResourceId lastResource = barriers.images.empty() ? kInvalidId : barriers.images.back().resource;
+    for (uint32_t k = 0; k < uses.count;) {
+        const auto state = static_cast<uint32_t>(uses.order[k] >> 32);
+        const SubresourceUse& first = uses.uses[static_cast<uint32_t>(uses.order[k])];
+        Use use{first.info->stage, first.info->access, first.info->layout, first.info->write};
+        // Equal states are adjacent, in access order: the last access's layout wins.
+        for (++k; static_cast<uint32_t>(uses.order[k] >> 32) == state; ++k) {
+            const AccessInfo& info = *uses.uses[static_cast<uint32_t>(uses.order[k])].info;
+            use.stage |= info.stage;
+            use.access |= info.access;
+            use.layout = info.layout;
+            use.write |= info.write;
+        }
         ImageBarrier b;
-        if (transition(ws.states[u.state], u.use, b)) {
-            b.resource = u.resource;
-            b.baseMip = u.mip;
-            appendMerged(barriers.images, b);
+        if (transition(flat.states[state], use, b)) {
+            b.resource = first.resource;
+            b.baseMip = first.mip;
+            if (b.resource == lastResource)
+                appendMerged(barriers.images, b);
+            else
+                barriers.images.push_back(b);
+            lastResource = b.resource;
         }
     }
     for (const auto& [r, use] : bufferUses) {
         BufferBarrier b;
-        if (bufferTransition(ws.states[ws.stateOffset[r]], use, b)) {
+        if (bufferTransition(flat.states[flat.offsets[r]], use, b)) {
             b.resource = r;
             barriers.buffers.push_back(b);
         }
@@ -345,8 +418,11 @@ void planBarriers(const GraphDesc& desc, Workspace& ws, CompiledGraph& graph) {
     initialStates(desc, ws);
     ws.readOverflow.clear();
     ws.pendingStores.clear();
-    for (uint32_t i = 0; i < graph.passes.size(); ++i)
-        planPass(desc, i, ws, graph);
+    const Flat flat{ws.facts.data(), ws.stateOffset.data(), ws.states.data(), ws.readProducer.data(),
+                    ws.maxMips};
+    const auto passCount = static_cast<uint32_t>(graph.passes.size());
+    for (uint32_t i = 0; i < passCount; ++i)
+        planPass(desc, i, flat, ws, graph);
     settleStores(ws, graph);
     finalBarriers(desc, ws, graph);
 }

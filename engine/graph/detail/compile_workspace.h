@@ -12,6 +12,9 @@
 namespace glint::gpu {
 struct FormatInfo;
 }
+namespace glint::graph {
+struct AccessInfo;
+}
 
 namespace glint::graph::detail {
 
@@ -95,13 +98,13 @@ struct MergedUse {
     bool write = false;
 };
 
-// One pass's merged use of one texture mip; `state` indexes Workspace::states, whose
-// order is (resource, mip) order.
+// One access of one texture mip by the pass being planned; the pass's uses are sorted
+// through Workspace::useOrder, keys (state << 32 | index of the use), so equal states
+// stay in access order.
 struct SubresourceUse {
-    uint32_t state = 0;
+    const AccessInfo* info = nullptr;
     ResourceId resource = kInvalidId;
     uint32_t mip = 0;
-    MergedUse use;
 };
 
 // An attachment whose store op waits for the end of the plan: stored only if some kept
@@ -168,13 +171,15 @@ struct Workspace {
     // barriers: one state per buffer, one per mip of a texture, flat (offsets per resource)
     std::vector<uint32_t> stateOffset;
     std::vector<SyncState> states;
+    uint32_t maxMips = 1; // states of the largest resource
     // Per state: the one pass whose content of that mip kept passes read, kInvalidId for
     // none, or kSeveralProducers with the (state, producer) pairs in readOverflow.
     std::vector<PassId> readProducer;
     std::vector<std::pair<uint32_t, PassId>> readOverflow;
     std::vector<PendingStore> pendingStores;
-    std::vector<ResourceId> boundary; // imported or history: states from outside the frame
-    std::vector<SubresourceUse> imageUses;
+    std::vector<ResourceId> boundary;      // imported or history: states from outside the frame
+    std::vector<SubresourceUse> imageUses; // sized to the largest pass so far, never shrunk
+    std::vector<uint64_t> useOrder;
     std::vector<std::pair<ResourceId, MergedUse>> bufferUses;
     // memory
     std::vector<ResourceId> transient;
