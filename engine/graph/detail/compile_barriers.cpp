@@ -97,6 +97,39 @@ inline bool bufferTransition(SyncState& s, const Use& use, BufferBarrier& b) {
     return hazard;
 }
 
+// accessInfo() of every (pass kind, access byte, resource kind), as pointers into its
+// table: an Access is one byte, so only the resource kind needs a range check here, and
+// the pass kind's row is picked once per pass. Filled at static initialization, after
+// the constinit table it points into.
+struct InfoPointers {
+    static constexpr std::size_t kAccessBytes = 256;
+    // [pass kind, or kPassKindCount for one out of range][access][resource kind]
+    const AccessInfo* entries[kPassKindCount + 1][kAccessBytes][kResourceKindCount];
+
+    InfoPointers() {
+        for (std::size_t p = 0; p <= kPassKindCount; ++p)
+            for (std::size_t a = 0; a < kAccessBytes; ++a)
+                for (std::size_t r = 0; r < kResourceKindCount; ++r)
+                    entries[p][a][r] = &accessInfo(static_cast<Access>(a), static_cast<PassKind>(p),
+                                                   static_cast<ResourceKind>(r));
+    }
+    using PassRow = const AccessInfo* const (*)[kResourceKindCount];
+    PassRow row(PassKind pass) const {
+        const auto p = static_cast<std::size_t>(pass);
+        return entries[p < kPassKindCount ? p : kPassKindCount];
+    }
+};
+static_assert(sizeof(Access) == 1);
+const InfoPointers kInfoPointers;
+
+// accessInfo(access, pass kind of `row`, resource).
+inline const AccessInfo& infoOf(InfoPointers::PassRow row, Access access, ResourceKind resource) {
+    const auto r = static_cast<std::size_t>(resource);
+    if (r >= kResourceKindCount)
+        return accessInfo(access, PassKind::Graphics, resource); // the empty answer
+    return *row[static_cast<uint8_t>(access)][r];
+}
+
 // The flat per-state arrays, as raw pointers loaded once per compile: vector members
 // would be reloaded after every store the compiler cannot prove unrelated.
 struct Flat {
@@ -177,13 +210,16 @@ void initialStates(const GraphDesc& desc, Workspace& ws) {
     ws.boundary.clear();
     uint32_t stateCount = 0;
     uint32_t maxMips = 1;
+    const ResourceFacts* facts = ws.facts.data();
+    const uint32_t* mips = ws.index.mips.data();
+    uint32_t* offsets = ws.stateOffset.data();
     for (ResourceId r = 0; r < resourceCount; ++r) {
-        const ResourceFacts& f = ws.facts[r];
-        ws.stateOffset[r] = stateCount;
-        const uint32_t states = f.kind == ResourceKind::Texture ? ws.index.mips[r] : 1;
+        const ResourceFacts& f = facts[r];
+        offsets[r] = stateCount;
+        const uint32_t states = f.kind == ResourceKind::Texture ? mips[r] : 1;
         stateCount += states;
         maxMips = std::max(maxMips, states);
-        if (f.imported || f.hasHistory || f.isHistory)
+        if (f.imported | f.hasHistory | f.isHistory) // rare: no branch per flag
             ws.boundary.push_back(r);
     }
     ws.stateOffset[resourceCount] = stateCount;
@@ -262,13 +298,14 @@ void planPass(const GraphDesc& desc, uint32_t passIndex, const Flat& flat, Works
     const PassId p = graph.passes[passIndex].pass;
     const PassDecl& pass = desc.passes[p];
     const PassKind passKind = pass.kind;
+    const InfoPointers::PassRow infos = kInfoPointers.row(passKind);
     PassUses uses(ws, pass.accesses.size() * flat.maxMips);
     auto& bufferUses = ws.bufferUses;
     bufferUses.clear();
     for (const AccessDecl& a : pass.accesses) {
         const ResourceId r = a.resource;
         const ResourceKind kind = flat.facts[r].kind;
-        const AccessInfo& info = accessInfo(a.access, passKind, kind);
+        const AccessInfo& info = infoOf(infos, a.access, kind);
         if (kind == ResourceKind::Buffer) {
             Use& u = findOrAddBuffer(bufferUses, r);
             u.stage |= info.stage;
@@ -307,8 +344,7 @@ void planPass(const GraphDesc& desc, uint32_t passIndex, const Flat& flat, Works
     if (passKind == PassKind::Graphics)
         for (const AccessDecl& a : pass.accesses)
             if (isAttachment(a.access))
-                addAttachment(a, accessInfo(a.access, passKind, flat.facts[a.resource].kind), passIndex, ws,
-                              graph);
+                addAttachment(a, infoOf(infos, a.access, flat.facts[a.resource].kind), passIndex, ws, graph);
     uses.sort();
     BarrierBatch& barriers = graph.passes[passIndex].barriers;
     // Only a barrier of the same resource can merge with the one before it: most skip
