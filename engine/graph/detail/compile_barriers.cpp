@@ -3,13 +3,15 @@
 // WAR and WAW hazards; then restores imported resources to their declared final state.
 // Also derives attachment load/store ops from first and last use.
 //
-// One walk over the kept passes' accesses does everything (issue 13): the per-pass merge
-// keeps its uses sorted as it inserts (a pass's accesses mostly arrive in order, each
-// resource once), the content each access reads is marked on its subresource's state,
-// and the store ops that depend on those marks are settled after the walk. Resources
-// whose state comes from outside the frame (imports, history) are listed once, so the
-// set-up and the final barriers never visit the rest.
+// One walk over the kept passes' accesses does everything (issue 13): a pass's uses are
+// collected as (state, resource) keys and insertion-sorted (a few, mostly in order), so
+// equal subresources merge as neighbours; reads of a mip that an undecided attachment
+// store waits on mark whose content they see, and those store ops are settled after the
+// walk. Resources whose state comes from outside the frame (imports, history) are listed
+// once, so the set-up and the final barriers (compile_barrier_boundary.cpp) never visit
+// the rest.
 #include "graph/detail/access_info.h"
+#include "graph/detail/barrier_state.h"
 #include "graph/detail/compile_phases.h"
 
 #include <algorithm>
@@ -18,12 +20,6 @@ namespace glint::graph::detail {
 namespace {
 
 using Use = MergedUse;
-
-// Workspace::readProducer values besides a producer's PassId. A mip is watched from the
-// first attachment write whose store op waits for it: only then do reads of it matter.
-constexpr PassId kUnwatched = kInvalidId;
-constexpr PassId kNothingRead = kInvalidId - 1;
-constexpr PassId kSeveralProducers = kInvalidId - 2; // the pairs are in readOverflow
 
 // Whether `use` needs a barrier; if so, its masks and layouts go into `b`. Updates the
 // state as if the use happened.
@@ -59,21 +55,6 @@ inline bool transition(SyncState& s, const Use& use, ImageBarrier& b) {
         s.readAccess = use.access;
     }
     return true;
-}
-
-inline bool sameBarrier(const ImageBarrier& a, const ImageBarrier& b) {
-    return a.resource == b.resource && a.srcStage == b.srcStage && a.srcAccess == b.srcAccess &&
-           a.dstStage == b.dstStage && a.dstAccess == b.dstAccess && a.oldLayout == b.oldLayout &&
-           a.newLayout == b.newLayout;
-}
-
-// Adjacent mips with identical transitions become one barrier.
-inline void appendMerged(std::vector<ImageBarrier>& out, const ImageBarrier& b) {
-    if (!out.empty() && out.back().baseMip + out.back().mipCount == b.baseMip && sameBarrier(out.back(), b)) {
-        ++out.back().mipCount;
-        return;
-    }
-    out.push_back(b);
 }
 
 inline bool bufferTransition(SyncState& s, const Use& use, BufferBarrier& b) {
@@ -140,40 +121,34 @@ struct Flat {
     uint32_t maxMips; // of any texture: bounds the uses one access adds
 };
 
-// One pass's texture uses, in access order, with their sort keys (Workspace::useOrder),
-// in storage sized for the pass up front, so appending is a plain store.
+// One pass's texture uses, in access order until sorted, in storage sized for the pass
+// up front, so appending is a plain store.
 struct PassUses {
     SubresourceUse* uses;
-    uint64_t* order;
     uint32_t count = 0;
 
-    // Room for `most` uses and the sentinel; the vectors only grow.
+    // Room for `most` uses and the sentinel; the vector only grows.
     PassUses(Workspace& ws, std::size_t most) {
-        if (ws.useOrder.size() < most + 1) {
+        if (ws.imageUses.size() < most + 1)
             ws.imageUses.resize(most + 1);
-            ws.useOrder.resize(most + 1);
-        }
         uses = ws.imageUses.data();
-        order = ws.useOrder.data();
     }
 
-    void add(uint32_t state, ResourceId resource, uint32_t mip, const AccessInfo& info) {
-        uses[count] = {&info, resource, mip};
-        order[count] = uint64_t{state} << 32 | count;
-        ++count;
+    void add(uint32_t state, ResourceId resource, const AccessInfo& info) {
+        uses[count++] = {uint64_t{state} << 32 | resource, &info};
     }
 
-    // Insertion sort (a pass has few uses, mostly in order already), then a sentinel
-    // that no state matches, so the merge loop needs no bounds check.
+    // Insertion sort, stable (a pass has few uses, mostly in order already), then a
+    // sentinel that no state matches, so the merge loop needs no bounds check.
     void sort() {
         for (uint32_t i = 1; i < count; ++i) {
-            const uint64_t key = order[i];
+            const SubresourceUse u = uses[i];
             uint32_t j = i;
-            for (; j > 0 && order[j - 1] > key; --j)
-                order[j] = order[j - 1];
-            order[j] = key;
+            for (; j > 0 && uses[j - 1].key > u.key; --j)
+                uses[j] = uses[j - 1];
+            uses[j] = u;
         }
-        order[count] = ~uint64_t{0};
+        uses[count].key = ~uint64_t{0};
     }
 };
 
@@ -200,56 +175,6 @@ inline void markRead(PassId* readProducer, std::vector<std::pair<uint32_t, PassI
         seen = kSeveralProducers;
     }
     overflow.push_back({state, producer});
-}
-
-// Offsets and initial states: every resource starts unknown (UNDEFINED, nothing pending)
-// except the boundary ones, whose declarations say what the frame finds.
-void initialStates(const GraphDesc& desc, Workspace& ws) {
-    const std::size_t resourceCount = desc.resources.size();
-    ws.stateOffset.resize(resourceCount + 1);
-    ws.boundary.clear();
-    uint32_t stateCount = 0;
-    uint32_t maxMips = 1;
-    const ResourceFacts* facts = ws.facts.data();
-    const uint32_t* mips = ws.index.mips.data();
-    uint32_t* offsets = ws.stateOffset.data();
-    for (ResourceId r = 0; r < resourceCount; ++r) {
-        const ResourceFacts& f = facts[r];
-        offsets[r] = stateCount;
-        const uint32_t states = f.kind == ResourceKind::Texture ? mips[r] : 1;
-        stateCount += states;
-        maxMips = std::max(maxMips, states);
-        if (f.imported | f.hasHistory | f.isHistory) // rare: no branch per flag
-            ws.boundary.push_back(r);
-    }
-    ws.stateOffset[resourceCount] = stateCount;
-    ws.maxMips = maxMips;
-    ws.states.assign(stateCount, SyncState{});
-    ws.readProducer.assign(stateCount, kUnwatched);
-    for (const ResourceId r : ws.boundary) {
-        const ResourceDecl& res = desc.resources[r];
-        SyncState initial;
-        if (res.imported) {
-            initial.layout = res.importedState.initialLayout;
-            initial.writeStage = res.importedState.initialStage;
-            initial.writeAccess = res.importedState.initialAccess & kWriteAccessBits;
-        } else if (res.historyOf != kInvalidId) {
-            initial.layout = desc.resources[res.historyOf].historyLayout; // left so by the last frame
-        } else if (res.hasHistory) {
-            // Last frame this image was the history and was read; wait for that before reuse.
-            initial.readStages = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
-        }
-        if (res.kind == ResourceKind::Buffer) {
-            // A buffer starts with the import's pending write only (no layout, no history).
-            SyncState buffer;
-            if (res.imported) {
-                buffer.writeStage = initial.writeStage;
-                buffer.writeAccess = initial.writeAccess;
-            }
-            initial = buffer;
-        }
-        std::fill(ws.states.begin() + ws.stateOffset[r], ws.states.begin() + ws.stateOffset[r + 1], initial);
-    }
 }
 
 // Load op, layout and extent of an attachment; its store op unless it waits for the
@@ -320,7 +245,7 @@ void planPass(const GraphDesc& desc, uint32_t passIndex, const Flat& flat, Works
         // edges order each mip's producer before its readers, so a mip is watched before
         // any read that can matter to it.
         if (mips == 1 && a.range.mipCount != 0) { // most textures: mip 0 (validated), no loops
-            uses.add(first, r, 0, info);
+            uses.add(first, r, info);
             if (flat.readProducer[first] != kUnwatched && needsContent(a)) {
                 const PassId producer = versionContent(ws.index, r, a.version)[0];
                 if (producer != kInvalidId && producer != p)
@@ -330,7 +255,7 @@ void planPass(const GraphDesc& desc, uint32_t passIndex, const Flat& flat, Works
             const uint32_t base = a.range.baseMip;
             const uint32_t end = mipEnd(a, mips);
             for (uint32_t m = base; m < end; ++m)
-                uses.add(first + m, r, m, info);
+                uses.add(first + m, r, info);
             if (needsContent(a)) {
                 const PassId* content = versionContent(ws.index, r, a.version);
                 for (uint32_t m = base; m < end; ++m)
@@ -351,12 +276,13 @@ void planPass(const GraphDesc& desc, uint32_t passIndex, const Flat& flat, Works
     // the comparison.
     ResourceId lastResource = barriers.images.empty() ? kInvalidId : barriers.images.back().resource;
     for (uint32_t k = 0; k < uses.count;) {
-        const auto state = static_cast<uint32_t>(uses.order[k] >> 32);
-        const SubresourceUse& first = uses.uses[static_cast<uint32_t>(uses.order[k])];
-        Use use{first.info->stage, first.info->access, first.info->layout, first.info->write};
+        const uint64_t key = uses.uses[k].key;
+        const auto state = static_cast<uint32_t>(key >> 32);
+        const AccessInfo& firstInfo = *uses.uses[k].info;
+        Use use{firstInfo.stage, firstInfo.access, firstInfo.layout, firstInfo.write};
         // Equal states are adjacent, in access order: the last access's layout wins.
-        for (++k; static_cast<uint32_t>(uses.order[k] >> 32) == state; ++k) {
-            const AccessInfo& info = *uses.uses[static_cast<uint32_t>(uses.order[k])].info;
+        for (++k; uses.uses[k].key == key; ++k) {
+            const AccessInfo& info = *uses.uses[k].info;
             use.stage |= info.stage;
             use.access |= info.access;
             use.layout = info.layout;
@@ -364,8 +290,8 @@ void planPass(const GraphDesc& desc, uint32_t passIndex, const Flat& flat, Works
         }
         ImageBarrier b;
         if (transition(flat.states[state], use, b)) {
-            b.resource = first.resource;
-            b.baseMip = first.mip;
+            b.resource = static_cast<ResourceId>(key);
+            b.baseMip = state - flat.offsets[b.resource];
             if (b.resource == lastResource)
                 appendMerged(barriers.images, b);
             else
@@ -396,62 +322,10 @@ void settleStores(Workspace& ws, CompiledGraph& graph) {
     }
 }
 
-// Leave imported resources as declared, and history for the next frame to read.
-void finalBarriers(const GraphDesc& desc, Workspace& ws, CompiledGraph& graph) {
-    graph.finalBarriers.images.clear();
-    graph.finalBarriers.buffers.clear();
-    for (const ResourceId r : ws.boundary) {
-        const ResourceDecl& res = desc.resources[r];
-        Use final;
-        if (res.imported && res.importedState.finalLayout != VK_IMAGE_LAYOUT_UNDEFINED) {
-            final.layout = res.importedState.finalLayout;
-            final.stage = res.importedState.finalStage;
-            final.access = res.importedState.finalAccess;
-        } else if (res.imported) {
-            // Left in its last layout, but the declared next user still waits for the
-            // graph's writes (final.layout UNDEFINED: per mip, keep the layout it has).
-            final.stage = res.importedState.finalStage;
-            final.access = res.importedState.finalAccess;
-        } else if ((res.hasHistory || res.historyOf != kInvalidId) && graph.resources[r].used) {
-            // Both images of a pair end in the history layout: either may be next frame's
-            // `previous` (the executor swaps them only after a frame that wrote `current`).
-            final.layout = (res.hasHistory ? res : desc.resources[res.historyOf]).historyLayout;
-            final.stage = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
-            final.access = VK_ACCESS_2_MEMORY_READ_BIT;
-        } else {
-            continue;
-        }
-        if (res.kind == ResourceKind::Buffer) {
-            const SyncState& s = ws.states[ws.stateOffset[r]];
-            if (s.writeStage != VK_PIPELINE_STAGE_2_NONE && graph.resources[r].used)
-                graph.finalBarriers.buffers.push_back(
-                    {r, s.writeStage | s.readStages, s.writeAccess, final.stage, final.access});
-            continue;
-        }
-        for (uint32_t m = 0; m < ws.stateOffset[r + 1] - ws.stateOffset[r]; ++m) {
-            const SyncState& s = ws.states[ws.stateOffset[r] + m];
-            const bool pendingWrite = s.writeStage != VK_PIPELINE_STAGE_2_NONE;
-            const VkImageLayout target = final.layout == VK_IMAGE_LAYOUT_UNDEFINED ? s.layout : final.layout;
-            if (s.layout == target && (!pendingWrite || !graph.resources[r].used))
-                continue;
-            ImageBarrier b;
-            b.resource = r;
-            b.baseMip = m;
-            b.srcStage = s.writeStage | s.readStages;
-            b.srcAccess = s.writeAccess;
-            b.dstStage = final.stage;
-            b.dstAccess = final.access;
-            b.oldLayout = s.layout;
-            b.newLayout = target;
-            appendMerged(graph.finalBarriers.images, b);
-        }
-    }
-}
-
 } // namespace
 
 void planBarriers(const GraphDesc& desc, Workspace& ws, CompiledGraph& graph) {
-    initialStates(desc, ws);
+    initialBarrierStates(desc, ws);
     ws.readOverflow.clear();
     ws.pendingStores.clear();
     const Flat flat{ws.facts.data(), ws.stateOffset.data(), ws.states.data(), ws.readProducer.data(),
@@ -460,7 +334,7 @@ void planBarriers(const GraphDesc& desc, Workspace& ws, CompiledGraph& graph) {
     for (uint32_t i = 0; i < passCount; ++i)
         planPass(desc, i, flat, ws, graph);
     settleStores(ws, graph);
-    finalBarriers(desc, ws, graph);
+    planFinalBarriers(desc, ws, graph);
 }
 
 } // namespace glint::graph::detail

@@ -98,13 +98,11 @@ struct MergedUse {
     bool write = false;
 };
 
-// One access of one texture mip by the pass being planned; the pass's uses are sorted
-// through Workspace::useOrder, keys (state << 32 | index of the use), so equal states
-// stay in access order.
+// One access of one texture mip by the pass being planned, keyed (state << 32 | resource):
+// sorted by key, the uses come in (resource, mip) order, equal states adjacent.
 struct SubresourceUse {
+    uint64_t key = 0;
     const AccessInfo* info = nullptr;
-    ResourceId resource = kInvalidId;
-    uint32_t mip = 0;
 };
 
 // An attachment whose store op waits for the end of the plan: stored only if some kept
@@ -179,7 +177,6 @@ struct Workspace {
     std::vector<PendingStore> pendingStores;
     std::vector<ResourceId> boundary;      // imported or history: states from outside the frame
     std::vector<SubresourceUse> imageUses; // sized to the largest pass so far, never shrunk
-    std::vector<uint64_t> useOrder;
     std::vector<std::pair<ResourceId, MergedUse>> bufferUses;
     // memory
     std::vector<ResourceId> transient;
