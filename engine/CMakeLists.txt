@@ -36,7 +36,7 @@ add_library(glint_engine
   graph/detail/compile_cull_order.cpp
   graph/detail/compile_lifetimes.cpp
   graph/detail/compile_memory.cpp
-  graph/detail/plan_key.cpp
+  graph/detail/plan_snapshot.cpp
   graph/detail/compile_validate.cpp
   graph/detail/compile_content.cpp
   graph/detail/compile_declarations.cpp

@@ -39,7 +39,10 @@ rows = [
     ("  lifetimes", "glint::graph::detail::planLifetimes"),
     ("  barriers", "glint::graph::detail::planBarriers"),
     ("  memory plan", "glint::graph::detail::planMemory"),
-    ("plan key", "glint::graph::planKey"),
+    ("plan reuse test (PlanSnapshot::matches)", "glint::graph::PlanSnapshot::matches"),
+    ("  imports bound (firstUnboundImport)", "glint::graph::firstUnboundImport"),
+    ("  imports into the table (bindImports)", "glint::graph::bindImports"),
+    ("plan snapshot save (compiling frames)", "glint::graph::PlanSnapshot::save"),
 ]
 print(f"instructions per frame, {passes} passes (callgrind, frames {sys.argv[1].rsplit('.',1)[1]} to {sys.argv[2].rsplit('.',1)[1]}):")
 for label, fn in rows:

@@ -7,7 +7,7 @@
 #include "gpu/format.h"
 #include "graph/detail/access_info.h"
 #include "graph/detail/executor_checks.h"
-#include "graph/detail/plan_key.h"
+#include "graph/detail/plan_snapshot.h"
 
 #include <algorithm>
 
@@ -83,7 +83,9 @@ bool planWrites(const GraphDesc& desc, const CompiledGraph& plan, ResourceId res
 
 } // namespace
 
-GraphExecutor::GraphExecutor(gpu::Context& context, uint32_t framesInFlight) : context_(context) {
+GraphExecutor::GraphExecutor(gpu::Context& context, uint32_t framesInFlight)
+    : context_(context), snapshot_(std::make_unique<PlanSnapshot>()),
+      limits_(std::make_unique<DeviceLimits>(deviceLimits(context))) {
     if (framesInFlight == 0)
         throw GraphError("GraphExecutor: framesInFlight must be at least 1");
     slots_.resize(framesInFlight); // empty until a frame uses them
@@ -91,7 +93,7 @@ GraphExecutor::GraphExecutor(gpu::Context& context, uint32_t framesInFlight) : c
 GraphExecutor::~GraphExecutor() = default;
 
 gpu::Image* GraphExecutor::physicalImage(ResourceId id) const {
-    return id < physical_.size() ? physical_[id].image : nullptr;
+    return physical_ && id < physical_->size() ? (*physical_)[id].image : nullptr;
 }
 
 void GraphExecutor::bindHistories(const RenderGraph& graph, VkCommandBuffer cmd) {
@@ -120,8 +122,8 @@ void GraphExecutor::bindHistories(const RenderGraph& graph, VkCommandBuffer cmd)
         }
         // A frame that does not write `current` leaves the history as it was: no swap next frame.
         pair.currentWritten = planWrites(desc, plan_, current);
-        physical_[current].image = pair.images[0].get();
-        physical_[previous].image = pair.images[1].get();
+        (*physical_)[current].image = pair.images[0].get();
+        (*physical_)[previous].image = pair.images[1].get();
         if (pair.initialized)
             continue;
         // First frame: the history holds zeros, in the layout the plan expects it in.
@@ -173,7 +175,7 @@ void GraphExecutor::recordCommands(const RenderGraph& graph, VkCommandBuffer cmd
     std::vector<uint32_t> regions;
     for (const PassPlan& plan : plan_.passes) {
         const PassDecl& pass = desc.passes[plan.pass];
-        recordBarriers(cmd, plan.barriers, physical_);
+        recordBarriers(cmd, plan.barriers, *physical_);
         regions.push_back(timer.begin(cmd, pass.name));
         const bool rendering = pass.kind == PassKind::Graphics && !plan.attachments.empty();
         if (rendering) {
@@ -182,7 +184,7 @@ void GraphExecutor::recordCommands(const RenderGraph& graph, VkCommandBuffer cmd
             bool hasDepth = false;
             for (const AttachmentPlan& a : plan.attachments) {
                 VkRenderingAttachmentInfo info{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-                info.imageView = physical_[a.resource].image->mipView(a.mip);
+                info.imageView = (*physical_)[a.resource].image->mipView(a.mip);
                 info.imageLayout = a.layout;
                 info.loadOp = a.load;
                 info.storeOp = a.store;
@@ -208,31 +210,32 @@ void GraphExecutor::recordCommands(const RenderGraph& graph, VkCommandBuffer cmd
             vkCmdSetViewport(cmd, 0, 1, &viewport);
             vkCmdSetScissor(cmd, 0, 1, &scissor);
         }
-        PassContext ctx(context_, cmd, physical_, pass, &uploads);
+        PassContext ctx(context_, cmd, *physical_, pass, &uploads);
         if (const PassExecute fn = graph.executeFn(plan.pass))
             fn(ctx);
         if (rendering)
             vkCmdEndRendering(cmd);
         timer.end(cmd, regions.back());
     }
-    recordBarriers(cmd, plan_.finalBarriers, physical_);
+    recordBarriers(cmd, plan_.finalBarriers, *physical_);
     timer.end(cmd, frameRegion);
 }
 
 void GraphExecutor::prepare(const RenderGraph& graph, const ExecuteOptions& options, uint32_t slotIndex) {
     const GraphDesc& desc = graph.desc();
-    const DeviceLimits limits = deviceLimits(context_);
-    checkRunnable(graph, limits); // before any Vulkan object is made for this frame
     CompileOptions compileOptions;
     compileOptions.aliasing = options.aliasing;
-    // Same declarations as the last frame: the same plan (the memory requirements asked
-    // below depend only on the declarations and this executor's device).
-    const uint64_t key = planKey(desc, compileOptions);
-    planReused_ = planValid_ && key == planKey_;
+    // Same declarations as the last compiled frame: the same plan, and the same verdict of
+    // checkRunnable and checkMemoryPlan (which depend only on the declarations, the plan and
+    // this executor's device). Only the objects bound to the imports may have changed.
+    planReused_ = snapshot_->matches(desc, compileOptions);
     if (planReused_) {
         ++reusedPlans_;
+        if (const ResourceId unbound = firstUnboundImport(graph, snapshot_->imports()); unbound != kInvalidId)
+            failUnbound(desc, unbound); // before any Vulkan object is made for this frame
     } else {
-        planValid_ = false;
+        checkRunnable(graph, *limits_); // before any Vulkan object is made for this frame
+        snapshot_->forget();
         compiler_.compile(
             desc, compileOptions,
             [&](ResourceId, const ResourceDecl& decl, const ResourcePlan& plan) {
@@ -243,30 +246,21 @@ void GraphExecutor::prepare(const RenderGraph& graph, const ExecuteOptions& opti
                 return MemoryRequirements{req.size, req.alignment, req.memoryTypeBits};
             },
             plan_);
-        checkMemoryPlan(desc, plan_, limits);
-        planValid_ = true;
-        planKey_ = key;
+        checkMemoryPlan(desc, plan_, *limits_);
+        snapshot_->save(desc, compileOptions);
+        ++planNumber_;
         ++compiledPlans_;
     }
     FrameSlot& slot = slots_[slotIndex];
-    if (!slot.preparedFor(key)) {
+    if (!slot.preparedFor(planNumber_)) {
         if (slot.prepareTransients(context_, desc, plan_))
             ++allocations_;
-        slot.setPrepared(key);
+        slot.setPrepared(planNumber_);
     }
-    physical_.assign(desc.resources.size(), {});
-    for (ResourceId r = 0; r < desc.resources.size(); ++r) {
-        physical_[r].image = slot.image(r);
-        physical_[r].buffer = slot.buffer(r);
-        if (graph.importedImage(r))
-            physical_[r].image = graph.importedImage(r);
-        if (graph.importedBuffer(r))
-            physical_[r].buffer = graph.importedBuffer(r);
-        const ResourceDecl& decl = desc.resources[r];
-        if (decl.imported && plan_.resources[r].used && !physical_[r].image && !physical_[r].buffer)
-            throw GraphError("render graph: imported resource '" + decl.name +
-                             "' has no Vulkan object to run with");
-    }
+    // The slot's table keeps the transients of its plan; imports (and histories, in
+    // bindHistories) are bound every frame.
+    physical_ = &slot.physical();
+    bindImports(graph, snapshot_->imports(), *physical_);
 }
 
 bool GraphExecutor::readTimings(FrameSlot& slot, bool wait) {

@@ -26,6 +26,9 @@ class Context;
 
 namespace glint::graph {
 
+class PlanSnapshot;  // graph/detail/plan_snapshot.h
+struct DeviceLimits; // graph/detail/executor_checks.h
+
 struct ExecuteOptions {
     bool aliasing = true; // off: every transient resource gets memory of its own (debugging)
 };
@@ -70,7 +73,8 @@ public:
     // stays at the number of slots used (1 with execute() alone).
     uint32_t allocationCount() const { return allocations_; }
     // Whether the last frame reused the previous frame's plan: its declarations and options
-    // had the same planKey(), so nothing was compiled (and the transients stayed).
+    // equalled those of the last compiled frame, field by field, so nothing was compiled or
+    // checked again (and the transients stayed).
     bool planReused() const { return planReused_; }
     // Frames so far that reused the plan / that compiled one.
     uint64_t reusedPlanCount() const { return reusedPlans_; }
@@ -97,8 +101,11 @@ private:
     gpu::Context& context_;
     GraphCompiler compiler_; // keeps its storage: a recompile of a same-shape graph allocates nothing
     CompiledGraph plan_;
-    bool planValid_ = false; // plan_ belongs to planKey_ (false after a compile that threw)
-    uint64_t planKey_ = 0;
+    // The declarations plan_ was compiled from (forgotten while a compile is under way, so
+    // nothing matches after one that threw).
+    std::unique_ptr<PlanSnapshot> snapshot_;
+    std::unique_ptr<DeviceLimits> limits_; // asked once: they do not change
+    uint64_t planNumber_ = 0;              // of plan_, counting compiles: what slots are prepared for
     bool planReused_ = false;
     uint64_t reusedPlans_ = 0;
     uint64_t compiledPlans_ = 0;
@@ -111,7 +118,7 @@ private:
         std::unique_ptr<gpu::Image> image;
     };
     std::vector<Retired> retired_;
-    std::vector<PhysicalResource> physical_;
+    std::vector<PhysicalResource>* physical_ = nullptr; // the table of the last prepared frame's slot
     std::vector<PassTiming> timings_;
     double frameMilliseconds_ = 0.0;
 

@@ -23,8 +23,8 @@ std::string transientSignature(const GraphDesc& desc, const CompiledGraph& plan)
     for (ResourceId r = 0; r < desc.resources.size(); ++r) {
         const ResourcePlan& p = plan.resources[r];
         if (p.used && p.aliasable)
-            signature += describe(desc.resources[r], p) + "@" + std::to_string(p.memoryBlock) + "+" +
-                         std::to_string(p.memoryOffset) + ";";
+            signature += "#" + std::to_string(r) + ":" + describe(desc.resources[r], p) + "@" +
+                         std::to_string(p.memoryBlock) + "+" + std::to_string(p.memoryOffset) + ";";
     }
     return signature;
 }
@@ -76,6 +76,12 @@ gpu::ImageDesc imageDescFor(const ResourceDecl& decl, const ResourcePlan& plan) 
     return d;
 }
 
+void bindImports(const RenderGraph& graph, const std::vector<ResourceId>& imports,
+                 std::vector<PhysicalResource>& physical) {
+    for (const ResourceId r : imports)
+        physical[r] = {graph.importedImage(r), graph.importedBuffer(r)};
+}
+
 FrameSlot::FrameSlot() = default;
 FrameSlot::~FrameSlot() = default;
 FrameSlot::FrameSlot(FrameSlot&&) noexcept = default;
@@ -83,29 +89,37 @@ FrameSlot& FrameSlot::operator=(FrameSlot&&) noexcept = default;
 
 bool FrameSlot::prepareTransients(gpu::Context& context, const GraphDesc& desc, const CompiledGraph& plan) {
     prepared_ = false; // until this preparation has succeeded (it may throw half-way)
+    physical_.assign(desc.resources.size(), {});
     std::string signature = transientSignature(desc, plan);
-    if (signature == signature_)
-        return false;   // same plan as this slot's last frame: keep everything
-    signature_.clear(); // what follows may throw: then nothing here matches any plan
-    images_.clear();
-    buffers_.clear();
-    blocks_.clear();
-    for (const MemoryBlockPlan& b : plan.memory.blocks)
-        blocks_.push_back(context.allocator().allocate(b.size, b.memoryTypeBits, gpu::MemoryUsage::GpuOnly));
-    for (ResourceId r = 0; r < desc.resources.size(); ++r) {
-        const ResourcePlan& p = plan.resources[r];
-        if (!p.used || !p.aliasable)
-            continue;
-        const ResourceDecl& d = desc.resources[r];
-        if (d.kind == ResourceKind::Texture)
-            images_[r] = std::make_unique<gpu::Image>(context, imageDescFor(d, p), blocks_[p.memoryBlock],
-                                                      p.memoryOffset);
-        else
-            buffers_[r] = std::make_unique<gpu::Buffer>(context, d.buffer.size, p.bufferUsage,
-                                                        blocks_[p.memoryBlock], p.memoryOffset);
+    const bool allocate = signature != signature_; // else: same transients, keep everything
+    if (allocate) {
+        signature_.clear(); // what follows may throw: then nothing here matches any plan
+        images_.clear();
+        buffers_.clear();
+        blocks_.clear();
+        for (const MemoryBlockPlan& b : plan.memory.blocks)
+            blocks_.push_back(
+                context.allocator().allocate(b.size, b.memoryTypeBits, gpu::MemoryUsage::GpuOnly));
+        for (ResourceId r = 0; r < desc.resources.size(); ++r) {
+            const ResourcePlan& p = plan.resources[r];
+            if (!p.used || !p.aliasable)
+                continue;
+            const ResourceDecl& d = desc.resources[r];
+            if (d.kind == ResourceKind::Texture)
+                images_.emplace_back(r, std::make_unique<gpu::Image>(context, imageDescFor(d, p),
+                                                                     blocks_[p.memoryBlock], p.memoryOffset));
+            else
+                buffers_.emplace_back(r,
+                                      std::make_unique<gpu::Buffer>(context, d.buffer.size, p.bufferUsage,
+                                                                    blocks_[p.memoryBlock], p.memoryOffset));
+        }
+        signature_ = std::move(signature);
     }
-    signature_ = std::move(signature);
-    return true;
+    for (const auto& [r, image] : images_)
+        physical_[r].image = image.get();
+    for (const auto& [r, buffer] : buffers_)
+        physical_[r].buffer = buffer.get();
+    return allocate;
 }
 
 gpu::GpuTimer& FrameSlot::timer(gpu::Context& context, uint32_t regions) {
@@ -114,16 +128,6 @@ gpu::GpuTimer& FrameSlot::timer(gpu::Context& context, uint32_t regions) {
         timingsPending = false;
     }
     return *timer_;
-}
-
-gpu::Image* FrameSlot::image(ResourceId id) const {
-    auto it = images_.find(id);
-    return it == images_.end() ? nullptr : it->second.get();
-}
-
-gpu::Buffer* FrameSlot::buffer(ResourceId id) const {
-    auto it = buffers_.find(id);
-    return it == buffers_.end() ? nullptr : it->second.get();
 }
 
 } // namespace glint::graph

@@ -11,10 +11,11 @@
 #include "graph/compiled_graph.h"
 #include "graph/graph_desc.h"
 #include "graph/pass_context.h"
+#include "graph/render_graph.h"
 
-#include <map>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace glint::gpu {
@@ -25,6 +26,11 @@ class Context;
 namespace glint::graph {
 
 gpu::ImageDesc imageDescFor(const ResourceDecl& decl, const ResourcePlan& plan);
+
+// Points the entries of `imports` (PlanSnapshot::imports()) at the objects the graph has
+// bound to them this frame; O(imports), no Vulkan call.
+void bindImports(const RenderGraph& graph, const std::vector<ResourceId>& imports,
+                 std::vector<PhysicalResource>& physical);
 
 // The slot's uniform ring: host-visible chunks filled linearly during one frame's
 // recording and rewound when the slot records its next frame (its last one completed).
@@ -50,24 +56,27 @@ public:
     FrameSlot& operator=(FrameSlot&&) noexcept;
 
     // (Re)creates the transient resources when the plan's transient set differs from the
-    // one this slot holds. Never waits: the slot's previous frame has completed by contract.
+    // one this slot holds, and rebuilds physical() for the plan: its transients, every
+    // other entry empty. Never waits: the slot's previous frame has completed by contract.
     // Returns true when it allocated.
     bool prepareTransients(gpu::Context& context, const GraphDesc& desc, const CompiledGraph& plan);
     // A timer with room for `regions` regions (recreated when too small).
     gpu::GpuTimer& timer(gpu::Context& context, uint32_t regions);
     gpu::GpuTimer* existingTimer() const { return timer_.get(); }
 
-    gpu::Image* image(ResourceId id) const;
-    gpu::Buffer* buffer(ResourceId id) const;
+    // Per resource of the plan it was prepared for: the transient's image or buffer. The
+    // executor binds the imports and histories into it every frame (the same entries while
+    // the plan repeats), so a reused plan finds its table ready.
+    std::vector<PhysicalResource>& physical() { return physical_; }
 
     UploadRing& uploads() { return *uploads_; }
 
-    // The planKey() of the plan the transients were last prepared for: a frame with the same
-    // key has the same transients, so it skips even the signature comparison.
-    bool preparedFor(uint64_t key) const { return prepared_ && preparedKey_ == key; }
-    void setPrepared(uint64_t key) {
+    // The executor's number of the plan the slot was last prepared for: a frame with the
+    // same plan has the same transients and table, so it skips even the signature comparison.
+    bool preparedFor(uint64_t plan) const { return prepared_ && preparedPlan_ == plan; }
+    void setPrepared(uint64_t plan) {
         prepared_ = true;
-        preparedKey_ = key;
+        preparedPlan_ = plan;
     }
 
     // Timestamps written by the frame recorded into this slot and not read yet.
@@ -76,10 +85,13 @@ public:
 private:
     std::string signature_;
     bool prepared_ = false;
-    uint64_t preparedKey_ = 0;
+    uint64_t preparedPlan_ = 0;
     std::vector<std::shared_ptr<gpu::MemoryBlock>> blocks_;
-    std::map<ResourceId, std::unique_ptr<gpu::Image>> images_;
-    std::map<ResourceId, std::unique_ptr<gpu::Buffer>> buffers_;
+    // The transients, by resource id (the signature names the ids, so they hold for a plan
+    // with the same signature).
+    std::vector<std::pair<ResourceId, std::unique_ptr<gpu::Image>>> images_;
+    std::vector<std::pair<ResourceId, std::unique_ptr<gpu::Buffer>>> buffers_;
+    std::vector<PhysicalResource> physical_;
     std::unique_ptr<gpu::GpuTimer> timer_;
     std::unique_ptr<UploadRing> uploads_ = std::make_unique<UploadRing>();
 };

@@ -1,7 +1,7 @@
 // RenderGraph::reset(): a graph reused frame after frame declares exactly what a fresh
 // graph would (same declarations, same plan), and its execute callbacks live in the
 // graph's arena: kept until reset, copied with the graph, dropped with a failed setup.
-#include "graph/detail/plan_key.h"
+#include "graph/detail/plan_snapshot.h"
 #include "graph/graph_export.h"
 #include "graph_fixtures.h"
 
@@ -77,12 +77,14 @@ TEST(RenderGraphReuse, AResetGraphDeclaresWhatAFreshGraphDeclares) {
         EXPECT_EQ(reused.desc().passes[p].accesses.size(), fresh.desc().passes[p].accesses.size());
         EXPECT_EQ(reused.desc().passes[p].sideEffect, fresh.desc().passes[p].sideEffect);
     }
-    EXPECT_EQ(planKey(reused.desc(), {}), planKey(fresh.desc(), {}));
+    PlanSnapshot freshFrame; // what the executor compares a frame with
+    freshFrame.save(fresh.desc(), {});
+    EXPECT_TRUE(freshFrame.matches(reused.desc(), {}));
     EXPECT_EQ(planOf(reused), planOf(fresh));
     // A reset to another output size is a different frame.
     reused.reset({32, 18});
     declareFrame(reused, 2);
-    EXPECT_NE(planKey(reused.desc(), {}), planKey(fresh.desc(), {}));
+    EXPECT_FALSE(freshFrame.matches(reused.desc(), {}));
 }
 
 TEST(RenderGraphReuse, ResetForgetsTheLastFramesHandlesAndVersions) {

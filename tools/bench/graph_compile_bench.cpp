@@ -6,7 +6,9 @@
 // (instructions_available = 0 where they are not), and each phase's min / median time.
 #include "counting_allocator.h"
 #include "exit_codes.h"
-#include "graph/detail/plan_key.h"
+#include "graph/detail/executor_checks.h"
+#include "graph/detail/plan_snapshot.h"
+#include "graph/frame_slot.h"
 #include "instruction_counter.h"
 #include "synthetic_graph.h"
 
@@ -141,24 +143,54 @@ void BM_FreshCompile(benchmark::State& state) {
     describe(state, g, passes);
 }
 
-// A frame whose declarations equal the last frame's: the executor's planKey() and the
-// comparison, instead of a compile.
+// A frame whose declarations equal the last compiled frame's: everything GraphExecutor
+// does between "declarations done" and "ready to record" when it reuses the plan. The
+// exact comparison with the saved declarations, the check that every import has a Vulkan
+// object, and the binding of the imports into the slot's table of physical resources (the
+// transients' entries stay from the frame that prepared them); what is left out is the
+// O(1) slot test (a generation number) and recording. The synthetic graph's one import is
+// declared by shape only, so the check finds it unbound (the executor would throw there);
+// the work is the same.
 void BM_PlanReuse(benchmark::State& state) {
     const auto passes = static_cast<uint32_t>(state.range(0));
     const graph::RenderGraph g = bench::syntheticGraph(passes, 4, 42);
-    const uint64_t last = graph::planKey(g.desc(), {});
+    graph::PlanSnapshot last;
+    last.save(g.desc(), {});
+    std::vector<graph::PhysicalResource> physical(g.desc().resources.size());
     const bench::InstructionCounter counter;
     PerCompile count;
     count.instructionsStart = counter.read();
-    uint64_t reused = 0;
+    uint64_t reused = 0, unbound = 0;
     for (auto _ : state) {
-        const uint64_t key = graph::planKey(g.desc(), {});
-        reused += key == last;
+        reused += last.matches(g.desc(), {});
+        unbound += graph::firstUnboundImport(g, last.imports()) != graph::kInvalidId;
+        graph::bindImports(g, last.imports(), physical);
         benchmark::DoNotOptimize(reused);
+        benchmark::DoNotOptimize(physical.data());
     }
     count.report(state, counter);
     describe(state, g, passes);
-    state.counters["reused"] = static_cast<double>(reused) / static_cast<double>(state.iterations());
+    const auto n = static_cast<double>(state.iterations());
+    state.counters["reused"] = static_cast<double>(reused) / n;
+    state.counters["imports"] = static_cast<double>(last.imports().size());
+    state.counters["unbound_imports"] = static_cast<double>(unbound) / n;
+}
+
+// What a frame that compiles adds for the next frame's reuse test: saving its declarations.
+void BM_PlanSave(benchmark::State& state) {
+    const auto passes = static_cast<uint32_t>(state.range(0));
+    const graph::RenderGraph g = bench::syntheticGraph(passes, 4, 42);
+    graph::PlanSnapshot last;
+    last.save(g.desc(), {}); // the first frame sizes the copy
+    const bench::InstructionCounter counter;
+    PerCompile count;
+    count.instructionsStart = counter.read();
+    for (auto _ : state) {
+        last.save(g.desc(), {});
+        benchmark::DoNotOptimize(last);
+    }
+    count.report(state, counter);
+    describe(state, g, passes);
 }
 
 } // namespace
@@ -168,25 +200,35 @@ BENCHMARK(BM_Setup)->Arg(10)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::k
 BENCHMARK(BM_SetupAndCompile)->Arg(10)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_FreshCompile)->Arg(10)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PlanReuse)->Arg(10)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PlanSave)->Arg(10)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
 namespace {
 
 // Profile mode for callgrind or perf, without Google Benchmark's changing iteration counts:
-// `--profile-frames N [--profile-passes P]` declares, compiles and keys the P-pass frame
-// (default 1000) N times on reused storage. Two runs of different N give the steady-state
+// `--profile-frames N [--profile-passes P]` declares and compiles the P-pass frame (default
+// 1000) N times on reused storage, saving each frame's declarations as a compiling frame
+// does and then running the reuse test a reused frame runs (PlanSnapshot::matches,
+// firstUnboundImport, bindImports) on the same declarations. Two runs of different N give the steady-state
 // cost per frame of each phase (scripts/graph-instructions.sh does that).
 int profileFrames(uint32_t frames, uint32_t passes) {
     const bench::SyntheticFrame frame(passes, 4, 42);
     graph::RenderGraph g({1920, 1080});
     graph::GraphCompiler compiler;
     graph::CompiledGraph plan;
-    uint64_t keys = 0;
+    graph::PlanSnapshot last;
+    std::vector<graph::PhysicalResource> physical;
+    uint64_t reused = 0;
     for (uint32_t f = 0; f < frames; ++f) {
         frame.declare(g);
         compiler.compile(g.desc(), {}, bench::syntheticRequirements, plan);
-        keys ^= graph::planKey(g.desc(), {});
+        last.save(g.desc(), {});
+        physical.resize(g.desc().resources.size());
+        reused += last.matches(g.desc(), {});
+        reused += graph::firstUnboundImport(g, last.imports()) != graph::kInvalidId;
+        graph::bindImports(g, last.imports(), physical);
         benchmark::DoNotOptimize(plan);
+        benchmark::DoNotOptimize(physical.data());
     }
-    benchmark::DoNotOptimize(keys);
+    benchmark::DoNotOptimize(reused);
     return glint::cli::kExitOk;
 }
 

@@ -27,7 +27,27 @@ VkDeviceSize estimatedBytes(const ResourceDecl& r, Extent e, uint32_t mips) {
     return texels * texel * std::max(1u, r.texture.layers); // < 2^16 * 2^16 * 2 * 16 * 2^16
 }
 
+bool bound(const RenderGraph& graph, ResourceId import) {
+    return graph.desc().resources[import].kind == ResourceKind::Texture
+               ? graph.importedImage(import) != nullptr
+               : graph.importedBuffer(import) != nullptr;
+}
+
 } // namespace
+
+void failUnbound(const GraphDesc& desc, ResourceId import) {
+    const ResourceDecl& r = desc.resources[import];
+    if (r.kind == ResourceKind::Texture)
+        fail(r, "imported by shape only (no image bound): such a graph can be compiled, not executed");
+    fail(r, "imported without a buffer bound: such a graph can be compiled, not executed");
+}
+
+ResourceId firstUnboundImport(const RenderGraph& graph, const std::vector<ResourceId>& imports) {
+    for (const ResourceId r : imports)
+        if (!bound(graph, r))
+            return r;
+    return kInvalidId;
+}
 
 DeviceLimits deviceLimits(gpu::Context& context) {
     VkPhysicalDeviceMaintenance3Properties maintenance3{
@@ -57,10 +77,8 @@ void checkRunnable(const RenderGraph& graph, const DeviceLimits& limits) {
     const GraphDesc& desc = graph.desc();
     for (ResourceId id = 0; id < desc.resources.size(); ++id) {
         const ResourceDecl& r = desc.resources[id];
-        if (r.imported && r.kind == ResourceKind::Texture && !graph.importedImage(id))
-            fail(r, "imported by shape only (no image bound): such a graph can be compiled, not executed");
-        if (r.imported && r.kind == ResourceKind::Buffer && !graph.importedBuffer(id))
-            fail(r, "imported without a buffer bound: such a graph can be compiled, not executed");
+        if (r.imported && !bound(graph, id))
+            failUnbound(desc, id);
         if (r.kind == ResourceKind::Buffer) {
             if (!r.imported && r.buffer.size > limits.maxMemoryAllocationSize)
                 fail(r, "buffer of " + mib(r.buffer.size) + " exceeds the device's largest allocation (" +

@@ -6,6 +6,8 @@
 #include "graph/compiled_graph.h"
 #include "graph/render_graph.h"
 
+#include <vector>
+
 namespace glint::gpu {
 class Context;
 }
@@ -25,6 +27,12 @@ DeviceLimits deviceLimits(gpu::Context& context);
 // texture extents and layers within the device's image limits; a texture or buffer that
 // could not fit one allocation.
 void checkRunnable(const RenderGraph& graph, const DeviceLimits& limits);
+
+// On a frame that reuses the last plan, whose declarations checkRunnable passed: the one
+// thing that may have changed since, the objects bound to the imports. Returns the first of
+// `imports` with none bound (failUnbound reports it as checkRunnable does), or kInvalidId.
+ResourceId firstUnboundImport(const RenderGraph& graph, const std::vector<ResourceId>& imports);
+[[noreturn]] void failUnbound(const GraphDesc& desc, ResourceId import);
 
 // After compiling, before allocating: every block fits one allocation, all of them the heap.
 void checkMemoryPlan(const GraphDesc& desc, const CompiledGraph& plan, const DeviceLimits& limits);

@@ -1,11 +1,12 @@
-// planKey (issue 13): the executor reuses a plan while the key repeats, so the key must
-// change whenever anything the plan depends on does. Every field of every declaration is
-// changed, one at a time, on a graph with textures, a buffer, an import, a history pair,
-// clears and mip ranges; each change must change the key. (plan_key.cpp's static_asserts
-// on the declaration sizes make a new field fail the build until it is hashed and listed
-// here.)
-#include "graph/detail/plan_key.h"
+// PlanSnapshot (issue 13): the executor reuses a plan while a frame's declarations equal
+// the last compiled frame's, so the comparison must fail whenever anything the plan
+// depends on changes. Every field of every declaration is changed, one at a time, on a
+// graph with textures, a buffer, an import, a history pair, clears and mip ranges; each
+// change must defeat reuse. (plan_snapshot.cpp's static_asserts on the declaration sizes
+// and field lists make a new field fail the build until it is compared and listed here.)
+#include "graph/detail/plan_snapshot.h"
 
+#include <cstring>
 #include <functional>
 #include <gtest/gtest.h>
 #include <string>
@@ -148,35 +149,108 @@ std::vector<Mutation> mutations() {
     return m;
 }
 
-} // namespace
-
-TEST(PlanKey, EqualDeclarationsGiveEqualKeys) {
-    EXPECT_EQ(planKey(baseGraph(), {}), planKey(baseGraph(), {}));
+bool reusable(const GraphDesc& saved, const CompileOptions& savedOptions, const GraphDesc& now,
+              const CompileOptions& nowOptions) {
+    PlanSnapshot snapshot;
+    snapshot.save(saved, savedOptions);
+    return snapshot.matches(now, nowOptions);
 }
 
-TEST(PlanKey, ChangingAnyOneFieldOfAnyDeclarationChangesTheKey) {
-    const uint64_t base = planKey(baseGraph(), {});
-    std::vector<uint64_t> seen{base};
+} // namespace
+
+TEST(PlanSnapshot, EqualDeclarationsMatch) {
+    EXPECT_TRUE(reusable(baseGraph(), {}, baseGraph(), {}));
+    PlanSnapshot snapshot;
+    EXPECT_FALSE(snapshot.matches(baseGraph(), {})) << "nothing saved yet";
+    snapshot.save(baseGraph(), {});
+    EXPECT_TRUE(snapshot.matches(baseGraph(), {}));
+    snapshot.forget();
+    EXPECT_FALSE(snapshot.matches(baseGraph(), {}));
+}
+
+TEST(PlanSnapshot, ChangingAnyOneFieldOfAnyDeclarationDefeatsReuse) {
     const std::vector<Mutation> all = mutations();
     for (const Mutation& m : all) {
         GraphDesc d = baseGraph();
         CompileOptions o;
         m.apply(d, o);
-        const uint64_t key = planKey(d, o);
-        EXPECT_NE(key, base) << m.field << " changed, the key did not";
-        seen.push_back(key);
+        EXPECT_FALSE(reusable(baseGraph(), {}, d, o)) << m.field << " changed, the plan was still reused";
+        EXPECT_FALSE(reusable(d, o, baseGraph(), {}))
+            << m.field << " changed back, the plan was still reused";
+        EXPECT_TRUE(reusable(d, o, d, o)) << m.field;
     }
     // 26 fields x 5 resources, 5 pass-level changes x 2 passes, 6 fields x 6 accesses, the 5 of
     // the one clear value, 5 of the graph and options.
     EXPECT_EQ(all.size(), 26u * 5 + 5 * 2 + 6 * 6 + 5 + 5);
 }
 
-// Names move between neighbouring fields without colliding (a length-prefixed encoding).
-TEST(PlanKey, ShiftingCharactersBetweenNamesChangesTheKey) {
+// Names move between neighbouring fields; long names (kept apart) and short ones differ
+// in any one byte.
+TEST(PlanSnapshot, NamesAreComparedByteForByte) {
     GraphDesc a = baseGraph(), b = baseGraph();
     a.passes[0].name = "ab";
     a.passes[1].name = "c";
     b.passes[0].name = "a";
     b.passes[1].name = "bc";
-    EXPECT_NE(planKey(a, {}), planKey(b, {}));
+    EXPECT_FALSE(reusable(a, {}, b, {}));
+    for (const std::string name :
+         {"", "a", "abc", "abcdefg", "abcdefghijklmnop", "a long name of 27 bytes..."}) {
+        for (std::size_t at = 0; at < name.size(); ++at) {
+            GraphDesc saved = baseGraph(), now = baseGraph();
+            saved.resources[1].name = name;
+            now.resources[1].name = name;
+            EXPECT_TRUE(reusable(saved, {}, now, {})) << name;
+            now.resources[1].name[at] ^= 1;
+            EXPECT_FALSE(reusable(saved, {}, now, {})) << name << ", byte " << at;
+            now = baseGraph();
+            now.passes[1].name = name;
+            saved.passes[1].name = name;
+            now.passes[1].name[at] ^= 0x20;
+            EXPECT_FALSE(reusable(saved, {}, now, {})) << name << ", byte " << at;
+        }
+    }
+}
+
+// The bytes between fields, and a clear value's bytes while it is not engaged, are
+// whatever their last writer left: equal declarations must match whatever those hold.
+TEST(PlanSnapshot, PaddingAndDisengagedClearValuesDoNotDefeatReuse) {
+    GraphDesc saved = baseGraph(), now = baseGraph();
+    auto scribble = [](void* object, std::size_t from, std::size_t to, unsigned char value) {
+        std::memset(static_cast<unsigned char*>(object) + from, value, to - from);
+    };
+    for (ResourceDecl& r : now.resources) {
+        // The gaps of ResourceDecl on this ABI (plan_snapshot.cpp asserts its size).
+        for (auto [from, to] : {std::pair<std::size_t, std::size_t>{68, 72},
+                                {81, 88},
+                                {92, 96},
+                                {116, 120},
+                                {137, 144},
+                                {165, 168},
+                                {172, 176}})
+            scribble(&r, from, to, 0xA5);
+    }
+    for (PassDecl& p : now.passes)
+        for (AccessDecl& a : p.accesses) {
+            scribble(&a, 9, 12, 0x5A);
+            if (!a.clear)
+                scribble(&a, offsetof(AccessDecl, clear), offsetof(AccessDecl, clear) + sizeof(ClearValue),
+                         0x77);
+        }
+    EXPECT_TRUE(reusable(saved, {}, now, {}));
+    EXPECT_TRUE(reusable(now, {}, saved, {}));
+}
+
+// Saving a frame like the last one keeps every buffer: a snapshot of the same shape
+// matches the new declarations exactly and forgets the old ones.
+TEST(PlanSnapshot, SavingAgainReplacesTheLastFrame) {
+    PlanSnapshot snapshot;
+    GraphDesc big = baseGraph();
+    big.passes.push_back(big.passes[1]);
+    big.passes.back().name = "a pass with a name longer than sixteen bytes";
+    snapshot.save(big, {});
+    EXPECT_TRUE(snapshot.matches(big, {}));
+    snapshot.save(baseGraph(), {});
+    EXPECT_FALSE(snapshot.matches(big, {}));
+    EXPECT_TRUE(snapshot.matches(baseGraph(), {}));
+    EXPECT_EQ(snapshot.imports(), std::vector<ResourceId>{2});
 }
