@@ -34,10 +34,12 @@ add_library(glint_engine
   graph/detail/compile_barriers.cpp
   graph/detail/compile_barrier_boundary.cpp
   graph/detail/compile_cull_order.cpp
+  graph/detail/compile_edges.cpp
   graph/detail/compile_lifetimes.cpp
   graph/detail/compile_memory.cpp
   graph/detail/plan_snapshot.cpp
   graph/detail/compile_validate.cpp
+  graph/detail/compile_validate_errors.cpp
   graph/detail/compile_content.cpp
   graph/detail/compile_declarations.cpp
   graph/compiler.cpp

@@ -4,6 +4,8 @@
 #include "graph_fixtures.h"
 #include "plan_checker.h"
 
+#include <algorithm>
+
 using namespace glint::graph;
 using glint::testing::compile;
 using glint::testing::compileError;
@@ -292,9 +294,16 @@ TEST(PlanScale, FanOutIsLinearInEdges) {
             {"reader" + std::to_string(i), PassKind::Compute, {{0, 1, Access::SampledRead}}, true});
     // Plus one later writer: every reader gets a write-after-read edge to it.
     d.passes.push_back({"overwrite", PassKind::Compute, {{0, 1, Access::StorageWrite}}, true});
-    const detail::GraphIndex index = detail::validate(d);
-    EXPECT_EQ(index.versions[0][1].readers.size(), kReaders + 1); // the overwriter keeps content too
-    EXPECT_LE(detail::edgeCount(index.edges), 2u * kReaders + 4u);
+    detail::Workspace ws;
+    detail::validate(d, ws);
+    const auto needsVersion1 =
+        std::count_if(ws.index.accesses.begin(), ws.index.accesses.end(), [](const auto& a) {
+            return a.resource == 0 && a.version == 1 && (a.flags & detail::kAccessNeedsContent);
+        });
+    EXPECT_EQ(needsVersion1, kReaders + 1); // the overwriter keeps content too
+    detail::EdgeLists edges;                // validate() builds none here: every edge goes forward
+    detail::dependencyEdges(d, ws.index, ws, edges);
+    EXPECT_LE(detail::edgeCount(edges), 2u * kReaders + 4u);
     const CompiledGraph c = glint::graph::compileGraph(d, {}, glint::testing::fakeRequirements);
     EXPECT_EQ(c.passes.size(), kReaders + 2);
     EXPECT_EQ(c.passes.front().pass, 0u);

@@ -232,10 +232,12 @@ TEST(GraphProperty, ReusedCompilerAndPlanMatchAFreshCompile) {
 
 // order() builds its edges from validate()'s instead of a second dependencyEdges() pass
 // with the culled passes left out; on every random graph (culled writers between readers
-// and the next surviving writer included) both give the same edge lists.
+// and the next surviving writer included) both give the same edge lists. Where every edge
+// goes to a later-declared pass, order() builds none and takes the survivors in declaration
+// order: then every edge of the fresh build goes forward too, and that is Kahn's order.
 TEST(GraphProperty, OrderEdgesFromValidateEqualAFreshBuildWithCulling) {
     Stats stats;
-    uint32_t withCulling = 0;
+    uint32_t withCulling = 0, backward = 0;
     for (uint32_t seed = 1; seed <= std::min(seedCount(), 3000u); ++seed) {
         const RenderGraph g = randomGraph(seed, stats);
         detail::Workspace ws;
@@ -248,12 +250,22 @@ TEST(GraphProperty, OrderEdgesFromValidateEqualAFreshBuildWithCulling) {
         detail::cull(g.desc(), ws, c.culled);
         detail::order(g.desc(), ws, c.culled, c);
         detail::Workspace scratch;
-        std::vector<std::vector<PassId>> expected;
+        detail::EdgeLists expected;
         detail::dependencyEdges(g.desc(), ws.index, c.culled, scratch, expected);
-        ASSERT_EQ(ws.orderEdges, expected) << "seed " << seed;
+        if (!ws.index.forward) {
+            ASSERT_EQ(ws.orderEdges, expected) << "seed " << seed;
+            ++backward;
+        } else {
+            for (PassId from = 0; from < expected.rows(); ++from)
+                for (const PassId* to = expected.rowBegin(from); to != expected.rowEnd(from); ++to)
+                    ASSERT_LT(from, *to) << "seed " << seed;
+            for (std::size_t i = 1; i < c.passes.size(); ++i)
+                ASSERT_LT(c.passes[i - 1].pass, c.passes[i].pass) << "seed " << seed;
+        }
         withCulling += std::count(c.culled.begin(), c.culled.end(), true) > 0;
     }
     EXPECT_GT(withCulling, 100u);
+    EXPECT_GT(backward, 100u);
 }
 
 // The compiler is reworked for speed (issue 13) under the rule that its outputs stay as

@@ -1,5 +1,5 @@
 // Phase 1a: checks of the declarations themselves, before any version is indexed: names
-// that must be unique, imports whose state or usage contradicts how passes use them.
+// that must be unique, imports whose content state contradicts their layout.
 #include "graph/detail/access_info.h"
 #include "graph/detail/compile_phases.h"
 
@@ -84,21 +84,7 @@ void checkDeclarations(const GraphDesc& desc, Workspace& ws) {
                  ": imported with content in layout UNDEFINED, which discards it at the first use; "
                  "give its initialLayout, or set hasContent = false");
     }
-    // An import's image was created with fixed usage flags: every access must fit them.
-    for (PassId p = 0; p < desc.passes.size(); ++p)
-        for (const AccessDecl& a : desc.passes[p].accesses) {
-            if (a.resource >= desc.resources.size())
-                continue; // reported with the accesses
-            const ResourceDecl& res = desc.resources[a.resource];
-            if (!res.imported || res.kind != ResourceKind::Texture || res.importedImageUsage == 0)
-                continue;
-            const VkImageUsageFlags needed = accessInfo(a.access, desc.passes[p].kind, res.kind).imageUsage;
-            if ((res.importedImageUsage & needed) != needed)
-                fail(passLabel(desc, p) + " " + accessName(a.access) + " of " +
-                     resourceLabel(desc, a.resource) +
-                     ": the imported image was not created with the usage this access needs (missing flags " +
-                     std::to_string(needed & ~res.importedImageUsage) + " of VkImageUsageFlagBits)");
-        }
+    // Whether every access fits an import's usage flags is checked with the accesses.
 }
 
 } // namespace glint::graph::detail

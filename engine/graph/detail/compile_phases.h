@@ -10,13 +10,13 @@
 
 namespace glint::graph::detail {
 
-// Dependency edges between passes into `edges`: producer -> user, and reader -> next
-// writer (WAR), leaving out culled passes.
+// Dependency edges between passes into `edges` (from validate()'s access records):
+// producer -> user, and reader -> next writer (WAR), leaving out culled passes. `ws` is
+// scratch only.
 void dependencyEdges(const GraphDesc& desc, const GraphIndex& index, const std::vector<bool>& culled,
-                     Workspace& ws, std::vector<std::vector<PassId>>& edges);
-// The same with nothing culled (validate()'s build).
-void dependencyEdges(const GraphDesc& desc, const GraphIndex& index, Workspace& ws,
-                     std::vector<std::vector<PassId>>& edges);
+                     Workspace& ws, EdgeLists& edges);
+// The same with nothing culled (validate()'s build when !index.forward).
+void dependencyEdges(const GraphDesc& desc, const GraphIndex& index, Workspace& ws, EdgeLists& edges);
 
 // Whether the access needs the content of the version it names (for the mips it names).
 // Inline: every phase asks it for every access.
@@ -42,18 +42,23 @@ inline uint32_t mipEnd(const AccessDecl& a, uint32_t mips) {
 }
 
 void validate(const GraphDesc& desc, Workspace& ws);
-// A fresh workspace's validate (tests read the index).
-GraphIndex validate(const GraphDesc& desc);
-void checkDeclarations(const GraphDesc& desc, Workspace& ws); // compile_declarations.cpp
-// `facts` as validate() filled them.
-void trackContent(const GraphDesc& desc, const std::vector<ResourceFacts>& facts,
-                  GraphIndex& index); // compile_content.cpp
+// Unique pass and history names, imports' content states (compile_declarations.cpp).
+void checkDeclarations(const GraphDesc& desc, Workspace& ws);
+// Per-mip content of every version from the producers and ws.overwritten, and whether
+// every access finds the content it needs; false: some check failed (compile_content.cpp).
+bool trackContent(const GraphDesc& desc, Workspace& ws);
 bool hasInitialContent(const ResourceDecl& resource);
+// The first error of a graph that validate()'s fast checks rejected, thrown with the message
+// and in the order of the checks as written in compile_validate_errors.cpp.
+[[noreturn]] void reportFirstError(const GraphDesc& desc, const Workspace& ws);
 void cull(const GraphDesc& desc, Workspace& ws, std::vector<bool>& culled);
 // The surviving passes in execution order, into graph.passes (reused in place).
 void order(const GraphDesc& desc, Workspace& ws, const std::vector<bool>& culled, CompiledGraph& graph);
+// order()'s edges between surviving passes when !index.forward: validate()'s edges
+// filtered, plus the write-after-read / write-after-write edges past culled writers.
+void survivorEdges(const GraphDesc& desc, Workspace& ws, const std::vector<bool>& culled);
 // Edge count of a dependency graph (tests bound the compiler's work with it).
-std::size_t edgeCount(const std::vector<std::vector<PassId>>& edges);
+std::size_t edgeCount(const EdgeLists& edges);
 void planLifetimes(const GraphDesc& desc, Workspace& ws, CompiledGraph& graph);
 void planBarriers(const GraphDesc& desc, Workspace& ws, CompiledGraph& graph);
 void planMemory(const GraphDesc& desc, const CompileOptions& options, const RequirementsFn& requirements,

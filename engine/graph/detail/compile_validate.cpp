@@ -1,11 +1,18 @@
-// Phase 1: validate. Builds the version index and rejects graphs that cannot run, with
-// messages that name the pass and the resource.
+// Phase 1: validate. Builds the version index and the per-access records, and rejects
+// graphs that cannot run, with messages that name the pass and the resource.
+//
+// Every frame runs this, so the checks after the declaration checks are cheap detectors
+// over flat arrays (a bit mask per resource for the access kinds its format allows, one
+// record per access); when one fires, reportFirstError() (compile_validate_errors.cpp)
+// runs the checks one by one in their documented order and throws the first failure, so
+// the message and which error comes first do not depend on how this file is arranged.
 #include "gpu/format.h"
 #include "graph/detail/access_info.h"
 #include "graph/detail/compile_phases.h"
 
 #include <algorithm>
-#include <map>
+#include <cmath>
+#include <utility>
 
 namespace glint::graph::detail {
 
@@ -31,119 +38,231 @@ const gpu::FormatInfo* knownFormat(VkFormat format) {
     }
 }
 
-void checkAccessAgainstFormat(const GraphDesc& desc, const Workspace& ws, PassId p, const AccessDecl& a) {
-    const GraphIndex& index = ws.index;
-    const ResourceKind kind = ws.facts[a.resource].kind;
-    // Messages are built only on failure: this runs for every access of every frame.
-    auto where = [&] {
-        return passLabel(desc, p) + " " + accessName(a.access) + " of " + resourceLabel(desc, a.resource);
-    };
-    if (!validFor(a.access, kind))
-        fail(where() + ": access is not valid for a " +
-             (kind == ResourceKind::Texture ? "texture" : "buffer"));
-    if (isAttachment(a.access) && desc.passes[p].kind != PassKind::Graphics)
-        fail(where() + ": attachments need a graphics pass");
-    if (kind != ResourceKind::Texture)
-        return;
-    const gpu::FormatInfo* info = ws.formats[a.resource];
-    if (info == nullptr) {
-        try {
-            info = &gpu::formatInfo(desc.resources[a.resource].texture.format);
-        } catch (const Error& e) {
-            fail(resourceLabel(desc, a.resource) + ": " + e.what());
-        }
-    }
-    auto fmt = [&] { return std::string(info->name); };
-    switch (a.access) {
-    case Access::StorageRead:
-    case Access::StorageWrite:
-    case Access::StorageReadWrite:
-        if (info->depth)
-            fail(where() + ": storage access to depth format " + fmt());
-        if (!info->storageCapable)
-            fail(where() + ": format " + fmt() + " cannot be a storage image");
-        break;
-    case Access::ColorAttachment:
-        if (info->depth)
-            fail(where() + ": color attachment with depth format " + fmt());
-        break;
-    case Access::DepthAttachment:
-    case Access::DepthRead:
-        if (!info->depth)
-            fail(where() + ": depth attachment with color format " + fmt());
-        break;
-    default:
-        break;
-    }
-    const uint32_t mips = index.mips[a.resource];
-    if (a.range.baseMip >= mips ||
-        (a.range.mipCount != kAllMips && a.range.baseMip + a.range.mipCount > mips))
-        fail(where() + ": mip range starting at " + std::to_string(a.range.baseMip) + " exceeds its " +
-             std::to_string(mips) + " mip level(s)");
-    if (isAttachment(a.access) && a.range.mipCount != 1 && mips > 1)
-        fail(where() + ": an attachment must name exactly one mip");
+constexpr uint16_t bit(Access a) {
+    return static_cast<uint16_t>(1u << static_cast<unsigned>(a));
+}
+// An Access value past the enum: validFor() and the format checks let it through.
+constexpr uint16_t kOtherAccess = 1u << 15;
+constexpr uint16_t kAttachmentAccesses =
+    bit(Access::ColorAttachment) | bit(Access::DepthAttachment) | bit(Access::DepthRead);
+constexpr uint16_t kStorageAccesses =
+    bit(Access::StorageRead) | bit(Access::StorageWrite) | bit(Access::StorageReadWrite);
+constexpr uint16_t kBufferAccesses = kStorageAccesses | bit(Access::TransferSrc) | bit(Access::TransferDst) |
+                                     bit(Access::UniformRead) | bit(Access::VertexRead) |
+                                     bit(Access::IndexRead) | bit(Access::IndirectRead) | kOtherAccess;
+static_assert(kAccessCount <= 15);
+
+inline unsigned accessBit(Access a) {
+    const auto v = static_cast<unsigned>(a);
+    return v < kAccessCount ? v : 15;
 }
 
-// Same subresource in two layouts within one pass is impossible to satisfy. Only accesses
-// to one resource can clash, so an access is compared with the earlier accesses of the pass
-// to its resource, mip by mip, and with nothing when there are none (the common case).
-void checkPassConsistency(const GraphDesc& desc, const Workspace& ws, PassId p) {
-    const PassDecl& pass = desc.passes[p];
-    const GraphIndex& index = ws.index;
-    const std::vector<AccessDecl>& accesses = pass.accesses;
-    std::optional<std::pair<Extent, ResourceId>> attachmentExtent;
-    for (std::size_t i = 0; i < accesses.size(); ++i) {
-        const AccessDecl& a = accesses[i];
-        if (ws.facts[a.resource].kind != ResourceKind::Texture)
-            continue;
-        std::size_t firstSame = 0;
-        while (firstSame < i && accesses[firstSame].resource != a.resource)
-            ++firstSame;
-        if (firstSame < i) {
-            const VkImageLayout layout = accessInfo(a.access, pass.kind, ResourceKind::Texture).layout;
-            const uint32_t mips = index.mips[a.resource];
-            for (uint32_t m = a.range.baseMip; m < mipEnd(a, mips); ++m) {
-                // The earliest access naming this mip: every later one either matched its
-                // layout or failed here already.
-                for (std::size_t j = firstSame; j < i; ++j) {
-                    const AccessDecl& b = accesses[j];
-                    if (b.resource != a.resource || m < b.range.baseMip || m >= mipEnd(b, mips))
-                        continue;
-                    if (accessInfo(b.access, pass.kind, ResourceKind::Texture).layout != layout)
-                        fail(passLabel(desc, p) + " uses mip " + std::to_string(m) + " of " +
-                             resourceLabel(desc, a.resource) + " as both " + accessName(b.access) + " and " +
-                             accessName(a.access) + ", which need different image layouts");
-                    break;
+// The accesses checkAccessAgainstFormat() lets through for a texture of this format
+// (none for an unknown format: its first access reports it).
+uint16_t textureAccesses(const gpu::FormatInfo* info) {
+    if (info == nullptr)
+        return 0;
+    uint16_t allowed =
+        bit(Access::SampledRead) | bit(Access::TransferSrc) | bit(Access::TransferDst) | kOtherAccess;
+    if (info->depth)
+        allowed |= bit(Access::DepthAttachment) | bit(Access::DepthRead);
+    else {
+        allowed |= bit(Access::ColorAttachment);
+        if (info->storageCapable)
+            allowed |= kStorageAccesses;
+    }
+    return allowed;
+}
+
+// std::lround for a non-negative product below 2^52, where x - trunc(x) is exact: the same
+// result without the libm call (two per relative texture, every frame).
+inline long roundHalfAway(double x) {
+    if (!(x >= 0.0 && x < 4503599627370496.0))
+        return std::lround(x);
+    const auto t = static_cast<long>(x);
+    return x - static_cast<double>(t) >= 0.5 ? t + 1 : t;
+}
+
+// textureExtent(), with the relative case inline.
+Extent extentOf(const GraphDesc& desc, const ResourceDecl& r) {
+    const TextureSize& s = r.texture.size;
+    if (r.imported || s.mode != TextureSize::Mode::OutputRelative)
+        return textureExtent(desc, r);
+    auto scale = [](uint32_t base, float f) {
+        return std::max(1u, static_cast<uint32_t>(roundHalfAway(static_cast<double>(base) * f)));
+    };
+    return {scale(desc.outputExtent.width, s.scaleX), scale(desc.outputExtent.height, s.scaleY)};
+}
+
+void indexResources(const GraphDesc& desc, Workspace& ws) {
+    GraphIndex& index = ws.index;
+    const std::size_t resourceCount = desc.resources.size();
+    index.extents.assign(resourceCount, Extent{});
+    index.mips.assign(resourceCount, 1);
+    ws.facts.assign(resourceCount, ResourceFacts{});
+    ws.formats.assign(resourceCount, nullptr);
+    ws.allowedAccess.assign(resourceCount, kBufferAccesses);
+    ws.importUsage.assign(resourceCount, 0);
+    for (ResourceId r = 0; r < resourceCount; ++r) {
+        const ResourceDecl& res = desc.resources[r];
+        if (res.kind == ResourceKind::Texture) {
+            // A history pair swaps its two images every frame, so both take the shape of `current`.
+            const ResourceDecl& shape = res.historyOf < resourceCount ? desc.resources[res.historyOf] : res;
+            index.extents[r] = extentOf(desc, shape);
+            index.mips[r] = textureMips(shape, index.extents[r]);
+            ws.formats[r] = knownFormat(res.texture.format);
+            ws.allowedAccess[r] = textureAccesses(ws.formats[r]);
+            if (res.imported)
+                ws.importUsage[r] = res.importedImageUsage;
+        } else if (res.kind != ResourceKind::Buffer) // a hand-built kind: what validFor() allows it
+            ws.allowedAccess[r] =
+                kStorageAccesses | bit(Access::TransferSrc) | bit(Access::TransferDst) | kOtherAccess;
+        if (res.historyOf != kInvalidId &&
+            (res.historyOf >= resourceCount || desc.resources[res.historyOf].kind != ResourceKind::Texture))
+            fail(resourceLabel(desc, r) + ": history of an unknown or non-texture resource");
+        if (res.kind == ResourceKind::Buffer && res.buffer.size == 0 && !res.imported)
+            fail(resourceLabel(desc, r) + ": buffer of size 0");
+        if (res.kind == ResourceKind::Texture && !res.imported) {
+            const Extent e = index.extents[r];
+            if (e.width == 0 || e.height == 0)
+                fail(resourceLabel(desc, r) + ": texture extent is 0");
+        }
+        ws.facts[r] = {
+            res.kind, res.imported, res.hasHistory, res.historyOf != kInvalidId, hasInitialContent(res),
+            false};
+    }
+}
+
+// Two accesses of one pass to the same texture mips in different layouts (records [first, end)).
+bool layoutsClash(const AccessRecord* first, const AccessRecord* end, PassKind kind) {
+    for (const AccessRecord* a = first; a != end; ++a)
+        for (const AccessRecord* b = first; b != a; ++b)
+            if ((a->flags & kAccessTexture) && b->resource == a->resource && a->mipBegin < b->mipEnd &&
+                b->mipBegin < a->mipEnd &&
+                accessInfo(a->access, kind, ResourceKind::Texture).layout !=
+                    accessInfo(b->access, kind, ResourceKind::Texture).layout)
+                return true;
+    return false;
+}
+
+// The version slots, the access records, each version's producer and the mips its write
+// covers. False: some check of reportFirstError() fails (nothing is thrown here).
+bool indexAccesses(const GraphDesc& desc, Workspace& ws) {
+    GraphIndex& index = ws.index;
+    const std::size_t resourceCount = desc.resources.size();
+    const std::size_t passCount = desc.passes.size();
+    // Versions count the writes before them, and each version past 0 needs a write of the
+    // one before, so none can exceed the number of accesses.
+    std::size_t accessCount = 0;
+    for (const PassDecl& pass : desc.passes)
+        accessCount += pass.accesses.size();
+    std::vector<uint32_t>& versionBase = index.versionBase;
+    versionBase.assign(resourceCount + 1, 0);
+    for (const PassDecl& pass : desc.passes)
+        for (const AccessDecl& a : pass.accesses) {
+            if (a.resource >= resourceCount || a.version > accessCount)
+                return false;
+            uint32_t& count = versionBase[a.resource];
+            count = std::max<uint32_t>(count, a.version + (isWrite(a.access) ? 2 : 1));
+        }
+    uint32_t slots = 0;
+    for (ResourceId r = 0; r < resourceCount; ++r)
+        slots += std::exchange(versionBase[r], slots);
+    versionBase[resourceCount] = slots;
+    index.producer.assign(slots, kInvalidId);
+    index.contentBegin.resize(slots);
+    uint32_t contentSize = 0;
+    for (ResourceId r = 0; r < resourceCount; ++r)
+        for (uint32_t s = versionBase[r]; s < versionBase[r + 1]; ++s) {
+            index.contentBegin[s] = contentSize;
+            contentSize += index.mips[r];
+        }
+    index.content.resize(contentSize);
+    ws.overwritten.assign(contentSize, 0);
+    index.accesses.resize(accessCount);
+    index.passBegin.resize(passCount + 1);
+    ws.lastPassOf.assign(resourceCount, kInvalidId);
+
+    AccessRecord* const records = index.accesses.data();
+    AccessRecord* rec = records;
+    for (PassId p = 0; p < passCount; ++p) {
+        const PassDecl& pass = desc.passes[p];
+        index.passBegin[p] = static_cast<uint32_t>(rec - records);
+        const uint16_t passAllowed = pass.kind == PassKind::Graphics ? 0xFFFF : ~kAttachmentAccesses;
+        AccessRecord* const first = rec;
+        bool sameTexture = false; // two accesses of this pass to one texture: compare their layouts
+        bool anyAttachment = false;
+        Extent attachmentExtent;
+        for (const AccessDecl& a : pass.accesses) {
+            const ResourceId r = a.resource;
+            if (!((ws.allowedAccess[r] & passAllowed) >> accessBit(a.access) & 1))
+                return false;
+            const bool attachment = isAttachment(a.access);
+            if (const VkImageUsageFlags usage = ws.importUsage[r]; usage != 0) {
+                const VkImageUsageFlags needed =
+                    accessInfo(a.access, pass.kind, ResourceKind::Texture).imageUsage;
+                if ((usage & needed) != needed)
+                    return false;
+            }
+            const uint32_t mips = index.mips[r];
+            uint32_t begin = a.range.baseMip;
+            uint32_t end;
+            uint8_t flags = 0;
+            if (ws.facts[r].kind == ResourceKind::Texture) {
+                if (begin >= mips || (a.range.mipCount != kAllMips && begin + a.range.mipCount > mips))
+                    return false;
+                if (attachment && a.range.mipCount != 1 && mips > 1)
+                    return false;
+                end = std::max(begin, mipEnd(a, mips)); // a wrapped count names nothing
+                sameTexture |= ws.lastPassOf[r] == p;
+                ws.lastPassOf[r] = p;
+                if (attachment) {
+                    const Extent base = index.extents[r];
+                    const Extent e{std::max(1u, base.width >> begin), std::max(1u, base.height >> begin)};
+                    if (anyAttachment && !(attachmentExtent == e))
+                        return false;
+                    anyAttachment = true;
+                    attachmentExtent = e;
                 }
+                flags |= kAccessTexture;
+            } else {
+                end = std::min(mipEnd(a, 1), 1u); // a buffer has mip 0 only
+                begin = std::min(begin, end);
+            }
+            const bool write = isWrite(a.access);
+            flags |= (write ? kAccessWrite : 0) | (needsContent(a) ? kAccessNeedsContent : 0) |
+                     (readsContent(a) ? kAccessReadsContent : 0) | (attachment ? kAccessAttachment : 0) |
+                     (a.clear ? kAccessClear : 0);
+            const uint32_t slot = versionBase[r] + a.version;
+            *rec++ = {r, a.version, slot, begin, end, a.access, static_cast<uint8_t>(pass.kind), flags};
+            if (write) {
+                PassId& producer = index.producer[slot + 1];
+                if (producer != kInvalidId && producer != p)
+                    return false; // two passes write one version
+                producer = p;
+                uint8_t* covered = ws.overwritten.data() + index.contentBegin[slot];
+                for (uint32_t m = begin; m < end; ++m)
+                    covered[m] = 1;
             }
         }
-        if (isAttachment(a.access)) {
-            const Extent base = index.extents[a.resource];
-            const Extent e{std::max(1u, base.width >> a.range.baseMip),
-                           std::max(1u, base.height >> a.range.baseMip)};
-            if (!attachmentExtent)
-                attachmentExtent = {e, a.resource};
-            else if (!(attachmentExtent->first == e))
-                fail(passLabel(desc, p) + ": attachment " + resourceLabel(desc, a.resource) + " is " +
-                     std::to_string(e.width) + "x" + std::to_string(e.height) + " but " +
-                     resourceLabel(desc, attachmentExtent->second) + " is " +
-                     std::to_string(attachmentExtent->first.width) + "x" +
-                     std::to_string(attachmentExtent->first.height) + "; attachments of one pass must match");
-        }
+        if (sameTexture && layoutsClash(first, rec, pass.kind))
+            return false;
     }
+    index.passBegin[passCount] = static_cast<uint32_t>(accessCount);
+    return true;
 }
 
-std::string describeCycle(const GraphDesc& desc, const std::vector<std::vector<PassId>>& edges,
+std::string describeCycle(const GraphDesc& desc, const EdgeLists& edges,
                           const std::vector<uint8_t>& remaining) {
     // After Kahn's algorithm every remaining pass still has a remaining predecessor (else
     // its in-degree would have reached 0), but it may have no remaining successor (a pass
     // downstream of a cycle). So walk predecessors: the walk must close a real cycle.
     std::vector<PassId> predecessor(desc.passes.size(), kInvalidId);
-    for (PassId from = 0; from < edges.size(); ++from)
+    for (PassId from = 0; from < edges.rows(); ++from)
         if (remaining[from])
-            for (PassId to : edges[from])
-                if (remaining[to] && predecessor[to] == kInvalidId)
-                    predecessor[to] = from;
+            for (const PassId* to = edges.rowBegin(from); to != edges.rowEnd(from); ++to)
+                if (remaining[*to] && predecessor[*to] == kInvalidId)
+                    predecessor[*to] = from;
     PassId node = 0;
     while (!remaining[node])
         ++node;
@@ -165,119 +284,16 @@ std::string describeCycle(const GraphDesc& desc, const std::vector<std::vector<P
     return text + "'" + desc.passes[cycle.front()].name + "'";
 }
 
-} // namespace
-
-void validate(const GraphDesc& desc, Workspace& ws) {
-    if (desc.outputExtent.width == 0 || desc.outputExtent.height == 0)
-        fail("output extent is 0x0");
-    GraphIndex& index = ws.index;
-    const std::size_t resourceCount = desc.resources.size();
-    index.extents.assign(resourceCount, Extent{});
-    index.mips.assign(resourceCount, 1);
-    ws.facts.assign(resourceCount, ResourceFacts{});
-    ws.formats.assign(resourceCount, nullptr);
-    for (ResourceId r = 0; r < resourceCount; ++r) {
-        const ResourceDecl& res = desc.resources[r];
-        if (res.kind == ResourceKind::Texture) {
-            // A history pair swaps its two images every frame, so both take the shape of `current`.
-            const ResourceDecl& shape = res.historyOf < resourceCount ? desc.resources[res.historyOf] : res;
-            index.extents[r] = textureExtent(desc, shape);
-            index.mips[r] = textureMips(shape, index.extents[r]);
-            ws.formats[r] = knownFormat(res.texture.format);
-        }
-        if (res.historyOf != kInvalidId &&
-            (res.historyOf >= resourceCount || desc.resources[res.historyOf].kind != ResourceKind::Texture))
-            fail(resourceLabel(desc, r) + ": history of an unknown or non-texture resource");
-        if (res.kind == ResourceKind::Buffer && res.buffer.size == 0 && !res.imported)
-            fail(resourceLabel(desc, r) + ": buffer of size 0");
-        if (res.kind == ResourceKind::Texture && !res.imported) {
-            const Extent e = index.extents[r];
-            if (e.width == 0 || e.height == 0)
-                fail(resourceLabel(desc, r) + ": texture extent is 0");
-        }
-        ws.facts[r] = {
-            res.kind, res.imported, res.hasHistory, res.historyOf != kInvalidId, hasInitialContent(res),
-            false};
-    }
-    checkDeclarations(desc, ws);
-    for (const OutputDecl& o : desc.outputs) {
-        if (o.resource >= resourceCount)
-            fail("output names an unknown resource id " + std::to_string(o.resource));
-        ws.facts[o.resource].output = true;
-    }
-
-    // Versions count the writes before them, and each version past 0 needs a write of the
-    // one before, so none can exceed the number of accesses; a larger one (a hand-built
-    // desc, 0xFFFFFFFF) would size the version table by it, or wrap version + 1 to 0.
-    std::size_t accessCount = 0;
-    for (const PassDecl& pass : desc.passes)
-        accessCount += pass.accesses.size();
-    // Each resource's version table sized once, before it is filled: the sizes repeat from
-    // frame to frame, so the rows (and their readers, writers, content) keep their storage.
-    ws.versionCount.assign(resourceCount, 0);
-    for (const PassDecl& pass : desc.passes)
-        for (const AccessDecl& a : pass.accesses)
-            if (a.resource < resourceCount && a.version <= accessCount)
-                ws.versionCount[a.resource] =
-                    std::max<uint32_t>(ws.versionCount[a.resource], a.version + (isWrite(a.access) ? 2 : 1));
-    if (index.versions.size() > resourceCount)
-        index.versions.resize(resourceCount);
-    index.versions.resize(resourceCount);
-    for (ResourceId r = 0; r < resourceCount; ++r) {
-        auto& versions = index.versions[r];
-        if (versions.size() > ws.versionCount[r])
-            versions.resize(ws.versionCount[r]);
-        for (VersionUse& v : versions)
-            v.reset();
-        versions.resize(ws.versionCount[r]);
-    }
-    auto use = [&](ResourceId r, uint32_t version) -> VersionUse& { return index.versions[r][version]; };
-    for (PassId p = 0; p < desc.passes.size(); ++p) {
-        const PassDecl& pass = desc.passes[p];
-        for (const AccessDecl& a : pass.accesses) {
-            if (a.resource >= resourceCount)
-                fail(passLabel(desc, p) + " accesses an unknown resource id " + std::to_string(a.resource));
-            if (a.version > accessCount)
-                fail(passLabel(desc, p) + " " + accessName(a.access) + " of " +
-                     resourceLabel(desc, a.resource) + ": version " + std::to_string(a.version) +
-                     " cannot exist (the graph has " + std::to_string(accessCount) +
-                     " access(es), so no chain of writes reaches it)");
-            checkAccessAgainstFormat(desc, ws, p, a);
-            if (isWrite(a.access)) {
-                VersionUse& next = use(a.resource, a.version + 1);
-                if (next.producer != kInvalidId && next.producer != p)
-                    fail(resourceLabel(desc, a.resource) + ": version " + std::to_string(a.version) +
-                         " is written by both " + passLabel(desc, next.producer) + " and " +
-                         passLabel(desc, p) + "; write the handle the first write returned");
-                next.producer = p;
-                VersionUse& overwritten = use(a.resource, a.version);
-                // Passes come in order, so a pass already listed is the last one: O(1), not a
-                // scan (one producer may have 100,000 readers).
-                if (overwritten.overwriters.empty() || overwritten.overwriters.back() != p)
-                    overwritten.overwriters.push_back(p);
-                const uint32_t mips = index.mips[a.resource];
-                overwritten.overwritten.resize(mips, 0);
-                for (uint32_t m = a.range.baseMip; m < mipEnd(a, mips); ++m)
-                    overwritten.overwritten[m] = 1;
-            }
-            if (needsContent(a)) {
-                auto& readers = use(a.resource, a.version).readers;
-                if (readers.empty() || readers.back() != p)
-                    readers.push_back(p);
-            }
-        }
-        checkPassConsistency(desc, ws, p);
-    }
-    trackContent(desc, ws.facts, index);
-    // Cycles. Versioned handles do not prevent them: a pass that reads an old version of
-    // one resource while its producer reads what that pass writes closes a loop.
+// Cycles. Versioned handles do not prevent them: a pass that reads an old version of one
+// resource while its producer reads what that pass writes closes a loop. Only a graph with
+// an edge to an earlier-declared pass can have one.
+void checkCycles(const GraphDesc& desc, Workspace& ws) {
     const std::size_t passCount = desc.passes.size();
-    dependencyEdges(desc, index, ws, index.edges);
-    const auto& edges = index.edges;
+    dependencyEdges(desc, ws.index, ws, ws.index.edges);
+    const EdgeLists& edges = ws.index.edges;
     ws.indegree.assign(passCount, 0);
-    for (const auto& out : edges)
-        for (PassId to : out)
-            ++ws.indegree[to];
+    for (const PassId to : edges.to)
+        ++ws.indegree[to];
     ws.ready.clear();
     for (PassId p = 0; p < passCount; ++p)
         if (ws.indegree[p] == 0)
@@ -289,18 +305,39 @@ void validate(const GraphDesc& desc, Workspace& ws) {
         ws.ready.pop_back();
         ws.remaining[p] = 0;
         ++done;
-        for (PassId to : edges[p])
-            if (--ws.indegree[to] == 0)
-                ws.ready.push_back(to);
+        for (const PassId* to = edges.rowBegin(p); to != edges.rowEnd(p); ++to)
+            if (--ws.indegree[*to] == 0)
+                ws.ready.push_back(*to);
     }
     if (done != passCount)
         fail("cycle detected: " + describeCycle(desc, edges, ws.remaining));
 }
 
-GraphIndex validate(const GraphDesc& desc) {
-    Workspace ws;
-    validate(desc, ws);
-    return std::move(ws.index);
+} // namespace
+
+void validate(const GraphDesc& desc, Workspace& ws) {
+    if (desc.outputExtent.width == 0 || desc.outputExtent.height == 0)
+        fail("output extent is 0x0");
+    indexResources(desc, ws);
+    checkDeclarations(desc, ws);
+    GraphIndex& index = ws.index;
+    index.edges.clear();
+    for (const OutputDecl& o : desc.outputs) {
+        if (o.resource >= desc.resources.size())
+            reportFirstError(desc, ws);
+        ws.facts[o.resource].output = true;
+    }
+    if (!indexAccesses(desc, ws) || !trackContent(desc, ws))
+        reportFirstError(desc, ws);
+    for (const OutputDecl& o : desc.outputs) {
+        bool written = false;
+        for (uint32_t s = index.versionBase[o.resource]; s < index.versionBase[o.resource + 1]; ++s)
+            written |= index.producer[s] != kInvalidId;
+        if (!written)
+            reportFirstError(desc, ws);
+    }
+    if (!index.forward)
+        checkCycles(desc, ws);
 }
 
 } // namespace glint::graph::detail

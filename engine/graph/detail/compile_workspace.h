@@ -18,39 +18,76 @@ struct AccessInfo;
 
 namespace glint::graph::detail {
 
-// Who produces, reads and overwrites each version of each resource.
-struct VersionUse {
-    PassId producer = kInvalidId;
-    std::vector<PassId> readers;     // passes that need this version's content
-    std::vector<PassId> overwriters; // passes that write it, making the next version
-    // Per mip (one entry for a buffer): the pass whose write this version holds there;
-    // kInvalidId: the resource's initial content. A write covers only the mips it names,
-    // so the other mips keep an older producer (a clear of mip 1 keeps mip 0's writer).
-    std::vector<PassId> content;
-    std::vector<uint8_t> overwritten; // per mip: whether the write of this version covers it
-
-    // `content` keeps its size: trackContent() writes every entry of every version before
-    // anything reads it, and a size that repeats from frame to frame costs no resize call.
-    void reset() {
-        producer = kInvalidId;
-        readers.clear();
-        overwriters.clear();
-        overwritten.clear();
-    }
+// One record per declared access, in declaration order: pass p's records are
+// index.accesses[index.passBegin[p] .. index.passBegin[p + 1]). validate() builds them once
+// (for a graph that passes), so the later phases read 24 dense bytes per access instead of
+// re-deriving kind, flags and mip range from AccessDecl, ResourceFacts and the mip counts.
+enum AccessFlag : uint8_t {
+    kAccessWrite = 1,        // isWrite(): makes version + 1
+    kAccessNeedsContent = 2, // needsContent(): reads the content of `version`
+    kAccessReadsContent = 4, // readsContent(): missing content is an error, not "keep what is there"
+    kAccessTexture = 8,      // the resource is a texture (else a buffer)
+    kAccessAttachment = 16,  // isAttachment()
+    kAccessClear = 32,       // an attachment with a clear value
 };
 
+struct AccessRecord {
+    ResourceId resource;
+    uint32_t version;  // as declared: the version read, or overwritten by a write
+    uint32_t slot;     // (resource, version) in the per-version arrays: versionBase[resource] + version
+    uint32_t mipBegin; // the mips named, resolved: [mipBegin, mipEnd), within the resource's
+    uint32_t mipEnd;   // mips (empty when none; a buffer has mip 0 only)
+    Access access;
+    uint8_t passKind; // the pass's PassKind
+    uint8_t flags;    // AccessFlag bits
+    uint8_t unused = 0;
+    PassKind pass() const { return static_cast<PassKind>(passKind); }
+};
+static_assert(sizeof(AccessRecord) == 24);
+
+// Dependency edges, compressed rows: the passes after `from` are
+// to[begin[from] .. begin[from + 1]), ascending, no duplicates.
+struct EdgeLists {
+    std::vector<uint32_t> begin; // passes + 1 entries
+    std::vector<PassId> to;
+    std::size_t rows() const { return begin.empty() ? 0 : begin.size() - 1; }
+    const PassId* rowBegin(PassId from) const { return to.data() + begin[from]; }
+    const PassId* rowEnd(PassId from) const { return to.data() + begin[from + 1]; }
+    void clear() {
+        begin.clear();
+        to.clear();
+    }
+    bool operator==(const EdgeLists&) const = default;
+};
+
+// What validate() knows about a graph that passed, in flat arrays that keep their capacity
+// from frame to frame (no vector per resource or version). A version's arrays are indexed
+// by its slot, versionBase[resource] + version.
 struct GraphIndex {
-    std::vector<std::vector<VersionUse>> versions; // [resource][version]
-    std::vector<std::vector<PassId>> edges;        // dependencyEdges() of all passes
-    std::vector<Extent> extents;                   // per texture, as created
-    std::vector<uint32_t> mips;                    // per texture, as created
+    std::vector<Extent> extents; // per texture, as created
+    std::vector<uint32_t> mips;  // per resource, as created (1 for a buffer)
+    std::vector<uint32_t>
+        versionBase; // per resource + 1: resource r's slots are [versionBase[r], versionBase[r + 1])
+    std::vector<PassId> producer; // per slot: the pass whose write made the version; kInvalidId: none
+    // Per slot: where the version's per-mip producers start in `content` (mips[resource]
+    // entries; kInvalidId: the resource's initial content). A write covers only the mips it
+    // names, so the other mips keep an older producer (a clear of mip 1 keeps mip 0's writer).
+    std::vector<uint32_t> contentBegin;
+    std::vector<PassId> content;
+    std::vector<AccessRecord> accesses;
+    std::vector<uint32_t> passBegin; // per pass + 1
+    // Whether every dependency edge goes from an earlier-declared pass to a later one. Then
+    // the graph has no cycle and declaration order is the execution order of the survivors,
+    // so `edges` is not built (dependencyEdges() builds it on demand).
+    bool forward = true;
+    EdgeLists edges; // dependencyEdges() of all passes, only when !forward
 };
 
 // The per-mip producers of one version (index.mips[resource] entries; kInvalidId: the
 // resource's initial content). Phases outside validation read content only through this,
 // so the index's layout can change without them.
 inline const PassId* versionContent(const GraphIndex& index, ResourceId resource, uint32_t version) {
-    return index.versions[resource][version].content.data();
+    return index.content.data() + index.contentBegin[index.versionBase[resource] + version];
 }
 
 // Name -> first id that used it, open addressing over views of the declarations' strings
@@ -157,15 +194,22 @@ struct Workspace {
     std::vector<const gpu::FormatInfo*> formats;
     // validate
     NameTable names;
-    std::vector<uint32_t> versionCount;
+    // Per resource: the accesses its format, kind and import allow (bit = Access value, bit
+    // 15 for values past the enum), and the usage an imported image was created with (0: any).
+    std::vector<uint16_t> allowedAccess;
+    std::vector<VkImageUsageFlags> importUsage;
+    std::vector<PassId> lastPassOf;   // per resource: the last pass that named it (same-pass clashes)
+    std::vector<uint8_t> overwritten; // per content entry: the write of that version covers the mip
+    std::vector<PassId> nextWriter;   // per slot: the producer of the next version that has one
     std::vector<uint32_t> indegree;
     std::vector<PassId> ready;
     std::vector<uint8_t> remaining;
     // edges, cull, order
-    std::vector<PassId> nextWriter;
+    std::vector<std::pair<PassId, PassId>> edgePairs;
+    std::vector<PassId> nextSurvivor; // per slot, nextWriter among the passes that survive culling
     std::vector<PassId> work;
     std::vector<uint8_t> kept;
-    std::vector<std::vector<PassId>> orderEdges;
+    EdgeLists orderEdges; // only when !index.forward
     // barriers: one state per buffer, one per mip of a texture, flat (offsets per resource)
     std::vector<uint32_t> stateOffset;
     std::vector<SyncState> states;
@@ -188,14 +232,5 @@ struct Workspace {
     std::vector<StageAccess> waits;
     std::vector<uint8_t> bufferBarrierFound;
 };
-
-// Resizes `rows` to `n` rows, each emptied but keeping its capacity.
-template <class T> void resetRows(std::vector<std::vector<T>>& rows, std::size_t n) {
-    if (rows.size() > n)
-        rows.resize(n); // a smaller graph: the rows past it go (rare; sizes repeat frame to frame)
-    for (auto& row : rows)
-        row.clear();
-    rows.resize(n);
-}
 
 } // namespace glint::graph::detail
