@@ -9,50 +9,63 @@ namespace glint::graph::detail {
 
 void cull(const GraphDesc& desc, Workspace& ws, std::vector<bool>& culled) {
     const GraphIndex& index = ws.index;
+    const std::size_t passCount = desc.passes.size();
+    // Roots (validate() found them): declared side effects, writes that leave the graph
+    // (imports, history for the next frame).
     std::vector<uint8_t>& kept = ws.kept;
-    kept.assign(desc.passes.size(), 0);
+    kept.assign(index.passRoot.begin(), index.passRoot.end());
+    uint8_t* const keptPass = kept.data();
+    const AccessRecord* const records = index.accesses.data();
+    const uint32_t* const passBegin = index.passBegin.data();
+    const uint32_t* const contentBegin = index.contentBegin.data();
+    const PassId* const content = index.content.data();
     std::vector<PassId>& work = ws.work;
     work.clear();
+    // Without a worklist (forward graphs) a pass is kept before its inputs are looked at.
+    const bool sweep = index.forward;
     auto keep = [&](PassId p) {
-        if (p != kInvalidId && !kept[p]) {
-            kept[p] = 1;
-            work.push_back(p);
+        if (p != kInvalidId && !keptPass[p]) {
+            keptPass[p] = 1;
+            if (!sweep)
+                work.push_back(p);
         }
     };
-    // Roots: declared side effects, writes that leave the graph (imports, history for the
-    // next frame) and the producers of declared outputs.
-    for (PassId p = 0; p < desc.passes.size(); ++p) {
-        bool root = desc.passes[p].sideEffect;
-        for (uint32_t i = index.passBegin[p]; i < index.passBegin[p + 1]; ++i) {
-            const AccessRecord& a = index.accesses[i];
-            const ResourceFacts& r = ws.facts[a.resource];
-            root |= (a.flags & kAccessWrite) && (r.imported || r.hasHistory);
-        }
-        if (root)
-            keep(p);
-    }
-    // An output needs the content of every mip of its last version, whoever wrote it.
+    if (!sweep)
+        for (PassId p = 0; p < passCount; ++p)
+            if (keptPass[p])
+                work.push_back(p);
+    // And the producers of declared outputs: an output needs the content of every mip of its
+    // last version, whoever wrote it.
     for (const OutputDecl& o : desc.outputs)
         if (const uint32_t end = index.versionBase[o.resource + 1]; end > index.versionBase[o.resource])
             for (uint32_t m = 0; m < index.mips[o.resource]; ++m)
-                keep(index.content[index.contentBegin[end - 1] + m]);
+                keep(content[contentBegin[end - 1] + m]);
     // Everything a kept pass needs stays. Lifetimes later extend over every kept pass that
     // touches a resource, so the inputs of a side-effect-only pass stay alive until it runs.
-    while (!work.empty()) {
-        const PassId p = work.back();
-        work.pop_back();
-        for (uint32_t i = index.passBegin[p]; i < index.passBegin[p + 1]; ++i) {
-            const AccessRecord& a = index.accesses[i];
-            if (!(a.flags & kAccessNeedsContent))
+    auto keepInputs = [&](PassId p) {
+        for (const AccessRecord* a = records + passBegin[p]; a != records + passBegin[p + 1]; ++a) {
+            if (!(a->flags & kAccessNeedsContent))
                 continue;
-            const PassId* content = index.content.data() + index.contentBegin[a.slot];
-            for (uint32_t m = a.mipBegin; m < a.mipEnd; ++m)
-                keep(content[m]); // per mip: a clear of another mip does not hide its producer
+            const PassId* mipContent = content + contentBegin[a->slot];
+            for (uint32_t m = a->mipBegin; m < a->mipEnd; ++m)
+                keep(mipContent[m]); // per mip: a clear of another mip does not hide its producer
         }
-    }
-    culled.resize(desc.passes.size());
-    for (PassId p = 0; p < desc.passes.size(); ++p)
-        culled[p] = !kept[p];
+    };
+    if (sweep) {
+        // Every producer a pass reads was declared before it (GraphIndex::forward), so one
+        // walk from the last pass back reaches them all.
+        for (PassId p = static_cast<PassId>(passCount); p-- > 0;)
+            if (keptPass[p])
+                keepInputs(p);
+    } else
+        while (!work.empty()) {
+            const PassId p = work.back();
+            work.pop_back();
+            keepInputs(p);
+        }
+    culled.resize(passCount);
+    for (PassId p = 0; p < passCount; ++p)
+        culled[p] = !keptPass[p];
 }
 
 namespace {

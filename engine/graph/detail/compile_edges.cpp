@@ -136,7 +136,8 @@ void survivorEdges(const GraphDesc& desc, Workspace& ws, const std::vector<bool>
             for (const PassId* to = full.rowBegin(p); to != full.rowEnd(p); ++to)
                 if (!culled[*to])
                     pairs.emplace_back(p, *to);
-    const std::vector<PassId>& nextAny = ws.nextWriter; // validate()'s: nothing culled
+    std::vector<PassId>& nextAny = ws.nextWriter; // nothing culled, as in validate()'s edges
+    nextWriters<false>(index, nullptr, nextAny);
     std::vector<PassId>& next = ws.nextSurvivor;
     nextWriters<true>(index, &culled, next);
     auto add = [&](PassId from, PassId to) {

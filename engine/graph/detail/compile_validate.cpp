@@ -103,6 +103,10 @@ void indexResources(const GraphDesc& desc, Workspace& ws) {
     ws.formats.assign(resourceCount, nullptr);
     ws.allowedAccess.assign(resourceCount, kBufferAccesses);
     ws.importUsage.assign(resourceCount, 0);
+    ws.resourceFlags.assign(resourceCount, 0);
+    VkFormat lastFormat = VK_FORMAT_UNDEFINED; // textures of one format come in runs
+    const gpu::FormatInfo* lastInfo = nullptr;
+    bool looked = false;
     for (ResourceId r = 0; r < resourceCount; ++r) {
         const ResourceDecl& res = desc.resources[r];
         if (res.kind == ResourceKind::Texture) {
@@ -110,8 +114,13 @@ void indexResources(const GraphDesc& desc, Workspace& ws) {
             const ResourceDecl& shape = res.historyOf < resourceCount ? desc.resources[res.historyOf] : res;
             index.extents[r] = extentOf(desc, shape);
             index.mips[r] = textureMips(shape, index.extents[r]);
-            ws.formats[r] = knownFormat(res.texture.format);
-            ws.allowedAccess[r] = textureAccesses(ws.formats[r]);
+            if (!looked || res.texture.format != lastFormat) {
+                looked = true;
+                lastFormat = res.texture.format;
+                lastInfo = knownFormat(lastFormat);
+            }
+            ws.formats[r] = lastInfo;
+            ws.allowedAccess[r] = textureAccesses(lastInfo);
             if (res.imported)
                 ws.importUsage[r] = res.importedImageUsage;
         } else if (res.kind != ResourceKind::Buffer) // a hand-built kind: what validFor() allows it
@@ -127,9 +136,13 @@ void indexResources(const GraphDesc& desc, Workspace& ws) {
             if (e.width == 0 || e.height == 0)
                 fail(resourceLabel(desc, r) + ": texture extent is 0");
         }
-        ws.facts[r] = {
-            res.kind, res.imported, res.hasHistory, res.historyOf != kInvalidId, hasInitialContent(res),
-            false};
+        const bool initial = hasInitialContent(res);
+        ws.facts[r] = {res.kind, res.imported, res.hasHistory, res.historyOf != kInvalidId, initial, false};
+        ws.resourceFlags[r] = static_cast<uint8_t>(
+            (res.kind == ResourceKind::Texture ? kResourceTexture : 0) | (initial ? kResourceInitialContent : 0) |
+            (res.imported || res.hasHistory ? kResourceRoot : 0) |
+            (res.kind == ResourceKind::Texture && res.imported && res.importedImageUsage != 0 ? kResourceUsageLimited
+                                                                                              : 0));
     }
 }
 
@@ -145,8 +158,36 @@ bool layoutsClash(const AccessRecord* first, const AccessRecord* end, PassKind k
     return false;
 }
 
-// The version slots, the access records, each version's producer and the mips its write
-// covers. False: some check of reportFirstError() fails (nothing is thrown here).
+// AccessFlag bits of an access kind that do not depend on the version (one table load
+// instead of four comparisons chains per access); kAccessNeedsContent here: always.
+struct AccessClass {
+    uint8_t flags[256];
+    // Needs content only past version 0: 1, a write that keeps the mips it does not name;
+    // 2, an attachment without a clear value.
+    uint8_t keepsIfLater[256];
+};
+AccessClass makeAccessClass() {
+    AccessClass c{};
+    for (unsigned i = 0; i < 256; ++i) {
+        AccessDecl a;
+        a.access = static_cast<Access>(i);
+        const bool write = isWrite(a.access);
+        a.version = 0;
+        const bool atZero = needsContent(a);
+        c.flags[i] = static_cast<uint8_t>((write ? kAccessWrite : 0) | (atZero ? kAccessNeedsContent : 0) |
+                                          (readsContent(a) ? kAccessReadsContent : 0) |
+                                          (isAttachment(a.access) ? kAccessAttachment : 0));
+        a.version = 1;
+        c.keepsIfLater[i] = atZero || !needsContent(a) ? 0 : isAttachment(a.access) ? 2 : 1;
+    }
+    return c;
+}
+const AccessClass kAccessClass = makeAccessClass(); // from the inline predicates, once
+
+// The version slots, the access records, each version's producer, the mips its write
+// covers and the mips reads need. False: some check of reportFirstError() fails (nothing
+// is thrown here). The loops read raw pointers: a store through the uint8_t marks may
+// alias anything, and would make the compiler reload every vector's data per access.
 bool indexAccesses(const GraphDesc& desc, Workspace& ws) {
     GraphIndex& index = ws.index;
     const std::size_t resourceCount = desc.resources.size();
@@ -156,14 +197,14 @@ bool indexAccesses(const GraphDesc& desc, Workspace& ws) {
     std::size_t accessCount = 0;
     for (const PassDecl& pass : desc.passes)
         accessCount += pass.accesses.size();
-    std::vector<uint32_t>& versionBase = index.versionBase;
-    versionBase.assign(resourceCount + 1, 0);
+    index.versionBase.assign(resourceCount + 1, 0);
+    uint32_t* const versionBase = index.versionBase.data();
     for (const PassDecl& pass : desc.passes)
         for (const AccessDecl& a : pass.accesses) {
             if (a.resource >= resourceCount || a.version > accessCount)
                 return false;
-            uint32_t& count = versionBase[a.resource];
-            count = std::max<uint32_t>(count, a.version + (isWrite(a.access) ? 2 : 1));
+            const uint32_t count = a.version + 1 + (kAccessClass.flags[uint8_t(a.access)] & kAccessWrite);
+            versionBase[a.resource] = std::max(versionBase[a.resource], count);
         }
     uint32_t slots = 0;
     for (ResourceId r = 0; r < resourceCount; ++r)
@@ -171,54 +212,74 @@ bool indexAccesses(const GraphDesc& desc, Workspace& ws) {
     versionBase[resourceCount] = slots;
     index.producer.assign(slots, kInvalidId);
     index.contentBegin.resize(slots);
+    ws.lastReader.assign(slots, 0);
+    const uint32_t* const mips = index.mips.data();
     uint32_t contentSize = 0;
-    for (ResourceId r = 0; r < resourceCount; ++r)
-        for (uint32_t s = versionBase[r]; s < versionBase[r + 1]; ++s) {
-            index.contentBegin[s] = contentSize;
-            contentSize += index.mips[r];
-        }
+    {
+        uint32_t* const contentBegin = index.contentBegin.data();
+        for (ResourceId r = 0; r < resourceCount; ++r)
+            for (uint32_t s = versionBase[r]; s < versionBase[r + 1]; ++s) {
+                contentBegin[s] = contentSize;
+                contentSize += mips[r];
+            }
+    }
     index.content.resize(contentSize);
-    ws.overwritten.assign(contentSize, 0);
+    ws.mipMarks.assign(contentSize, 0);
     index.accesses.resize(accessCount);
     index.passBegin.resize(passCount + 1);
+    index.passRoot.resize(passCount);
     ws.lastPassOf.assign(resourceCount, kInvalidId);
 
+    const uint16_t* const allowedAccess = ws.allowedAccess.data();
+    const uint8_t* const resourceFlags = ws.resourceFlags.data();
+    const Extent* const extents = index.extents.data();
+    const uint32_t* const contentBegin = index.contentBegin.data();
+    PassId* const producer = index.producer.data();
+    uint32_t* const lastReader = ws.lastReader.data();
+    uint8_t* const marks = ws.mipMarks.data();
+    PassId* const lastPassOf = ws.lastPassOf.data();
+    uint32_t* const passBegin = index.passBegin.data();
+    uint8_t* const passRoot = index.passRoot.data();
     AccessRecord* const records = index.accesses.data();
     AccessRecord* rec = records;
+    bool forward = true;
     for (PassId p = 0; p < passCount; ++p) {
         const PassDecl& pass = desc.passes[p];
-        index.passBegin[p] = static_cast<uint32_t>(rec - records);
+        passBegin[p] = static_cast<uint32_t>(rec - records);
         const uint16_t passAllowed = pass.kind == PassKind::Graphics ? 0xFFFF : ~kAttachmentAccesses;
         AccessRecord* const first = rec;
+        bool root = pass.sideEffect;
         bool sameTexture = false; // two accesses of this pass to one texture: compare their layouts
         bool anyAttachment = false;
         Extent attachmentExtent;
         for (const AccessDecl& a : pass.accesses) {
             const ResourceId r = a.resource;
-            if (!((ws.allowedAccess[r] & passAllowed) >> accessBit(a.access) & 1))
+            if (!((allowedAccess[r] & passAllowed) >> accessBit(a.access) & 1))
                 return false;
-            const bool attachment = isAttachment(a.access);
-            if (const VkImageUsageFlags usage = ws.importUsage[r]; usage != 0) {
-                const VkImageUsageFlags needed =
-                    accessInfo(a.access, pass.kind, ResourceKind::Texture).imageUsage;
+            const uint8_t res = resourceFlags[r];
+            uint8_t flags = kAccessClass.flags[uint8_t(a.access)];
+            if (const uint8_t keeps = kAccessClass.keepsIfLater[uint8_t(a.access)];
+                a.version > 0 && (keeps == 1 || (keeps == 2 && !a.clear)))
+                flags |= kAccessNeedsContent;
+            if (res & kResourceUsageLimited) {
+                const VkImageUsageFlags usage = ws.importUsage[r];
+                const VkImageUsageFlags needed = accessInfo(a.access, pass.kind, ResourceKind::Texture).imageUsage;
                 if ((usage & needed) != needed)
                     return false;
             }
-            const uint32_t mips = index.mips[r];
             uint32_t begin = a.range.baseMip;
             uint32_t end;
-            uint8_t flags = 0;
-            if (ws.facts[r].kind == ResourceKind::Texture) {
-                if (begin >= mips || (a.range.mipCount != kAllMips && begin + a.range.mipCount > mips))
+            if (res & kResourceTexture) {
+                const uint32_t count = mips[r];
+                if (begin >= count || (a.range.mipCount != kAllMips && begin + a.range.mipCount > count))
                     return false;
-                if (attachment && a.range.mipCount != 1 && mips > 1)
-                    return false;
-                end = std::max(begin, mipEnd(a, mips)); // a wrapped count names nothing
-                sameTexture |= ws.lastPassOf[r] == p;
-                ws.lastPassOf[r] = p;
-                if (attachment) {
-                    const Extent base = index.extents[r];
-                    const Extent e{std::max(1u, base.width >> begin), std::max(1u, base.height >> begin)};
+                end = std::max(begin, mipEnd(a, count)); // a wrapped count names nothing
+                sameTexture |= lastPassOf[r] == p;
+                lastPassOf[r] = p;
+                if (flags & kAccessAttachment) {
+                    if (a.range.mipCount != 1 && count > 1)
+                        return false;
+                    const Extent e{std::max(1u, extents[r].width >> begin), std::max(1u, extents[r].height >> begin)};
                     if (anyAttachment && !(attachmentExtent == e))
                         return false;
                     anyAttachment = true;
@@ -229,26 +290,41 @@ bool indexAccesses(const GraphDesc& desc, Workspace& ws) {
                 end = std::min(mipEnd(a, 1), 1u); // a buffer has mip 0 only
                 begin = std::min(begin, end);
             }
-            const bool write = isWrite(a.access);
-            flags |= (write ? kAccessWrite : 0) | (needsContent(a) ? kAccessNeedsContent : 0) |
-                     (readsContent(a) ? kAccessReadsContent : 0) | (attachment ? kAccessAttachment : 0) |
-                     (a.clear ? kAccessClear : 0);
+            if (a.clear)
+                flags |= kAccessClear;
             const uint32_t slot = versionBase[r] + a.version;
-            *rec++ = {r, a.version, slot, begin, end, a.access, static_cast<uint8_t>(pass.kind), flags};
-            if (write) {
-                PassId& producer = index.producer[slot + 1];
-                if (producer != kInvalidId && producer != p)
-                    return false; // two passes write one version
-                producer = p;
-                uint8_t* covered = ws.overwritten.data() + index.contentBegin[slot];
+            *rec++ = {r, a.version, slot, begin, end, a.access, static_cast<uint8_t>(pass.kind), flags, 0};
+            if (flags & kAccessWrite) {
+                PassId& made = producer[slot + 1];
+                // Two passes write one version, or this pass already read what it writes.
+                if ((made != kInvalidId && made != p) || lastReader[slot + 1] == p + 1)
+                    return false;
+                made = p;
+                root |= (res & kResourceRoot) != 0;
+                uint8_t* mark = marks + contentBegin[slot];
                 for (uint32_t m = begin; m < end; ++m)
-                    covered[m] = 1;
+                    mark[m] |= kMipCovered;
+            }
+            if (flags & kAccessNeedsContent) {
+                const PassId made = producer[slot];
+                if (made == p)
+                    return false; // the pass reads its own output
+                // Read after write from a later-declared pass (or from nobody, an error below).
+                forward &= a.version == 0 || made != kInvalidId;
+                lastReader[slot] = p + 1;
+                if ((flags & kAccessReadsContent) && !(res & kResourceInitialContent)) {
+                    uint8_t* mark = marks + contentBegin[slot];
+                    for (uint32_t m = begin; m < end; ++m)
+                        mark[m] |= kMipMustExist;
+                }
             }
         }
+        passRoot[p] = root;
         if (sameTexture && layoutsClash(first, rec, pass.kind))
             return false;
     }
-    index.passBegin[passCount] = static_cast<uint32_t>(accessCount);
+    passBegin[passCount] = static_cast<uint32_t>(accessCount);
+    index.forward = forward;
     return true;
 }
 

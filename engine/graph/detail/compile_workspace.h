@@ -31,6 +31,15 @@ enum AccessFlag : uint8_t {
     kAccessClear = 32,       // an attachment with a clear value
 };
 
+// Per resource, for validate()'s access loop (Workspace::resourceFlags).
+enum ResourceFlag : uint8_t {
+    kResourceTexture = 1,
+    kResourceInitialContent = 2, // hasInitialContent()
+    kResourceRoot = 4,           // imported or with history: a write to it keeps its pass
+    kResourceUsageLimited = 8,   // an imported texture with known usage flags
+};
+enum MipMark : uint8_t { kMipCovered = 1, kMipMustExist = 2 };
+
 struct AccessRecord {
     ResourceId resource;
     uint32_t version;  // as declared: the version read, or overwritten by a write
@@ -76,6 +85,8 @@ struct GraphIndex {
     std::vector<PassId> content;
     std::vector<AccessRecord> accesses;
     std::vector<uint32_t> passBegin; // per pass + 1
+    // Per pass: never culled (a declared side effect, or a write to an import or a history).
+    std::vector<uint8_t> passRoot;
     // Whether every dependency edge goes from an earlier-declared pass to a later one. Then
     // the graph has no cycle and declaration order is the execution order of the survivors,
     // so `edges` is not built (dependencyEdges() builds it on demand).
@@ -198,15 +209,19 @@ struct Workspace {
     // 15 for values past the enum), and the usage an imported image was created with (0: any).
     std::vector<uint16_t> allowedAccess;
     std::vector<VkImageUsageFlags> importUsage;
-    std::vector<PassId> lastPassOf;   // per resource: the last pass that named it (same-pass clashes)
-    std::vector<uint8_t> overwritten; // per content entry: the write of that version covers the mip
-    std::vector<PassId> nextWriter;   // per slot: the producer of the next version that has one
+    std::vector<uint8_t> resourceFlags; // per resource: ResourceFlag bits, the facts the access loop needs
+    std::vector<PassId> lastPassOf;     // per resource: the last pass that named it (same-pass clashes)
+    // Per content entry (version, mip): kMipCovered, the write of that version covers the
+    // mip; kMipMustExist, a pass reads it and missing content is an error.
+    std::vector<uint8_t> mipMarks;
+    std::vector<uint32_t> lastReader; // per slot: 1 + the last pass that needs its content; 0: none
     std::vector<uint32_t> indegree;
     std::vector<PassId> ready;
     std::vector<uint8_t> remaining;
     // edges, cull, order
     std::vector<std::pair<PassId, PassId>> edgePairs;
-    std::vector<PassId> nextSurvivor; // per slot, nextWriter among the passes that survive culling
+    std::vector<PassId> nextWriter;   // per slot: the producer of the next version that has one
+    std::vector<PassId> nextSurvivor; // the same among the passes that survive culling
     std::vector<PassId> work;
     std::vector<uint8_t> kept;
     EdgeLists orderEdges; // only when !index.forward
