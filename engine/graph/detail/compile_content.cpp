@@ -11,21 +11,44 @@ bool hasInitialContent(const ResourceDecl& r) {
     return (r.imported && r.importedState.hasContent) || r.historyOf != kInvalidId;
 }
 
-// One walk per resource over its versions (consecutive slots, consecutive content rows):
-// each row from the one before and the mips the write of that version covered. On the way,
-// the rest of GraphIndex::forward: each version's writer -> the next writer, and each
-// reader -> the next writer, go to later-declared passes (validate()'s access loop checked
-// producer -> reader; the per-mip producers are older producers of the chain, so they come
-// before the reader's version producer whenever the chain goes forward).
+// validate()'s access loop computes the content itself while every write comes after the
+// write of the version it overwrites; otherwise it calls this. From the records: the mips
+// each version's write covers, the last reader of each version and the mips reads need;
+// then one walk per resource over its versions (consecutive slots, consecutive content
+// rows), each row from the one before. On the way, GraphIndex::forward: producer -> reader,
+// each version's writer -> the next writer, and each reader -> the next writer go to
+// later-declared passes (the per-mip producers are older producers of the chain, so they
+// come before the reader's version producer whenever the chain goes forward).
 bool trackContent(const GraphDesc& desc, Workspace& ws) {
     GraphIndex& index = ws.index;
+    const std::size_t slots = index.contentBegin.size();
+    ws.lastReader.assign(slots, 0);
+    ws.mipMarks.assign(index.content.size(), 0);
     const PassId* const producer = index.producer.data();
     const uint32_t* const versionBase = index.versionBase.data();
     const uint32_t* const contentBegin = index.contentBegin.data();
-    const uint32_t* const lastReader = ws.lastReader.data();
-    const uint8_t* const marks = ws.mipMarks.data();
+    uint32_t* const lastReader = ws.lastReader.data();
+    uint8_t* const marks = ws.mipMarks.data();
     PassId* const content = index.content.data();
-    bool forward = index.forward;
+    bool forward = true;
+    const AccessRecord* rec = index.accesses.data();
+    for (PassId p = 0; p < desc.passes.size(); ++p)
+        for (const AccessRecord* end = index.accesses.data() + index.passBegin[p + 1]; rec != end; ++rec) {
+            uint8_t* const mark = marks + contentBegin[rec->slot];
+            if (rec->flags & kAccessWrite)
+                for (uint32_t m = rec->mipBegin; m < rec->mipEnd; ++m)
+                    mark[m] |= kMipCovered;
+            if (!(rec->flags & kAccessNeedsContent))
+                continue;
+            const PassId made = producer[rec->slot];
+            if ((rec->version > 0 && made == kInvalidId) || made == p)
+                return false; // nobody writes the version, or the pass reads its own output
+            forward &= made == kInvalidId || made < p;
+            lastReader[rec->slot] = p + 1;
+            if ((rec->flags & kAccessReadsContent) && !(ws.resourceFlags[rec->resource] & kResourceInitialContent))
+                for (uint32_t m = rec->mipBegin; m < rec->mipEnd; ++m)
+                    mark[m] |= kMipMustExist;
+        }
     for (ResourceId r = 0; r < desc.resources.size(); ++r) {
         const uint32_t base = versionBase[r];
         const uint32_t end = versionBase[r + 1];

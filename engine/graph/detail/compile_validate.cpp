@@ -184,11 +184,14 @@ AccessClass makeAccessClass() {
 }
 const AccessClass kAccessClass = makeAccessClass(); // from the inline predicates, once
 
-// The version slots, the access records, each version's producer, the mips its write
-// covers and the mips reads need. False: some check of reportFirstError() fails (nothing
-// is thrown here). The loops read raw pointers: a store through the uint8_t marks may
-// alias anything, and would make the compiler reload every vector's data per access.
-bool indexAccesses(const GraphDesc& desc, Workspace& ws) {
+// The version slots, the access records, each version's producer and, while the writes
+// come in version order (the usual case), each version's per-mip content and the reads'
+// content checks on the way. False: some check of reportFirstError() fails (nothing is
+// thrown here). `contentDone` false: a write came before the write of the version it
+// overwrites, so trackContent() must compute and check the content from the records. The
+// loops read raw pointers: a store through a uint8_t may alias anything, and would make the
+// compiler reload every vector's data per access.
+bool indexAccesses(const GraphDesc& desc, Workspace& ws, bool& contentDone) {
     GraphIndex& index = ws.index;
     const std::size_t resourceCount = desc.resources.size();
     const std::size_t passCount = desc.passes.size();
@@ -210,9 +213,10 @@ bool indexAccesses(const GraphDesc& desc, Workspace& ws) {
     for (ResourceId r = 0; r < resourceCount; ++r)
         slots += std::exchange(versionBase[r], slots);
     versionBase[resourceCount] = slots;
-    index.producer.assign(slots, kInvalidId);
+    // One more: the slot after a resource's last version is the next resource's version 0
+    // or this sentinel, never produced, so "was the next version written" needs no bound.
+    index.producer.assign(slots + 1, kInvalidId);
     index.contentBegin.resize(slots);
-    ws.lastReader.assign(slots, 0);
     const uint32_t* const mips = index.mips.data();
     uint32_t contentSize = 0;
     {
@@ -223,8 +227,7 @@ bool indexAccesses(const GraphDesc& desc, Workspace& ws) {
                 contentSize += mips[r];
             }
     }
-    index.content.resize(contentSize);
-    ws.mipMarks.assign(contentSize, 0);
+    index.content.assign(contentSize, kInvalidId); // version 0: the initial content
     index.accesses.resize(accessCount);
     index.passBegin.resize(passCount + 1);
     index.passRoot.resize(passCount);
@@ -235,14 +238,14 @@ bool indexAccesses(const GraphDesc& desc, Workspace& ws) {
     const Extent* const extents = index.extents.data();
     const uint32_t* const contentBegin = index.contentBegin.data();
     PassId* const producer = index.producer.data();
-    uint32_t* const lastReader = ws.lastReader.data();
-    uint8_t* const marks = ws.mipMarks.data();
+    PassId* const content = index.content.data();
     PassId* const lastPassOf = ws.lastPassOf.data();
     uint32_t* const passBegin = index.passBegin.data();
     uint8_t* const passRoot = index.passRoot.data();
     AccessRecord* const records = index.accesses.data();
     AccessRecord* rec = records;
-    bool forward = true;
+    bool forward = true; // meaningful while `inOrder`
+    bool inOrder = true;
     for (PassId p = 0; p < passCount; ++p) {
         const PassDecl& pass = desc.passes[p];
         passBegin[p] = static_cast<uint32_t>(rec - records);
@@ -294,29 +297,42 @@ bool indexAccesses(const GraphDesc& desc, Workspace& ws) {
                 flags |= kAccessClear;
             const uint32_t slot = versionBase[r] + a.version;
             *rec++ = {r, a.version, slot, begin, end, a.access, static_cast<uint8_t>(pass.kind), flags, 0};
-            if (flags & kAccessWrite) {
-                PassId& made = producer[slot + 1];
-                // Two passes write one version, or this pass already read what it writes.
-                if ((made != kInvalidId && made != p) || lastReader[slot + 1] == p + 1)
-                    return false;
-                made = p;
-                root |= (res & kResourceRoot) != 0;
-                uint8_t* mark = marks + contentBegin[slot];
-                for (uint32_t m = begin; m < end; ++m)
-                    mark[m] |= kMipCovered;
-            }
             if (flags & kAccessNeedsContent) {
                 const PassId made = producer[slot];
                 if (made == p)
                     return false; // the pass reads its own output
-                // Read after write from a later-declared pass (or from nobody, an error below).
-                forward &= a.version == 0 || made != kInvalidId;
-                lastReader[slot] = p + 1;
-                if ((flags & kAccessReadsContent) && !(res & kResourceInitialContent)) {
-                    uint8_t* mark = marks + contentBegin[slot];
+                if (a.version > 0 && made == kInvalidId)
+                    inOrder = false; // written by a later-declared pass (or by none: an error)
+                // Read after write from an earlier pass; the version not yet overwritten by
+                // another earlier pass (write after read would go backwards).
+                const PassId overwriter = producer[slot + 1];
+                forward &= overwriter == kInvalidId || overwriter == p;
+                if (inOrder && (flags & kAccessReadsContent) && !(res & kResourceInitialContent)) {
+                    const PassId* mipContent = content + contentBegin[slot];
                     for (uint32_t m = begin; m < end; ++m)
-                        mark[m] |= kMipMustExist;
+                        if (mipContent[m] == kInvalidId)
+                            return false; // a read of content no earlier pass wrote
                 }
+            }
+            if (flags & kAccessWrite) {
+                PassId& made = producer[slot + 1];
+                if (made != kInvalidId && made != p)
+                    return false; // two passes write one version
+                PassId* const next = content + contentBegin[slot + 1];
+                if (made == kInvalidId) {
+                    made = p;
+                    const PassId before = producer[slot];
+                    // The content this write keeps is final only if the version it overwrites
+                    // was written by an earlier pass (version 0: the initial content).
+                    if (a.version > 0 && (before == kInvalidId || before == p))
+                        inOrder = false;
+                    const PassId* const kept = content + contentBegin[slot];
+                    for (uint32_t m = 0; m < mips[r]; ++m)
+                        next[m] = kept[m];
+                }
+                for (uint32_t m = begin; m < end; ++m)
+                    next[m] = p;
+                root |= (res & kResourceRoot) != 0;
             }
         }
         passRoot[p] = root;
@@ -325,6 +341,7 @@ bool indexAccesses(const GraphDesc& desc, Workspace& ws) {
     }
     passBegin[passCount] = static_cast<uint32_t>(accessCount);
     index.forward = forward;
+    contentDone = inOrder;
     return true;
 }
 
@@ -403,7 +420,8 @@ void validate(const GraphDesc& desc, Workspace& ws) {
             reportFirstError(desc, ws);
         ws.facts[o.resource].output = true;
     }
-    if (!indexAccesses(desc, ws) || !trackContent(desc, ws))
+    bool contentDone = false;
+    if (!indexAccesses(desc, ws, contentDone) || (!contentDone && !trackContent(desc, ws)))
         reportFirstError(desc, ws);
     for (const OutputDecl& o : desc.outputs) {
         bool written = false;
