@@ -43,7 +43,10 @@ void NameTable::reset(std::size_t names) {
     std::size_t capacity = 16;
     while (capacity < names * 2)
         capacity *= 2;
-    slots_.assign(capacity, Slot{});
+    if (slots_.size() != capacity || ++generation_ == 0) {
+        slots_.assign(capacity, Slot{});
+        generation_ = 1;
+    }
     mask_ = capacity - 1;
 }
 
@@ -52,8 +55,8 @@ uint32_t NameTable::insert(std::string_view name, uint32_t id) {
     const auto hash32 = static_cast<uint32_t>(hash >> 32);
     for (std::size_t i = hash & mask_;; i = (i + 1) & mask_) {
         Slot& slot = slots_[i];
-        if (slot.id == kInvalidId) {
-            slot = {name, id, hash32};
+        if (slot.generation != generation_) {
+            slot = {name, id, hash32, generation_};
             return kInvalidId;
         }
         if (slot.hash == hash32 && slot.key == name)
@@ -69,13 +72,13 @@ void checkDeclarations(const GraphDesc& desc, Workspace& ws) {
             fail("two passes are named '" + desc.passes[p].name + "' (passes " + std::to_string(first) +
                  " and " + std::to_string(p) + "); pass names must be unique");
     // A history's name is its identity across frames (the executor keeps its images by it).
-    std::size_t histories = 0;
-    for (const ResourceDecl& res : desc.resources)
-        histories += res.hasHistory;
-    ws.names.reset(histories);
+    // validate() counted the histories and saw whether an import has content in UNDEFINED.
+    if (ws.histories == 0 && !ws.undefinedImport)
+        return;
+    ws.historyNames.reset(ws.histories);
     for (ResourceId r = 0; r < desc.resources.size(); ++r) {
         const ResourceDecl& res = desc.resources[r];
-        if (res.hasHistory && ws.names.insert(res.name, r) != kInvalidId)
+        if (res.hasHistory && ws.historyNames.insert(res.name, r) != kInvalidId)
             fail("two history textures are named '" + res.name +
                  "'; a history's name identifies its images across frames, so it must be unique");
         if (res.imported && res.kind == ResourceKind::Texture && res.importedState.hasContent &&

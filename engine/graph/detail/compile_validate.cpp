@@ -11,6 +11,7 @@
 #include "graph/detail/compile_phases.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <utility>
 
@@ -104,23 +105,45 @@ void indexResources(const GraphDesc& desc, Workspace& ws) {
     ws.allowedAccess.assign(resourceCount, kBufferAccesses);
     ws.importUsage.assign(resourceCount, 0);
     ws.resourceFlags.assign(resourceCount, 0);
-    VkFormat lastFormat = VK_FORMAT_UNDEFINED; // textures of one format come in runs
-    const gpu::FormatInfo* lastInfo = nullptr;
-    bool looked = false;
+    // Frames use a few formats and sizes over and over: tiny caches instead of a lookup and
+    // two roundings per texture (keyed by the value, so a miss only costs the lookup).
+    struct FormatSlot {
+        VkFormat format;
+        const gpu::FormatInfo* info;
+        bool valid;
+    } formats[8] = {};
+    struct SizeSlot {
+        float x, y;
+        Extent extent;
+        bool valid;
+    } sizes[4] = {};
+    ws.histories = 0;
+    ws.undefinedImport = false;
     for (ResourceId r = 0; r < resourceCount; ++r) {
         const ResourceDecl& res = desc.resources[r];
         if (res.kind == ResourceKind::Texture) {
             // A history pair swaps its two images every frame, so both take the shape of `current`.
             const ResourceDecl& shape = res.historyOf < resourceCount ? desc.resources[res.historyOf] : res;
-            index.extents[r] = extentOf(desc, shape);
-            index.mips[r] = textureMips(shape, index.extents[r]);
-            if (!looked || res.texture.format != lastFormat) {
-                looked = true;
-                lastFormat = res.texture.format;
-                lastInfo = knownFormat(lastFormat);
-            }
-            ws.formats[r] = lastInfo;
-            ws.allowedAccess[r] = textureAccesses(lastInfo);
+            const TextureSize& size = shape.texture.size;
+            if (!shape.imported && size.mode == TextureSize::Mode::OutputRelative) {
+                SizeSlot& cached = sizes[(std::bit_cast<uint32_t>(size.scaleX) >> 21) & 3];
+                if (!cached.valid || std::bit_cast<uint32_t>(cached.x) != std::bit_cast<uint32_t>(size.scaleX) ||
+                    std::bit_cast<uint32_t>(cached.y) != std::bit_cast<uint32_t>(size.scaleY))
+                    cached = {size.scaleX, size.scaleY, extentOf(desc, shape), true};
+                index.extents[r] = cached.extent;
+            } else
+                index.extents[r] = extentOf(desc, shape);
+            // textureMips(shape, extent), inline.
+            index.mips[r] = shape.imported                        ? shape.importedMips
+                            : shape.texture.mipLevels != kAllMips ? shape.texture.mipLevels
+                                                                  : static_cast<uint32_t>(std::bit_width(
+                                                                        std::max(index.extents[r].width,
+                                                                                 index.extents[r].height)));
+            FormatSlot& format = formats[static_cast<uint32_t>(res.texture.format) & 7];
+            if (!format.valid || format.format != res.texture.format)
+                format = {res.texture.format, knownFormat(res.texture.format), true};
+            ws.formats[r] = format.info;
+            ws.allowedAccess[r] = textureAccesses(format.info);
             if (res.imported)
                 ws.importUsage[r] = res.importedImageUsage;
         } else if (res.kind != ResourceKind::Buffer) // a hand-built kind: what validFor() allows it
@@ -136,7 +159,10 @@ void indexResources(const GraphDesc& desc, Workspace& ws) {
             if (e.width == 0 || e.height == 0)
                 fail(resourceLabel(desc, r) + ": texture extent is 0");
         }
-        const bool initial = hasInitialContent(res);
+        ws.histories += res.hasHistory;
+        ws.undefinedImport |= res.imported && res.kind == ResourceKind::Texture && res.importedState.hasContent &&
+                              res.importedState.initialLayout == VK_IMAGE_LAYOUT_UNDEFINED;
+        const bool initial = (res.imported && res.importedState.hasContent) || res.historyOf != kInvalidId;
         ws.facts[r] = {res.kind, res.imported, res.hasHistory, res.historyOf != kInvalidId, initial, false};
         ws.resourceFlags[r] = static_cast<uint8_t>(
             (res.kind == ResourceKind::Texture ? kResourceTexture : 0) | (initial ? kResourceInitialContent : 0) |
@@ -204,7 +230,7 @@ bool indexAccesses(const GraphDesc& desc, Workspace& ws, bool& contentDone) {
     uint32_t* const versionBase = index.versionBase.data();
     for (const PassDecl& pass : desc.passes)
         for (const AccessDecl& a : pass.accesses) {
-            if (a.resource >= resourceCount || a.version > accessCount)
+            if ((a.resource >= resourceCount) | (a.version > accessCount)) // one branch, not two
                 return false;
             const uint32_t count = a.version + 1 + (kAccessClass.flags[uint8_t(a.access)] & kAccessWrite);
             versionBase[a.resource] = std::max(versionBase[a.resource], count);
@@ -250,6 +276,7 @@ bool indexAccesses(const GraphDesc& desc, Workspace& ws, bool& contentDone) {
         const PassDecl& pass = desc.passes[p];
         passBegin[p] = static_cast<uint32_t>(rec - records);
         const uint16_t passAllowed = pass.kind == PassKind::Graphics ? 0xFFFF : ~kAttachmentAccesses;
+        const auto passKind = static_cast<uint8_t>(pass.kind);
         AccessRecord* const first = rec;
         bool root = pass.sideEffect;
         bool sameTexture = false; // two accesses of this pass to one texture: compare their layouts
@@ -296,7 +323,16 @@ bool indexAccesses(const GraphDesc& desc, Workspace& ws, bool& contentDone) {
             if (a.clear)
                 flags |= kAccessClear;
             const uint32_t slot = versionBase[r] + a.version;
-            *rec++ = {r, a.version, slot, begin, end, a.access, static_cast<uint8_t>(pass.kind), flags, 0};
+            rec->resource = r;
+            rec->version = a.version;
+            rec->slot = slot;
+            rec->mipBegin = begin;
+            rec->mipEnd = end;
+            rec->access = a.access;
+            rec->passKind = passKind;
+            rec->flags = flags;
+            rec->unused = 0;
+            ++rec;
             if (flags & kAccessNeedsContent) {
                 const PassId made = producer[slot];
                 if (made == p)

@@ -113,10 +113,13 @@ private:
     struct Slot {
         std::string_view key;
         uint32_t id = kInvalidId;
-        uint32_t hash = 0; // compared before the names: equal-length names would cost a memcmp
+        uint32_t hash = 0;       // compared before the names: equal-length names would cost a memcmp
+        uint32_t generation = 0; // the slot is empty unless it matches generation_
     };
     std::vector<Slot> slots_;
     std::size_t mask_ = 0;
+    // reset() of a table of the same size only bumps this (no pass over the slots).
+    uint32_t generation_ = 0;
 };
 
 // Compact per-resource facts the phases after validation read instead of the 168-byte
@@ -204,7 +207,10 @@ struct Workspace {
     // null for a format glint does not know (reported at the first access, as before).
     std::vector<const gpu::FormatInfo*> formats;
     // validate
-    NameTable names;
+    NameTable names;        // pass names
+    NameTable historyNames; // history names
+    std::size_t histories = 0;   // resources with a history
+    bool undefinedImport = false; // an imported texture with content in layout UNDEFINED
     // Per resource: the accesses its format, kind and import allow (bit = Access value, bit
     // 15 for values past the enum), and the usage an imported image was created with (0: any).
     std::vector<uint16_t> allowedAccess;
