@@ -184,13 +184,18 @@ bool layoutsClash(const AccessRecord* first, const AccessRecord* end, PassKind k
     return false;
 }
 
-// AccessFlag bits of an access kind that do not depend on the version (one table load
-// instead of four comparisons chains per access); kAccessNeedsContent here: always.
+// What an Access value implies, one table load per access instead of chains of
+// comparisons: its AccessFlag bits that do not depend on the version (kAccessNeedsContent:
+// at version 0 too), its bit in the allowed-access masks, and keepsIfLater: needs content
+// only past version 0 (1: a write that keeps the mips it does not name; 2: an attachment
+// without a clear value).
 struct AccessClass {
-    uint8_t flags[256];
-    // Needs content only past version 0: 1, a write that keeps the mips it does not name;
-    // 2, an attachment without a clear value.
-    uint8_t keepsIfLater[256];
+    struct Kind {
+        uint8_t flags;
+        uint8_t bit;
+        uint8_t keepsIfLater;
+    };
+    Kind kinds[256];
 };
 AccessClass makeAccessClass() {
     AccessClass c{};
@@ -200,11 +205,13 @@ AccessClass makeAccessClass() {
         const bool write = isWrite(a.access);
         a.version = 0;
         const bool atZero = needsContent(a);
-        c.flags[i] = static_cast<uint8_t>((write ? kAccessWrite : 0) | (atZero ? kAccessNeedsContent : 0) |
-                                          (readsContent(a) ? kAccessReadsContent : 0) |
-                                          (isAttachment(a.access) ? kAccessAttachment : 0));
+        AccessClass::Kind& k = c.kinds[i];
+        k.flags = static_cast<uint8_t>((write ? kAccessWrite : 0) | (atZero ? kAccessNeedsContent : 0) |
+                                       (readsContent(a) ? kAccessReadsContent : 0) |
+                                       (isAttachment(a.access) ? kAccessAttachment : 0));
+        k.bit = static_cast<uint8_t>(accessBit(a.access));
         a.version = 1;
-        c.keepsIfLater[i] = atZero || !needsContent(a) ? 0 : isAttachment(a.access) ? 2 : 1;
+        k.keepsIfLater = atZero || !needsContent(a) ? 0 : isAttachment(a.access) ? 2 : 1;
     }
     return c;
 }
@@ -232,7 +239,7 @@ bool indexAccesses(const GraphDesc& desc, Workspace& ws, bool& contentDone) {
         for (const AccessDecl& a : pass.accesses) {
             if ((a.resource >= resourceCount) | (a.version > accessCount)) // one branch, not two
                 return false;
-            const uint32_t count = a.version + 1 + (kAccessClass.flags[uint8_t(a.access)] & kAccessWrite);
+            const uint32_t count = a.version + 1 + (kAccessClass.kinds[uint8_t(a.access)].flags & kAccessWrite);
             versionBase[a.resource] = std::max(versionBase[a.resource], count);
         }
     uint32_t slots = 0;
@@ -284,12 +291,12 @@ bool indexAccesses(const GraphDesc& desc, Workspace& ws, bool& contentDone) {
         Extent attachmentExtent;
         for (const AccessDecl& a : pass.accesses) {
             const ResourceId r = a.resource;
-            if (!((allowedAccess[r] & passAllowed) >> accessBit(a.access) & 1))
+            const AccessClass::Kind& kind = kAccessClass.kinds[uint8_t(a.access)];
+            if (!((allowedAccess[r] & passAllowed) >> kind.bit & 1))
                 return false;
             const uint8_t res = resourceFlags[r];
-            uint8_t flags = kAccessClass.flags[uint8_t(a.access)];
-            if (const uint8_t keeps = kAccessClass.keepsIfLater[uint8_t(a.access)];
-                a.version > 0 && (keeps == 1 || (keeps == 2 && !a.clear)))
+            uint8_t flags = kind.flags;
+            if (a.version > 0 && (kind.keepsIfLater == 1 || (kind.keepsIfLater == 2 && !a.clear)))
                 flags |= kAccessNeedsContent;
             if (res & kResourceUsageLimited) {
                 const VkImageUsageFlags usage = ws.importUsage[r];
