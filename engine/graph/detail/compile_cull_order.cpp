@@ -7,6 +7,47 @@
 
 namespace glint::graph::detail {
 
+namespace {
+
+// Marks pass p kept; `added` hears of each newly kept pass (a worklist, or nothing).
+template <class Added> inline void keep(PassId p, uint8_t* kept, Added&& added) {
+    if (p != kInvalidId && !kept[p]) {
+        kept[p] = 1;
+        added(p);
+    }
+}
+
+// An output needs the content of every mip of its last version, whoever wrote it.
+template <class Added>
+void keepOutputProducers(const GraphDesc& desc, const GraphIndex& index, uint8_t* kept, Added&& added) {
+    for (const OutputDecl& o : desc.outputs)
+        if (const uint32_t end = index.versionBase[o.resource + 1]; end > index.versionBase[o.resource])
+            for (uint32_t m = 0; m < index.mips[o.resource]; ++m)
+                keep(index.content[index.contentBegin[end - 1] + m], kept, added);
+}
+
+// Everything a kept pass needs stays. Lifetimes later extend over every kept pass that
+// touches a resource, so the inputs of a side-effect-only pass stay alive until it runs.
+// Raw pointers: the uint8_t stores to `kept` could alias the index's vectors otherwise.
+struct ContentView {
+    const AccessRecord* records;
+    const uint32_t* passBegin;
+    const uint32_t* contentBegin;
+    const PassId* content;
+};
+
+template <class Added> inline void keepInputs(const ContentView& v, PassId p, uint8_t* kept, Added&& added) {
+    for (const AccessRecord *a = v.records + v.passBegin[p], *end = v.records + v.passBegin[p + 1]; a != end; ++a) {
+        if (!(a->flags & kAccessNeedsContent))
+            continue;
+        const PassId* mipContent = v.content + v.contentBegin[a->slot];
+        for (uint32_t m = a->mipBegin; m < a->mipEnd; ++m)
+            keep(mipContent[m], kept, added); // per mip: a clear of another mip does not hide its producer
+    }
+}
+
+} // namespace
+
 void cull(const GraphDesc& desc, Workspace& ws, std::vector<bool>& culled) {
     const GraphIndex& index = ws.index;
     const std::size_t passCount = desc.passes.size();
@@ -15,54 +56,29 @@ void cull(const GraphDesc& desc, Workspace& ws, std::vector<bool>& culled) {
     std::vector<uint8_t>& kept = ws.kept;
     kept.assign(index.passRoot.begin(), index.passRoot.end());
     uint8_t* const keptPass = kept.data();
-    const AccessRecord* const records = index.accesses.data();
-    const uint32_t* const passBegin = index.passBegin.data();
-    const uint32_t* const contentBegin = index.contentBegin.data();
-    const PassId* const content = index.content.data();
+    const ContentView view{index.accesses.data(), index.passBegin.data(), index.contentBegin.data(),
+                           index.content.data()};
     std::vector<PassId>& work = ws.work;
     work.clear();
-    // Without a worklist (forward graphs) a pass is kept before its inputs are looked at.
-    const bool sweep = index.forward;
-    auto keep = [&](PassId p) {
-        if (p != kInvalidId && !keptPass[p]) {
-            keptPass[p] = 1;
-            if (!sweep)
-                work.push_back(p);
-        }
-    };
-    if (!sweep)
+    if (index.forward) {
+        // Every producer a pass reads was declared before it (GraphIndex::forward), so one
+        // walk from the last pass back reaches them all, without a worklist.
+        keepOutputProducers(desc, index, keptPass, [](PassId) {});
+        for (PassId p = static_cast<PassId>(passCount); p-- > 0;)
+            if (keptPass[p])
+                keepInputs(view, p, keptPass, [](PassId) {});
+    } else {
+        auto push = [&](PassId p) { work.push_back(p); };
         for (PassId p = 0; p < passCount; ++p)
             if (keptPass[p])
                 work.push_back(p);
-    // And the producers of declared outputs: an output needs the content of every mip of its
-    // last version, whoever wrote it.
-    for (const OutputDecl& o : desc.outputs)
-        if (const uint32_t end = index.versionBase[o.resource + 1]; end > index.versionBase[o.resource])
-            for (uint32_t m = 0; m < index.mips[o.resource]; ++m)
-                keep(content[contentBegin[end - 1] + m]);
-    // Everything a kept pass needs stays. Lifetimes later extend over every kept pass that
-    // touches a resource, so the inputs of a side-effect-only pass stay alive until it runs.
-    auto keepInputs = [&](PassId p) {
-        for (const AccessRecord* a = records + passBegin[p]; a != records + passBegin[p + 1]; ++a) {
-            if (!(a->flags & kAccessNeedsContent))
-                continue;
-            const PassId* mipContent = content + contentBegin[a->slot];
-            for (uint32_t m = a->mipBegin; m < a->mipEnd; ++m)
-                keep(mipContent[m]); // per mip: a clear of another mip does not hide its producer
-        }
-    };
-    if (sweep) {
-        // Every producer a pass reads was declared before it (GraphIndex::forward), so one
-        // walk from the last pass back reaches them all.
-        for (PassId p = static_cast<PassId>(passCount); p-- > 0;)
-            if (keptPass[p])
-                keepInputs(p);
-    } else
+        keepOutputProducers(desc, index, keptPass, push);
         while (!work.empty()) {
             const PassId p = work.back();
             work.pop_back();
-            keepInputs(p);
+            keepInputs(view, p, keptPass, push);
         }
+    }
     culled.resize(passCount);
     for (PassId p = 0; p < passCount; ++p)
         culled[p] = !keptPass[p];
@@ -70,7 +86,8 @@ void cull(const GraphDesc& desc, Workspace& ws, std::vector<bool>& culled) {
 
 namespace {
 
-PassPlan& nextPlan(CompiledGraph& graph, std::size_t& count, PassId p) {
+// The next entry of graph.passes for pass p, emptied in place (its vectors keep their storage).
+inline void appendPlan(CompiledGraph& graph, std::size_t& count, PassId p) {
     if (count == graph.passes.size())
         graph.passes.emplace_back();
     PassPlan& plan = graph.passes[count++];
@@ -79,7 +96,6 @@ PassPlan& nextPlan(CompiledGraph& graph, std::size_t& count, PassId p) {
     plan.barriers.buffers.clear();
     plan.attachments.clear();
     plan.renderExtent = {};
-    return plan;
 }
 
 } // namespace
@@ -93,7 +109,7 @@ void order(const GraphDesc& desc, Workspace& ws, const std::vector<bool>& culled
         // earliest declared ready pass first, would take them in declaration order.
         for (PassId p = 0; p < desc.passes.size(); ++p)
             if (!culled[p])
-                nextPlan(graph, count, p);
+                appendPlan(graph, count, p);
         graph.passes.resize(count);
         return;
     }
@@ -118,7 +134,7 @@ void order(const GraphDesc& desc, Workspace& ws, const std::vector<bool>& culled
         std::pop_heap(ready.begin(), ready.end(), std::greater<>{});
         const PassId p = ready.back();
         ready.pop_back();
-        nextPlan(graph, count, p);
+        appendPlan(graph, count, p);
         for (const PassId* to = edges.rowBegin(p); to != edges.rowEnd(p); ++to)
             if (--indegree[*to] == 0) {
                 ready.push_back(*to);

@@ -15,7 +15,7 @@ namespace {
 
 // Eight bytes per multiply (std::hash<string_view> costs several times more on the short
 // names passes have). Only the slot order depends on it, never which duplicate is reported.
-std::size_t nameHash(std::string_view name) {
+[[gnu::always_inline]] inline std::size_t nameHash(std::string_view name) {
     uint64_t h = name.size() * 0x9E3779B97F4A7C15ull;
     std::size_t i = 0;
     for (; i + 8 <= name.size(); i += 8) {
@@ -50,7 +50,7 @@ void NameTable::reset(std::size_t names) {
     mask_ = capacity - 1;
 }
 
-uint32_t NameTable::insert(std::string_view name, uint32_t id) {
+[[gnu::always_inline]] inline uint32_t NameTable::insert(std::string_view name, uint32_t id) {
     const std::size_t hash = nameHash(name);
     const auto hash32 = static_cast<uint32_t>(hash >> 32);
     for (std::size_t i = hash & mask_;; i = (i + 1) & mask_) {
