@@ -98,13 +98,22 @@ Extent extentOf(const GraphDesc& desc, const ResourceDecl& r) {
 void indexResources(const GraphDesc& desc, Workspace& ws) {
     GraphIndex& index = ws.index;
     const std::size_t resourceCount = desc.resources.size();
-    index.extents.assign(resourceCount, Extent{});
-    index.mips.assign(resourceCount, 1);
-    ws.facts.assign(resourceCount, ResourceFacts{});
-    ws.formats.assign(resourceCount, nullptr);
-    ws.allowedAccess.assign(resourceCount, kBufferAccesses);
-    ws.importUsage.assign(resourceCount, 0);
-    ws.resourceFlags.assign(resourceCount, 0);
+    // Every entry is written below: resize, no fill. Raw pointers: the byte stores could
+    // alias the vectors otherwise, and every store would reload their data.
+    index.extents.resize(resourceCount);
+    index.mips.resize(resourceCount);
+    ws.facts.resize(resourceCount);
+    ws.formats.resize(resourceCount);
+    ws.allowedAccess.resize(resourceCount);
+    ws.importUsage.resize(resourceCount);
+    ws.resourceFlags.resize(resourceCount);
+    Extent* const extents = index.extents.data();
+    uint32_t* const mips = index.mips.data();
+    ResourceFacts* const facts = ws.facts.data();
+    const gpu::FormatInfo** const formatInfos = ws.formats.data();
+    uint16_t* const allowed = ws.allowedAccess.data();
+    VkImageUsageFlags* const importUsage = ws.importUsage.data();
+    uint8_t* const resourceFlags = ws.resourceFlags.data();
     // Frames use a few formats and sizes over and over: tiny caches instead of a lookup and
     // two roundings per texture (keyed by the value, so a miss only costs the lookup).
     struct FormatSlot {
@@ -117,11 +126,17 @@ void indexResources(const GraphDesc& desc, Workspace& ws) {
         Extent extent;
         bool valid;
     } sizes[4] = {};
-    ws.histories = 0;
-    ws.undefinedImport = false;
+    std::size_t histories = 0;
+    bool undefinedImport = false;
     for (ResourceId r = 0; r < resourceCount; ++r) {
         const ResourceDecl& res = desc.resources[r];
-        if (res.kind == ResourceKind::Texture) {
+        const bool texture = res.kind == ResourceKind::Texture;
+        Extent extent{};
+        uint32_t mipCount = 1;
+        const gpu::FormatInfo* info = nullptr;
+        uint16_t allowedHere = kBufferAccesses;
+        VkImageUsageFlags usage = 0;
+        if (texture) {
             // A history pair swaps its two images every frame, so both take the shape of `current`.
             const ResourceDecl& shape = res.historyOf < resourceCount ? desc.resources[res.historyOf] : res;
             const TextureSize& size = shape.texture.size;
@@ -130,46 +145,48 @@ void indexResources(const GraphDesc& desc, Workspace& ws) {
                 if (!cached.valid || std::bit_cast<uint32_t>(cached.x) != std::bit_cast<uint32_t>(size.scaleX) ||
                     std::bit_cast<uint32_t>(cached.y) != std::bit_cast<uint32_t>(size.scaleY))
                     cached = {size.scaleX, size.scaleY, extentOf(desc, shape), true};
-                index.extents[r] = cached.extent;
+                extent = cached.extent;
             } else
-                index.extents[r] = extentOf(desc, shape);
+                extent = extentOf(desc, shape);
             // textureMips(shape, extent), inline.
-            index.mips[r] = shape.imported                        ? shape.importedMips
-                            : shape.texture.mipLevels != kAllMips ? shape.texture.mipLevels
-                                                                  : static_cast<uint32_t>(std::bit_width(
-                                                                        std::max(index.extents[r].width,
-                                                                                 index.extents[r].height)));
+            mipCount = shape.imported                        ? shape.importedMips
+                       : shape.texture.mipLevels != kAllMips ? shape.texture.mipLevels
+                                                             : static_cast<uint32_t>(std::bit_width(
+                                                                   std::max(extent.width, extent.height)));
             FormatSlot& format = formats[static_cast<uint32_t>(res.texture.format) & 7];
             if (!format.valid || format.format != res.texture.format)
                 format = {res.texture.format, knownFormat(res.texture.format), true};
-            ws.formats[r] = format.info;
-            ws.allowedAccess[r] = textureAccesses(format.info);
+            info = format.info;
+            allowedHere = textureAccesses(info);
             if (res.imported)
-                ws.importUsage[r] = res.importedImageUsage;
+                usage = res.importedImageUsage;
         } else if (res.kind != ResourceKind::Buffer) // a hand-built kind: what validFor() allows it
-            ws.allowedAccess[r] =
-                kStorageAccesses | bit(Access::TransferSrc) | bit(Access::TransferDst) | kOtherAccess;
+            allowedHere = kStorageAccesses | bit(Access::TransferSrc) | bit(Access::TransferDst) | kOtherAccess;
+        extents[r] = extent;
+        mips[r] = mipCount;
+        formatInfos[r] = info;
+        allowed[r] = allowedHere;
+        importUsage[r] = usage;
         if (res.historyOf != kInvalidId &&
             (res.historyOf >= resourceCount || desc.resources[res.historyOf].kind != ResourceKind::Texture))
             fail(resourceLabel(desc, r) + ": history of an unknown or non-texture resource");
         if (res.kind == ResourceKind::Buffer && res.buffer.size == 0 && !res.imported)
             fail(resourceLabel(desc, r) + ": buffer of size 0");
-        if (res.kind == ResourceKind::Texture && !res.imported) {
-            const Extent e = index.extents[r];
-            if (e.width == 0 || e.height == 0)
-                fail(resourceLabel(desc, r) + ": texture extent is 0");
-        }
-        ws.histories += res.hasHistory;
-        ws.undefinedImport |= res.imported && res.kind == ResourceKind::Texture && res.importedState.hasContent &&
-                              res.importedState.initialLayout == VK_IMAGE_LAYOUT_UNDEFINED;
-        const bool initial = (res.imported && res.importedState.hasContent) || res.historyOf != kInvalidId;
-        ws.facts[r] = {res.kind, res.imported, res.hasHistory, res.historyOf != kInvalidId, initial, false};
-        ws.resourceFlags[r] = static_cast<uint8_t>(
-            (res.kind == ResourceKind::Texture ? kResourceTexture : 0) | (initial ? kResourceInitialContent : 0) |
-            (res.imported || res.hasHistory ? kResourceRoot : 0) |
-            (res.kind == ResourceKind::Texture && res.imported && res.importedImageUsage != 0 ? kResourceUsageLimited
-                                                                                              : 0));
+        if (texture && !res.imported && (extent.width == 0 || extent.height == 0))
+            fail(resourceLabel(desc, r) + ": texture extent is 0");
+        histories += res.hasHistory;
+        undefinedImport |= texture && res.imported && res.importedState.hasContent &&
+                           res.importedState.initialLayout == VK_IMAGE_LAYOUT_UNDEFINED;
+        const bool isHistory = res.historyOf != kInvalidId;
+        const bool initial = (res.imported && res.importedState.hasContent) || isHistory; // hasInitialContent()
+        facts[r] = {res.kind, res.imported, res.hasHistory, isHistory, initial, false};
+        resourceFlags[r] = static_cast<uint8_t>((texture ? kResourceTexture : 0) |
+                                                (initial ? kResourceInitialContent : 0) |
+                                                (res.imported || res.hasHistory ? kResourceRoot : 0) |
+                                                (usage != 0 ? kResourceUsageLimited : 0));
     }
+    ws.histories = histories;
+    ws.undefinedImport = undefinedImport;
 }
 
 // Two accesses of one pass to the same texture mips in different layouts (records [first, end)).
