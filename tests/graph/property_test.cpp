@@ -268,6 +268,54 @@ TEST(GraphProperty, OrderEdgesFromValidateEqualAFreshBuildWithCulling) {
     EXPECT_GT(backward, 100u);
 }
 
+// validate() computes each version's per-mip content in its access loop while writes come
+// in version order, and leaves the rest to trackContent(), which computes it from the
+// access records alone. On every random graph both give the same content and the same
+// verdict on whether every edge goes forward.
+TEST(GraphProperty, ContentFromTheAccessLoopEqualsTrackContent) {
+    Stats stats;
+    uint32_t compared = 0;
+    for (uint32_t seed = 1; seed <= std::min(seedCount(), 3000u); ++seed) {
+        const RenderGraph g = randomGraph(seed, stats);
+        detail::Workspace ws;
+        try {
+            detail::validate(g.desc(), ws);
+        } catch (const GraphError&) {
+            continue;
+        }
+        const std::vector<PassId> content = ws.index.content;
+        const bool forward = ws.index.forward;
+        ASSERT_TRUE(detail::trackContent(g.desc(), ws)) << "seed " << seed;
+        ASSERT_EQ(ws.index.content, content) << "seed " << seed;
+        ASSERT_EQ(ws.index.forward, forward) << "seed " << seed;
+        ++compared;
+    }
+    EXPECT_GT(compared, 1000u);
+}
+
+// A hand-built graph may write version 1 before version 0 is written (declaration order is
+// not version order): the content comes from trackContent(), the order from the edges.
+TEST(GraphProperty, WritesOutOfVersionOrderCompile) {
+    GraphDesc d;
+    d.outputExtent = {8, 8};
+    d.resources.push_back({.name = "r", .texture = {VK_FORMAT_R8G8B8A8_UNORM}});
+    d.passes.push_back({"second", PassKind::Compute, {{0, 1, Access::StorageWrite}}});
+    d.passes.push_back({"first", PassKind::Compute, {{0, 0, Access::StorageWrite}}});
+    d.passes.push_back({"reader", PassKind::Compute, {{0, 2, Access::SampledRead}}, true});
+    const CompiledGraph c = compileGraph(d, {}, glint::testing::fakeRequirements);
+    ASSERT_EQ(c.passes.size(), 3u);
+    EXPECT_EQ(c.passes[0].pass, 1u);
+    EXPECT_EQ(c.passes[1].pass, 0u);
+    EXPECT_EQ(c.passes[2].pass, 2u);
+    EXPECT_TRUE(checkPlan(d, c).empty());
+    // Reading version 1 of a resource whose version 0 is only written later still needs it.
+    d.passes.push_back({"late", PassKind::Compute, {{0, 1, Access::SampledRead}}, true});
+    const CompiledGraph late = compileGraph(d, {}, glint::testing::fakeRequirements);
+    EXPECT_LT(late.orderOf(1), late.orderOf(3));
+    EXPECT_LT(late.orderOf(3), late.orderOf(0)); // and runs before version 1 is overwritten
+    EXPECT_TRUE(checkPlan(d, late).empty());
+}
+
 // The compiler is reworked for speed (issue 13) under the rule that its outputs stay as
 // they are: every plan text (aliasing on and off) and every error message of the random
 // graphs and of the benchmark's synthetic frames, folded into one FNV-1a digest. A change that alters a plan

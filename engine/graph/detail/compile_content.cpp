@@ -45,7 +45,8 @@ bool trackContent(const GraphDesc& desc, Workspace& ws) {
                 return false; // nobody writes the version, or the pass reads its own output
             forward &= made == kInvalidId || made < p;
             lastReader[rec->slot] = p + 1;
-            if ((rec->flags & kAccessReadsContent) && !(ws.resourceFlags[rec->resource] & kResourceInitialContent))
+            if ((rec->flags & kAccessReadsContent) &&
+                !(ws.resourceFlags[rec->resource] & kResourceInitialContent))
                 for (uint32_t m = rec->mipBegin; m < rec->mipEnd; ++m)
                     mark[m] |= kMipMustExist;
         }

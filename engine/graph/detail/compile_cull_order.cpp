@@ -37,7 +37,8 @@ struct ContentView {
 };
 
 template <class Added> inline void keepInputs(const ContentView& v, PassId p, uint8_t* kept, Added&& added) {
-    for (const AccessRecord *a = v.records + v.passBegin[p], *end = v.records + v.passBegin[p + 1]; a != end; ++a) {
+    for (const AccessRecord *a = v.records + v.passBegin[p], *end = v.records + v.passBegin[p + 1]; a != end;
+         ++a) {
         if (!(a->flags & kAccessNeedsContent))
             continue;
         const PassId* mipContent = v.content + v.contentBegin[a->slot];

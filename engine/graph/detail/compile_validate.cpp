@@ -142,17 +142,18 @@ void indexResources(const GraphDesc& desc, Workspace& ws) {
             const TextureSize& size = shape.texture.size;
             if (!shape.imported && size.mode == TextureSize::Mode::OutputRelative) {
                 SizeSlot& cached = sizes[(std::bit_cast<uint32_t>(size.scaleX) >> 21) & 3];
-                if (!cached.valid || std::bit_cast<uint32_t>(cached.x) != std::bit_cast<uint32_t>(size.scaleX) ||
+                if (!cached.valid ||
+                    std::bit_cast<uint32_t>(cached.x) != std::bit_cast<uint32_t>(size.scaleX) ||
                     std::bit_cast<uint32_t>(cached.y) != std::bit_cast<uint32_t>(size.scaleY))
                     cached = {size.scaleX, size.scaleY, extentOf(desc, shape), true};
                 extent = cached.extent;
             } else
                 extent = extentOf(desc, shape);
             // textureMips(shape, extent), inline.
-            mipCount = shape.imported                        ? shape.importedMips
-                       : shape.texture.mipLevels != kAllMips ? shape.texture.mipLevels
-                                                             : static_cast<uint32_t>(std::bit_width(
-                                                                   std::max(extent.width, extent.height)));
+            mipCount = shape.imported ? shape.importedMips
+                       : shape.texture.mipLevels != kAllMips
+                           ? shape.texture.mipLevels
+                           : static_cast<uint32_t>(std::bit_width(std::max(extent.width, extent.height)));
             FormatSlot& format = formats[static_cast<uint32_t>(res.texture.format) & 7];
             if (!format.valid || format.format != res.texture.format)
                 format = {res.texture.format, knownFormat(res.texture.format), true};
@@ -161,7 +162,8 @@ void indexResources(const GraphDesc& desc, Workspace& ws) {
             if (res.imported)
                 usage = res.importedImageUsage;
         } else if (res.kind != ResourceKind::Buffer) // a hand-built kind: what validFor() allows it
-            allowedHere = kStorageAccesses | bit(Access::TransferSrc) | bit(Access::TransferDst) | kOtherAccess;
+            allowedHere =
+                kStorageAccesses | bit(Access::TransferSrc) | bit(Access::TransferDst) | kOtherAccess;
         extents[r] = extent;
         mips[r] = mipCount;
         formatInfos[r] = info;
@@ -178,12 +180,12 @@ void indexResources(const GraphDesc& desc, Workspace& ws) {
         undefinedImport |= texture && res.imported && res.importedState.hasContent &&
                            res.importedState.initialLayout == VK_IMAGE_LAYOUT_UNDEFINED;
         const bool isHistory = res.historyOf != kInvalidId;
-        const bool initial = (res.imported && res.importedState.hasContent) || isHistory; // hasInitialContent()
+        const bool initial =
+            (res.imported && res.importedState.hasContent) || isHistory; // hasInitialContent()
         facts[r] = {res.kind, res.imported, res.hasHistory, isHistory, initial, false};
-        resourceFlags[r] = static_cast<uint8_t>((texture ? kResourceTexture : 0) |
-                                                (initial ? kResourceInitialContent : 0) |
-                                                (res.imported || res.hasHistory ? kResourceRoot : 0) |
-                                                (usage != 0 ? kResourceUsageLimited : 0));
+        resourceFlags[r] = static_cast<uint8_t>(
+            (texture ? kResourceTexture : 0) | (initial ? kResourceInitialContent : 0) |
+            (res.imported || res.hasHistory ? kResourceRoot : 0) | (usage != 0 ? kResourceUsageLimited : 0));
     }
     ws.histories = histories;
     ws.undefinedImport = undefinedImport;
@@ -256,7 +258,8 @@ bool indexAccesses(const GraphDesc& desc, Workspace& ws, bool& contentDone) {
         for (const AccessDecl& a : pass.accesses) {
             if ((a.resource >= resourceCount) | (a.version > accessCount)) // one branch, not two
                 return false;
-            const uint32_t count = a.version + 1 + (kAccessClass.kinds[uint8_t(a.access)].flags & kAccessWrite);
+            const uint32_t count =
+                a.version + 1 + (kAccessClass.kinds[uint8_t(a.access)].flags & kAccessWrite);
             versionBase[a.resource] = std::max(versionBase[a.resource], count);
         }
     uint32_t slots = 0;
@@ -317,7 +320,8 @@ bool indexAccesses(const GraphDesc& desc, Workspace& ws, bool& contentDone) {
                 flags |= kAccessNeedsContent;
             if (res & kResourceUsageLimited) {
                 const VkImageUsageFlags usage = ws.importUsage[r];
-                const VkImageUsageFlags needed = accessInfo(a.access, pass.kind, ResourceKind::Texture).imageUsage;
+                const VkImageUsageFlags needed =
+                    accessInfo(a.access, pass.kind, ResourceKind::Texture).imageUsage;
                 if ((usage & needed) != needed)
                     return false;
             }
@@ -333,7 +337,8 @@ bool indexAccesses(const GraphDesc& desc, Workspace& ws, bool& contentDone) {
                 if (flags & kAccessAttachment) {
                     if (a.range.mipCount != 1 && count > 1)
                         return false;
-                    const Extent e{std::max(1u, extents[r].width >> begin), std::max(1u, extents[r].height >> begin)};
+                    const Extent e{std::max(1u, extents[r].width >> begin),
+                                   std::max(1u, extents[r].height >> begin)};
                     if (anyAttachment && !(attachmentExtent == e))
                         return false;
                     anyAttachment = true;

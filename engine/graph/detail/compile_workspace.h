@@ -207,9 +207,9 @@ struct Workspace {
     // null for a format glint does not know (reported at the first access, as before).
     std::vector<const gpu::FormatInfo*> formats;
     // validate
-    NameTable names;        // pass names
-    NameTable historyNames; // history names
-    std::size_t histories = 0;   // resources with a history
+    NameTable names;              // pass names
+    NameTable historyNames;       // history names
+    std::size_t histories = 0;    // resources with a history
     bool undefinedImport = false; // an imported texture with content in layout UNDEFINED
     // Per resource: the accesses its format, kind and import allow (bit = Access value, bit
     // 15 for values past the enum), and the usage an imported image was created with (0: any).
