@@ -243,15 +243,12 @@ const AccessClass kAccessClass = makeAccessClass(); // from the inline predicate
 // overwrites, so trackContent() must compute and check the content from the records. The
 // loops read raw pointers: a store through a uint8_t may alias anything, and would make the
 // compiler reload every vector's data per access.
-bool indexAccesses(const GraphDesc& desc, Workspace& ws, bool& contentDone) {
+// Slots per resource (as many as its versions) and content rows per slot (as many as its
+// mips), from a pass over the accesses. False: an access names an unknown resource or a
+// version that cannot exist.
+bool layoutVersions(const GraphDesc& desc, Workspace& ws, std::size_t accessCount) {
     GraphIndex& index = ws.index;
     const std::size_t resourceCount = desc.resources.size();
-    const std::size_t passCount = desc.passes.size();
-    // Versions count the writes before them, and each version past 0 needs a write of the
-    // one before, so none can exceed the number of accesses.
-    std::size_t accessCount = 0;
-    for (const PassDecl& pass : desc.passes)
-        accessCount += pass.accesses.size();
     index.versionBase.assign(resourceCount + 1, 0);
     uint32_t* const versionBase = index.versionBase.data();
     for (const PassDecl& pass : desc.passes)
@@ -266,25 +263,56 @@ bool indexAccesses(const GraphDesc& desc, Workspace& ws, bool& contentDone) {
     for (ResourceId r = 0; r < resourceCount; ++r)
         slots += std::exchange(versionBase[r], slots);
     versionBase[resourceCount] = slots;
+    index.contentBegin.resize(slots);
+    const uint32_t* const mips = index.mips.data();
+    uint32_t* const contentBegin = index.contentBegin.data();
+    uint32_t contentSize = 0;
+    for (ResourceId r = 0; r < resourceCount; ++r)
+        for (uint32_t s = versionBase[r]; s < versionBase[r + 1]; ++s) {
+            contentBegin[s] = contentSize;
+            contentSize += mips[r];
+        }
+    ws.layoutContentSize = contentSize;
+    return true;
+}
+
+// The version slots, the access records, each version's producer and, while the writes
+// come in version order (the usual case), each version's per-mip content and the reads'
+// content checks on the way. False: some check of reportFirstError() fails (nothing is
+// thrown here). `contentDone` false: a write came before the write of the version it
+// overwrites, so trackContent() must compute and check the content from the records.
+//
+// The slot layout of the last compile is used again when the mips are the same (frames
+// repeat their shape): the loop checks that every access fits it and counts the versions,
+// and if the counts differ it starts over with a fresh layout.
+bool indexAccesses(const GraphDesc& desc, Workspace& ws, bool& contentDone, bool mayReuse = true) {
+    GraphIndex& index = ws.index;
+    const std::size_t resourceCount = desc.resources.size();
+    const std::size_t passCount = desc.passes.size();
+    // Versions count the writes before them, and each version past 0 needs a write of the
+    // one before, so none can exceed the number of accesses.
+    std::size_t accessCount = 0;
+    for (const PassDecl& pass : desc.passes)
+        accessCount += pass.accesses.size();
+    const bool reuse = mayReuse && ws.layoutValid && index.versionBase.size() == resourceCount + 1 &&
+                       ws.layoutMips.size() == resourceCount &&
+                       std::equal(index.mips.begin(), index.mips.end(), ws.layoutMips.begin());
+    ws.layoutValid = false;
+    if (!reuse && !layoutVersions(desc, ws, accessCount))
+        return false;
+    const uint32_t* const versionBase = index.versionBase.data();
+    const uint32_t slots = versionBase[resourceCount];
     // One more: the slot after a resource's last version is the next resource's version 0
     // or this sentinel, never produced, so "was the next version written" needs no bound.
     index.producer.assign(slots + 1, kInvalidId);
-    index.contentBegin.resize(slots);
     const uint32_t* const mips = index.mips.data();
-    uint32_t contentSize = 0;
-    {
-        uint32_t* const contentBegin = index.contentBegin.data();
-        for (ResourceId r = 0; r < resourceCount; ++r)
-            for (uint32_t s = versionBase[r]; s < versionBase[r + 1]; ++s) {
-                contentBegin[s] = contentSize;
-                contentSize += mips[r];
-            }
-    }
-    index.content.assign(contentSize, kInvalidId); // version 0: the initial content
+    index.content.assign(ws.layoutContentSize, kInvalidId); // version 0: the initial content
     index.accesses.resize(accessCount);
     index.passBegin.resize(passCount + 1);
     index.passRoot.resize(passCount);
     ws.lastPassOf.assign(resourceCount, kInvalidId);
+    ws.versionSeen.assign(resourceCount, 0);
+    uint32_t* const versionSeen = ws.versionSeen.data();
 
     const uint16_t* const allowedAccess = ws.allowedAccess.data();
     const uint8_t* const resourceFlags = ws.resourceFlags.data();
@@ -311,7 +339,14 @@ bool indexAccesses(const GraphDesc& desc, Workspace& ws, bool& contentDone) {
         Extent attachmentExtent;
         for (const AccessDecl& a : pass.accesses) {
             const ResourceId r = a.resource;
+            if ((r >= resourceCount) | (a.version > accessCount)) // one branch, not two
+                return false;
             const AccessClass::Kind& kind = kAccessClass.kinds[uint8_t(a.access)];
+            const uint32_t versions = a.version + 1 + (kind.flags & kAccessWrite);
+            versionSeen[r] = std::max(versionSeen[r], versions);
+            if (versions > versionBase[r + 1] - versionBase[r])
+                return indexAccesses(desc, ws, contentDone, false); // the last layout is too small
+
             if (!((allowedAccess[r] & passAllowed) >> kind.bit & 1))
                 return false;
             const uint8_t res = resourceFlags[r];
@@ -405,6 +440,12 @@ bool indexAccesses(const GraphDesc& desc, Workspace& ws, bool& contentDone) {
             return false;
     }
     passBegin[passCount] = static_cast<uint32_t>(accessCount);
+    if (reuse)
+        for (ResourceId r = 0; r < resourceCount; ++r)
+            if (versionSeen[r] != versionBase[r + 1] - versionBase[r])
+                return indexAccesses(desc, ws, contentDone, false); // the last layout is too large
+    ws.layoutValid = true;
+    ws.layoutMips.assign(index.mips.begin(), index.mips.end());
     index.forward = forward;
     contentDone = inOrder;
     return true;
