@@ -39,6 +39,7 @@ add_library(glint_engine
   graph/detail/compile_memory.cpp
   graph/detail/plan_snapshot.cpp
   graph/detail/compile_validate.cpp
+  graph/detail/compile_resources.cpp
   graph/detail/compile_validate_errors.cpp
   graph/detail/compile_content.cpp
   graph/detail/compile_declarations.cpp

@@ -7,10 +7,6 @@
 
 namespace glint::graph::detail {
 
-bool hasInitialContent(const ResourceDecl& r) {
-    return (r.imported && r.importedState.hasContent) || r.historyOf != kInvalidId;
-}
-
 // validate()'s access loop computes the content itself while every write comes after the
 // write of the version it overwrites; otherwise it calls this. From the records: the mips
 // each version's write covers, the last reader of each version and the mips reads need;

@@ -42,12 +42,14 @@ inline uint32_t mipEnd(const AccessDecl& a, uint32_t mips) {
 }
 
 void validate(const GraphDesc& desc, Workspace& ws);
+// Per resource: extents, mips, facts, formats, allowed accesses; throws for a bad
+// resource declaration (compile_resources.cpp).
+void indexResources(const GraphDesc& desc, Workspace& ws);
 // Unique pass and history names, imports' content states (compile_declarations.cpp).
 void checkDeclarations(const GraphDesc& desc, Workspace& ws);
 // Per-mip content of every version from the producers and ws.overwritten, and whether
 // every access finds the content it needs; false: some check failed (compile_content.cpp).
 bool trackContent(const GraphDesc& desc, Workspace& ws);
-bool hasInitialContent(const ResourceDecl& resource);
 // The first error of a graph that validate()'s fast checks rejected, thrown with the message
 // and in the order of the checks as written in compile_validate_errors.cpp.
 [[noreturn]] void reportFirstError(const GraphDesc& desc, const Workspace& ws);

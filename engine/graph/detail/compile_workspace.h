@@ -4,6 +4,7 @@
 // shape as the last one compiles without touching the heap (issue 13). Each phase resets
 // what it uses at its start: a compile that threw leaves nothing a later one depends on.
 #include "graph/compiler.h"
+#include "graph/detail/access_info.h"
 
 #include <string_view>
 #include <utility>
@@ -34,11 +35,31 @@ enum AccessFlag : uint8_t {
 // Per resource, for validate()'s access loop (Workspace::resourceFlags).
 enum ResourceFlag : uint8_t {
     kResourceTexture = 1,
-    kResourceInitialContent = 2, // hasInitialContent()
+    kResourceInitialContent = 2, // imported with content, or a history: content at version 0
     kResourceRoot = 4,           // imported or with history: a write to it keeps its pass
     kResourceUsageLimited = 8,   // an imported texture with known usage flags
 };
 enum MipMark : uint8_t { kMipCovered = 1, kMipMustExist = 2 };
+
+// Bits of Workspace::allowedAccess: one per Access value.
+inline constexpr uint16_t bit(Access a) {
+    return static_cast<uint16_t>(1u << static_cast<unsigned>(a));
+}
+// An Access value past the enum: validFor() and the format checks let it through.
+inline constexpr uint16_t kOtherAccess = 1u << 15;
+inline constexpr uint16_t kAttachmentAccesses =
+    bit(Access::ColorAttachment) | bit(Access::DepthAttachment) | bit(Access::DepthRead);
+inline constexpr uint16_t kStorageAccesses =
+    bit(Access::StorageRead) | bit(Access::StorageWrite) | bit(Access::StorageReadWrite);
+inline constexpr uint16_t kBufferAccesses =
+    kStorageAccesses | bit(Access::TransferSrc) | bit(Access::TransferDst) | bit(Access::UniformRead) |
+    bit(Access::VertexRead) | bit(Access::IndexRead) | bit(Access::IndirectRead) | kOtherAccess;
+static_assert(kAccessCount <= 15);
+
+inline unsigned accessBit(Access a) {
+    const auto v = static_cast<unsigned>(a);
+    return v < kAccessCount ? v : 15;
+}
 
 struct AccessRecord {
     ResourceId resource;

@@ -1,0 +1,161 @@
+// Phase 1, first step: per resource, its extent and mips as created, its format's facts,
+// the accesses its kind and format allow (validate()'s access loop tests one bit per
+// access) and the checks of the resource declarations themselves.
+#include "gpu/format.h"
+#include "graph/detail/compile_phases.h"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+
+namespace glint::graph::detail {
+namespace {
+
+[[noreturn]] void fail(const std::string& message) {
+    throw GraphError("render graph: " + message);
+}
+
+const gpu::FormatInfo* knownFormat(VkFormat format) {
+    try {
+        return &gpu::formatInfo(format);
+    } catch (const Error&) {
+        return nullptr;
+    }
+}
+
+// The accesses checkAccessAgainstFormat() lets through for a texture of this format
+// (none for an unknown format: its first access reports it).
+uint16_t textureAccesses(const gpu::FormatInfo* info) {
+    if (info == nullptr)
+        return 0;
+    uint16_t allowed =
+        bit(Access::SampledRead) | bit(Access::TransferSrc) | bit(Access::TransferDst) | kOtherAccess;
+    if (info->depth)
+        allowed |= bit(Access::DepthAttachment) | bit(Access::DepthRead);
+    else {
+        allowed |= bit(Access::ColorAttachment);
+        if (info->storageCapable)
+            allowed |= kStorageAccesses;
+    }
+    return allowed;
+}
+
+// std::lround for a non-negative product below 2^52, where x - trunc(x) is exact: the same
+// result without the libm call (two per relative texture, every frame).
+inline long roundHalfAway(double x) {
+    if (!(x >= 0.0 && x < 4503599627370496.0))
+        return std::lround(x);
+    const auto t = static_cast<long>(x);
+    return x - static_cast<double>(t) >= 0.5 ? t + 1 : t;
+}
+
+// textureExtent(), with the relative case inline.
+Extent extentOf(const GraphDesc& desc, const ResourceDecl& r) {
+    const TextureSize& s = r.texture.size;
+    if (r.imported || s.mode != TextureSize::Mode::OutputRelative)
+        return textureExtent(desc, r);
+    auto scale = [](uint32_t base, float f) {
+        return std::max(1u, static_cast<uint32_t>(roundHalfAway(static_cast<double>(base) * f)));
+    };
+    return {scale(desc.outputExtent.width, s.scaleX), scale(desc.outputExtent.height, s.scaleY)};
+}
+
+} // namespace
+
+void indexResources(const GraphDesc& desc, Workspace& ws) {
+    GraphIndex& index = ws.index;
+    const std::size_t resourceCount = desc.resources.size();
+    // Every entry is written below: resize, no fill. Raw pointers: the byte stores could
+    // alias the vectors otherwise, and every store would reload their data.
+    index.extents.resize(resourceCount);
+    index.mips.resize(resourceCount);
+    ws.facts.resize(resourceCount);
+    ws.formats.resize(resourceCount);
+    ws.allowedAccess.resize(resourceCount);
+    ws.importUsage.resize(resourceCount);
+    ws.resourceFlags.resize(resourceCount);
+    Extent* const extents = index.extents.data();
+    uint32_t* const mips = index.mips.data();
+    ResourceFacts* const facts = ws.facts.data();
+    const gpu::FormatInfo** const formatInfos = ws.formats.data();
+    uint16_t* const allowed = ws.allowedAccess.data();
+    VkImageUsageFlags* const importUsage = ws.importUsage.data();
+    uint8_t* const resourceFlags = ws.resourceFlags.data();
+    // Frames use a few formats and sizes over and over: tiny caches instead of a lookup and
+    // two roundings per texture (keyed by the value, so a miss only costs the lookup).
+    struct FormatSlot {
+        VkFormat format;
+        const gpu::FormatInfo* info;
+        bool valid;
+    } formats[8] = {};
+    struct SizeSlot {
+        float x, y;
+        Extent extent;
+        bool valid;
+    } sizes[4] = {};
+    std::size_t histories = 0;
+    bool undefinedImport = false;
+    for (ResourceId r = 0; r < resourceCount; ++r) {
+        const ResourceDecl& res = desc.resources[r];
+        const bool texture = res.kind == ResourceKind::Texture;
+        Extent extent{};
+        uint32_t mipCount = 1;
+        const gpu::FormatInfo* info = nullptr;
+        uint16_t allowedHere = kBufferAccesses;
+        VkImageUsageFlags usage = 0;
+        if (texture) {
+            // A history pair swaps its two images every frame, so both take the shape of `current`.
+            const ResourceDecl& shape = res.historyOf < resourceCount ? desc.resources[res.historyOf] : res;
+            const TextureSize& size = shape.texture.size;
+            if (!shape.imported && size.mode == TextureSize::Mode::OutputRelative) {
+                SizeSlot& cached = sizes[(std::bit_cast<uint32_t>(size.scaleX) >> 21) & 3];
+                if (!cached.valid ||
+                    std::bit_cast<uint32_t>(cached.x) != std::bit_cast<uint32_t>(size.scaleX) ||
+                    std::bit_cast<uint32_t>(cached.y) != std::bit_cast<uint32_t>(size.scaleY))
+                    cached = {size.scaleX, size.scaleY, extentOf(desc, shape), true};
+                extent = cached.extent;
+            } else
+                extent = extentOf(desc, shape);
+            // textureMips(shape, extent), inline.
+            mipCount = shape.imported ? shape.importedMips
+                       : shape.texture.mipLevels != kAllMips
+                           ? shape.texture.mipLevels
+                           : static_cast<uint32_t>(std::bit_width(std::max(extent.width, extent.height)));
+            FormatSlot& format = formats[static_cast<uint32_t>(res.texture.format) & 7];
+            if (!format.valid || format.format != res.texture.format)
+                format = {res.texture.format, knownFormat(res.texture.format), true};
+            info = format.info;
+            allowedHere = textureAccesses(info);
+            if (res.imported)
+                usage = res.importedImageUsage;
+        } else if (res.kind != ResourceKind::Buffer) // a hand-built kind: what validFor() allows it
+            allowedHere =
+                kStorageAccesses | bit(Access::TransferSrc) | bit(Access::TransferDst) | kOtherAccess;
+        extents[r] = extent;
+        mips[r] = mipCount;
+        formatInfos[r] = info;
+        allowed[r] = allowedHere;
+        importUsage[r] = usage;
+        if (res.historyOf != kInvalidId &&
+            (res.historyOf >= resourceCount || desc.resources[res.historyOf].kind != ResourceKind::Texture))
+            fail(resourceLabel(desc, r) + ": history of an unknown or non-texture resource");
+        if (res.kind == ResourceKind::Buffer && res.buffer.size == 0 && !res.imported)
+            fail(resourceLabel(desc, r) + ": buffer of size 0");
+        if (texture && !res.imported && (extent.width == 0 || extent.height == 0))
+            fail(resourceLabel(desc, r) + ": texture extent is 0");
+        histories += res.hasHistory;
+        undefinedImport |= texture && res.imported && res.importedState.hasContent &&
+                           res.importedState.initialLayout == VK_IMAGE_LAYOUT_UNDEFINED;
+        const bool isHistory = res.historyOf != kInvalidId;
+        const bool initial =
+            (res.imported && res.importedState.hasContent) || isHistory; // hasInitialContent()
+        facts[r] = {res.kind, res.imported, res.hasHistory, isHistory, initial, false};
+        resourceFlags[r] = static_cast<uint8_t>(
+            (texture ? kResourceTexture : 0) | (initial ? kResourceInitialContent : 0) |
+            (res.imported || res.hasHistory ? kResourceRoot : 0) | (usage != 0 ? kResourceUsageLimited : 0));
+    }
+    ws.histories = histories;
+    ws.undefinedImport = undefinedImport;
+}
+
+} // namespace glint::graph::detail
