@@ -149,8 +149,6 @@ bool indexAccesses(const GraphDesc& desc, Workspace& ws, bool& contentDone, bool
     index.passBegin.resize(passCount + 1);
     index.passRoot.resize(passCount);
     ws.lastPassOf.assign(resourceCount, kInvalidId);
-    ws.versionSeen.assign(resourceCount, 0);
-    uint32_t* const versionSeen = ws.versionSeen.data();
 
     const uint16_t* const allowedAccess = ws.allowedAccess.data();
     const uint8_t* const resourceFlags = ws.resourceFlags.data();
@@ -180,9 +178,7 @@ bool indexAccesses(const GraphDesc& desc, Workspace& ws, bool& contentDone, bool
             if ((r >= resourceCount) | (a.version > accessCount)) // one branch, not two
                 return false;
             const AccessClass::Kind& kind = kAccessClass.kinds[uint8_t(a.access)];
-            const uint32_t versions = a.version + 1 + (kind.flags & kAccessWrite);
-            versionSeen[r] = std::max(versionSeen[r], versions);
-            if (versions > versionBase[r + 1] - versionBase[r])
+            if (a.version + 1 + (kind.flags & kAccessWrite) > versionBase[r + 1] - versionBase[r])
                 return indexAccesses(desc, ws, contentDone, false); // the last layout is too small
 
             if (!((allowedAccess[r] & passAllowed) >> kind.bit & 1))
@@ -206,7 +202,6 @@ bool indexAccesses(const GraphDesc& desc, Workspace& ws, bool& contentDone, bool
                     return false;
                 end = std::max(begin, mipEnd(a, count)); // a wrapped count names nothing
                 sameTexture |= lastPassOf[r] == p;
-                lastPassOf[r] = p;
                 if (flags & kAccessAttachment) {
                     if (a.range.mipCount != 1 && count > 1)
                         return false;
@@ -222,6 +217,7 @@ bool indexAccesses(const GraphDesc& desc, Workspace& ws, bool& contentDone, bool
                 end = std::min(mipEnd(a, 1), 1u); // a buffer has mip 0 only
                 begin = std::min(begin, end);
             }
+            lastPassOf[r] = p;
             if (a.clear)
                 flags |= kAccessClear;
             const uint32_t slot = versionBase[r] + a.version;
@@ -278,10 +274,17 @@ bool indexAccesses(const GraphDesc& desc, Workspace& ws, bool& contentDone, bool
             return false;
     }
     passBegin[passCount] = static_cast<uint32_t>(accessCount);
+    // Every access fits the reused layout; it has no version too many if each resource's
+    // last version is made by a write (else that write would need one more), or for a
+    // resource of one version, if some access names it. A read of a last version nobody
+    // writes also starts over: it is an error, which the fresh layout reports as before.
     if (reuse)
-        for (ResourceId r = 0; r < resourceCount; ++r)
-            if (versionSeen[r] != versionBase[r + 1] - versionBase[r])
+        for (ResourceId r = 0; r < resourceCount; ++r) {
+            const uint32_t versions = versionBase[r + 1] - versionBase[r];
+            if (versions == 1 ? lastPassOf[r] == kInvalidId
+                              : versions > 1 && producer[versionBase[r + 1] - 1] == kInvalidId)
                 return indexAccesses(desc, ws, contentDone, false); // the last layout is too large
+        }
     ws.layoutValid = true;
     ws.layoutMips.assign(index.mips.begin(), index.mips.end());
     index.forward = forward;

@@ -237,13 +237,12 @@ struct Workspace {
     std::vector<uint16_t> allowedAccess;
     std::vector<VkImageUsageFlags> importUsage;
     std::vector<uint8_t> resourceFlags; // per resource: ResourceFlag bits, the facts the access loop needs
-    std::vector<PassId> lastPassOf;     // per resource: the last pass that named it (same-pass clashes)
+    std::vector<PassId> lastPassOf;     // per resource: the last pass that named it
     // The slot layout (index.versionBase, contentBegin) of the last compile, reused while
     // the mips and every resource's version count stay the same.
     bool layoutValid = false;
     std::vector<uint32_t> layoutMips;
     uint32_t layoutContentSize = 0;
-    std::vector<uint32_t> versionSeen; // per resource: the versions the accesses name
     // Per content entry (version, mip): kMipCovered, the write of that version covers the
     // mip; kMipMustExist, a pass reads it and missing content is an error.
     std::vector<uint8_t> mipMarks;
