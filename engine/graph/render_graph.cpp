@@ -8,6 +8,7 @@
 #include "graph/detail/declaration_checks.h"
 
 #include <algorithm>
+#include <cstring>
 #include <limits>
 
 namespace glint::graph {
@@ -17,18 +18,109 @@ const char* kindName(ResourceKind kind) {
     return kind == ResourceKind::Texture ? "texture" : "buffer";
 }
 
+// Per resource kind, bit a set when validFor(a, kind): a shift and a test on the hot path.
+struct ValidAccessMasks {
+    uint32_t bits[kResourceKindCount] = {};
+    ValidAccessMasks() {
+        for (std::size_t k = 0; k < kResourceKindCount; ++k)
+            for (std::size_t a = 0; a < kAccessCount; ++a)
+                if (validFor(static_cast<Access>(a), static_cast<ResourceKind>(k)))
+                    bits[k] |= 1u << a;
+    }
+};
+const ValidAccessMasks kValidAccess;
+static_assert(kAccessCount <= 32);
+
+bool validAccess(Access access, ResourceKind kind) {
+    const auto a = static_cast<uint32_t>(access);
+    return a < kAccessCount && (kValidAccess.bits[static_cast<std::size_t>(kind)] >> a & 1u) != 0;
+}
+
+// Mip ranges that fit every texture: each one has at least one mip (created textures have
+// mipLevels >= 1 or the full chain of an extent >= 1x1, imports state theirs, >= 1).
+bool fitsAnyTexture(SubresourceRange range) {
+    return range.baseMip == 0 && (range.mipCount == 1 || range.mipCount == kAllMips);
+}
+
+template <class T> T load(const char* p) {
+    T v;
+    std::memcpy(&v, p, sizeof(T));
+    return v;
+}
+
+// a[0, n) == b[0, n) for names: up to 16 bytes with two overlapping loads per side, no
+// memcmp call.
+bool sameBytes(const char* a, const char* b, std::size_t n) {
+    if (n >= 8) {
+        if (n > 16)
+            return std::memcmp(a, b, n) == 0;
+        return load<uint64_t>(a) == load<uint64_t>(b) &&
+               load<uint64_t>(a + n - 8) == load<uint64_t>(b + n - 8);
+    }
+    if (n >= 4)
+        return load<uint32_t>(a) == load<uint32_t>(b) &&
+               load<uint32_t>(a + n - 4) == load<uint32_t>(b + n - 4);
+    return n == 0 || (a[0] == b[0] && a[n / 2] == b[n / 2] && a[n - 1] == b[n - 1]);
+}
+
+// A reused declaration usually had the same name last frame: then it is left as it is.
+void assignName(std::string& to, std::string_view name) {
+    if (to.size() == name.size() && sameBytes(to.data(), name.data(), name.size()))
+        return;
+    to.assign(name.data(), name.size());
+}
+
+// Every field but the name back to ResourceDecl's defaults (the name is assigned apart).
+void resetAllButName(ResourceDecl& d) {
+    static_assert(sizeof(ResourceDecl) == 176, "a new ResourceDecl field must be reset here too");
+    d.kind = ResourceKind::Texture;
+    d.texture = {};
+    d.buffer = {};
+    d.imported = false;
+    d.importedState = {};
+    d.importedExtent = {};
+    d.importedMips = 1;
+    d.importedImageUsage = 0;
+    d.historyOf = kInvalidId;
+    d.hasHistory = false;
+    d.historyLayout = VK_IMAGE_LAYOUT_READ_ONLY_OPTIMAL;
+}
+
 } // namespace
+
+std::string PassBuilder::passLabel() const {
+    return "pass '" + std::string(name_) + "'";
+}
 
 // Every handle is checked against this graph when it is declared: an id or version this
 // graph never produced (a handle from another graph, a default-constructed one, a corrupted
-// version) would otherwise reach the compiler's per-version tables.
-uint32_t PassBuilder::declare(ResourceKind kind, ResourceId id, uint32_t version, Access access,
-                              SubresourceRange range, std::optional<ClearValue> clear) {
-    const GraphDesc& desc = graph_.desc();
+// version) would otherwise reach the compiler's per-version tables. The usual access (a
+// handle of this graph, of the right kind, a version already committed, a mip range every
+// texture has) passes a handful of compares on 8 bytes of state; anything else takes
+// declareChecked, which makes every check in order with its message.
+inline uint32_t PassBuilder::declare(ResourceKind kind, ResourceId id, uint32_t version, Access access,
+                                     SubresourceRange range, const std::optional<ClearValue>& clear) {
+    const RenderGraph& g = graph_;
+    if (id < g.resourceCount_) [[likely]] {
+        const RenderGraph::ResourceState s = g.states_[id];
+        // version < latest + 1: a committed version (latest + 1 wraps only at UINT32_MAX,
+        // which declareChecked handles).
+        if (s.kind == kind && version < s.latest + 1 && validAccess(access, kind) &&
+            (kind == ResourceKind::Buffer || fitsAnyTexture(range))) [[likely]] {
+            staged().push_back({id, version, access, range, clear});
+            return isWrite(access) ? version + 1 : version;
+        }
+    }
+    return declareChecked(kind, id, version, access, range, clear);
+}
+
+uint32_t PassBuilder::declareChecked(ResourceKind kind, ResourceId id, uint32_t version, Access access,
+                                     SubresourceRange range, const std::optional<ClearValue>& clear) {
+    const GraphDesc& desc = graph_.desc_;
     // Messages are built only on failure: this runs for every access of every frame.
-    auto pass = [&] { return "pass '" + staged_.name + "' " + accessName(access); };
+    auto pass = [&] { return passLabel() + " " + accessName(access); };
     auto fail = [&](const std::string& message) { throw GraphError("render graph: " + message); };
-    if (id == kInvalidId || id >= desc.resources.size())
+    if (id == kInvalidId || id >= graph_.resourceCount_)
         fail(pass() + " uses a " + kindName(kind) + " handle this graph did not create (resource id " +
              (id == kInvalidId ? std::string("invalid") : std::to_string(id)) + ")");
     const ResourceDecl& r = desc.resources[id];
@@ -43,12 +135,12 @@ uint32_t PassBuilder::declare(ResourceKind kind, ResourceId id, uint32_t version
              std::to_string(latest) + ")");
     if (kind == ResourceKind::Texture) {
         // A history pair swaps its two images every frame, so both take the shape of `current`.
-        const ResourceDecl& shape = r.historyOf < desc.resources.size() ? desc.resources[r.historyOf] : r;
+        const ResourceDecl& shape = r.historyOf < graph_.resourceCount_ ? desc.resources[r.historyOf] : r;
         const uint32_t mips = textureMips(desc, shape);
         if (!validMipRange(range, mips))
             checkMipRange(where(), range, mips); // throws, with the reason
     }
-    staged_.accesses.push_back({id, version, access, range, clear});
+    staged().push_back({id, version, access, range, clear});
     if (!isWrite(access))
         return version;
     if (version == std::numeric_limits<uint32_t>::max())
@@ -58,7 +150,7 @@ uint32_t PassBuilder::declare(ResourceKind kind, ResourceId id, uint32_t version
 
 uint32_t PassBuilder::produced(ResourceId id) const {
     uint32_t made = 0;
-    for (const AccessDecl& a : staged_.accesses)
+    for (const AccessDecl& a : staged())
         if (a.resource == id && isWrite(a.access))
             made = std::max(made, a.version + 1);
     return made;
@@ -96,18 +188,18 @@ TextureHandle PassBuilder::copyDestination(TextureHandle t) {
 }
 BufferHandle PassBuilder::read(BufferHandle b, Access access) {
     if (isWrite(access))
-        throw GraphError("render graph: pass '" + staged_.name + "' reads a buffer with the write access " +
+        throw GraphError("render graph: " + passLabel() + " reads a buffer with the write access " +
                          accessName(access));
     return {b.id, declare(ResourceKind::Buffer, b.id, b.version, access, {}, {})};
 }
 BufferHandle PassBuilder::write(BufferHandle b, Access access) {
     if (!isWrite(access))
-        throw GraphError("render graph: pass '" + staged_.name + "' writes a buffer with the read access " +
+        throw GraphError("render graph: " + passLabel() + " writes a buffer with the read access " +
                          accessName(access));
     return {b.id, declare(ResourceKind::Buffer, b.id, b.version, access, {}, {})};
 }
 void PassBuilder::sideEffect() {
-    staged_.sideEffect = true;
+    sideEffect_ = true;
 }
 
 RenderGraph::RenderGraph(Extent outputExtent) {
@@ -117,70 +209,108 @@ RenderGraph::RenderGraph(Extent outputExtent) {
 void RenderGraph::reset(Extent outputExtent) {
     if (setupDepth_ > 0)
         throw GraphError("render graph: reset() inside a pass's setup");
-    // Backwards, so that back() of the spares is this frame's first declaration.
-    for (std::size_t i = desc_.resources.size(); i-- > 0;)
-        spareResources_.push_back(std::move(desc_.resources[i]));
-    for (std::size_t i = desc_.passes.size(); i-- > 0;)
-        sparePasses_.push_back(std::move(desc_.passes[i]));
-    desc_.resources.clear();
-    desc_.passes.clear();
+    // The declarations stay where they are, to be reused in place by index.
+    resourceCount_ = 0;
+    passCount_ = 0;
     desc_.outputs.clear();
     desc_.outputExtent = outputExtent;
-    latestVersion_.clear();
+    states_.clear();
     versionUndo_.clear();
     execute_.clear();
     callables_.clear();
-    importedImages_.clear();
-    importedBuffers_.clear();
+    imports_.clear();
     externalImages_.clear();
     externalBuffers_.clear();
 }
 
+void RenderGraph::setSparesAside() const {
+    // Backwards, so that back() of the spares is the first to be reused.
+    for (std::size_t i = desc_.resources.size(); i-- > resourceCount_;)
+        spareResources_.push_back(std::move(desc_.resources[i]));
+    desc_.resources.resize(resourceCount_);
+    for (std::size_t i = desc_.passes.size(); i-- > passCount_;)
+        sparePasses_.push_back(std::move(desc_.passes[i]));
+    desc_.passes.resize(passCount_);
+}
+
 ResourceDecl& RenderGraph::addResource(std::string_view name, ResourceKind kind) {
-    if (desc_.resources.size() >= kInvalidId)
+    if (resourceCount_ >= kInvalidId)
         throw GraphError("render graph: too many resources (at '" + std::string(name) + "')");
-    if (spareResources_.empty()) {
-        desc_.resources.emplace_back();
-    } else {
-        // Every field back to its default except the name's buffer.
-        std::string keep = std::move(spareResources_.back().name);
+    ResourceDecl* d;
+    if (resourceCount_ < desc_.resources.size()) {
+        d = &desc_.resources[resourceCount_];
+        resetAllButName(*d);
+    } else if (!spareResources_.empty()) {
+        d = &desc_.resources.emplace_back(std::move(spareResources_.back()));
         spareResources_.pop_back();
-        desc_.resources.emplace_back().name = std::move(keep);
+        resetAllButName(*d);
+    } else {
+        d = &desc_.resources.emplace_back();
     }
-    ResourceDecl& d = desc_.resources.back();
-    d.name.assign(name);
-    d.kind = kind;
-    importedImages_.push_back(nullptr);
-    importedBuffers_.push_back(nullptr);
-    latestVersion_.push_back(0);
-    return d;
+    assignName(d->name, name);
+    d->kind = kind;
+    states_.push_back({0, kind});
+    imports_.push_back({});
+    ++resourceCount_;
+    return *d;
 }
 
 void RenderGraph::setLatestVersion(ResourceId id, uint32_t version) {
     if (setupDepth_ > 0)
-        versionUndo_.emplace_back(id, latestVersion_[id]);
-    latestVersion_[id] = version;
+        versionUndo_.emplace_back(id, states_[id].latest);
+    states_[id].latest = version;
 }
 
 void RenderGraph::rollback(const Mark& mark) {
     for (std::size_t i = versionUndo_.size(); i > mark.undo; --i) {
         const auto [id, old] = versionUndo_[i - 1];
         if (id < mark.resources)
-            latestVersion_[id] = old;
+            states_[id].latest = old;
     }
     versionUndo_.resize(mark.undo);
-    desc_.resources.resize(mark.resources);
-    importedImages_.resize(mark.resources);
-    importedBuffers_.resize(mark.resources);
-    latestVersion_.resize(mark.resources);
-    desc_.passes.resize(mark.passes);
+    // The dropped declarations stay in place as spares.
+    resourceCount_ = mark.resources;
+    states_.resize(mark.resources);
+    imports_.resize(mark.resources);
+    passCount_ = mark.passes;
     execute_.resize(mark.passes);
     callables_.truncate(mark.callables);
     desc_.outputs.resize(mark.outputs);
 }
 
-TextureHandle RenderGraph::createTexture(std::string_view name, const TextureDesc& desc) {
+bool RenderGraph::plainlyValid(const TextureDesc& desc) const {
+    const auto format = static_cast<uint32_t>(desc.format);
+    if (format >= 256 || (knownFormats_[format / 64] >> (format % 64) & 1u) == 0)
+        return false;
+    // One mip or the whole chain fits every extent; other counts are checked in full.
+    if (desc.layers - 1 >= kMaxDeclaredTextureLayers || (desc.mipLevels != 1 && desc.mipLevels != kAllMips))
+        return false;
+    const TextureSize& s = desc.size;
+    if (s.mode == TextureSize::Mode::Absolute)
+        return s.width - 1 < kMaxDeclaredTextureDimension && s.height - 1 < kMaxDeclaredTextureDimension;
+    if (s.mode != TextureSize::Mode::OutputRelative)
+        return false;
+    // What checkScale accepts: finite and positive (NaN fails every compare), at most the
+    // maximum dimension once applied to the output.
+    auto scaleOk = [](float scale, uint32_t output) {
+        return scale > 0.0f && scale <= std::numeric_limits<float>::max() &&
+               static_cast<double>(output) * static_cast<double>(scale) <= kMaxDeclaredTextureDimension;
+    };
+    return scaleOk(s.scaleX, desc_.outputExtent.width) && scaleOk(s.scaleY, desc_.outputExtent.height);
+}
+
+void RenderGraph::checkTexture(std::string_view name, const TextureDesc& desc) {
+    if (plainlyValid(desc))
+        return;
     checkTextureDecl(name, desc, desc_.outputExtent);
+    // It passed, so its format is one formatInfo knows.
+    const auto format = static_cast<uint32_t>(desc.format);
+    if (format < 256)
+        knownFormats_[format / 64] |= uint64_t(1) << (format % 64);
+}
+
+TextureHandle RenderGraph::createTexture(std::string_view name, const TextureDesc& desc) {
+    checkTexture(name, desc);
     addResource(name, ResourceKind::Texture).texture = desc;
     return {lastResource(), 0};
 }
@@ -212,7 +342,7 @@ TextureHandle RenderGraph::importTexture(std::string_view name, gpu::Image& imag
     const TextureHandle handle = importTexture(name, i.format, {i.width, i.height}, i.mipLevels, state);
     desc_.resources[handle.id].texture.layers = i.arrayLayers;
     desc_.resources[handle.id].importedImageUsage = i.usage;
-    importedImages_[handle.id] = &image;
+    imports_[handle.id].image = &image;
     return handle;
 }
 
@@ -224,13 +354,13 @@ BufferHandle RenderGraph::importBuffer(std::string_view name, gpu::Buffer& buffe
     d.imported = true;
     d.importedState = state;
     const ResourceId id = lastResource();
-    importedBuffers_[id] = &buffer;
+    imports_[id].buffer = &buffer;
     return {id, 0};
 }
 
 HistoryTexture RenderGraph::createHistoryTexture(std::string_view name, const TextureDesc& desc,
                                                  VkImageLayout historyLayout) {
-    checkTextureDecl(name, desc, desc_.outputExtent);
+    checkTexture(name, desc);
     ResourceDecl& current = addResource(name, ResourceKind::Texture);
     current.texture = desc;
     current.hasHistory = true;
@@ -243,56 +373,55 @@ HistoryTexture RenderGraph::createHistoryTexture(std::string_view name, const Te
     return {{currentId, 0}, {lastResource(), 0}};
 }
 
-// Transactional: the pass and its accesses are staged and committed only when setup
-// returns. A setup that throws leaves the graph as it was (including anything it declared
-// itself), so the pass list and the execute callbacks can never get out of step.
-PassId RenderGraph::addPassErased(std::string_view name, PassKind kind, SetupRef setup,
-                                  StoreExecute storeExecute) {
-    const Mark mark{desc_.resources.size(), desc_.passes.size(), desc_.outputs.size(), versionUndo_.size(),
-                    callables_.size()};
-    PassDecl staged;
-    if (!sparePasses_.empty()) {
-        staged.name = std::move(sparePasses_.back().name);
-        staged.accesses = std::move(sparePasses_.back().accesses);
-        staged.accesses.clear();
-        sparePasses_.pop_back();
-    }
-    staged.name.assign(name);
-    staged.kind = kind;
-    PassBuilder builder(*this, staged);
+void RenderGraph::beginSetup(PassBuilder& builder) {
+    builder.mark_ = {resourceCount_, passCount_, desc_.outputs.size(), versionUndo_.size(),
+                     callables_.size()};
+    builder.depth_ = setupDepth_;
+    if (staging_.size() <= setupDepth_)
+        staging_.emplace_back();
+    staging_[setupDepth_].clear();
     ++setupDepth_;
     activeBuilders_.push_back(&builder);
-    try {
-        setup(builder);
-    } catch (...) {
-        activeBuilders_.pop_back();
-        --setupDepth_;
-        rollback(mark);
-        throw;
-    }
+}
+
+void RenderGraph::endSetup(PassBuilder& builder, bool failed) {
     activeBuilders_.pop_back();
     --setupDepth_;
-    if (desc_.passes.size() >= kInvalidId)
-        throw GraphError("render graph: too many passes (at '" + staged.name + "')");
-    uint32_t entry = PassCallables::kNone;
-    try {
-        entry = storeExecute();
-    } catch (...) {
-        rollback(mark);
-        throw;
+    if (failed) {
+        rollback(builder.mark_);
+        return;
     }
-    for (const AccessDecl& a : staged.accesses)
-        if (isWrite(a.access) && a.version + 1 > latestVersion_[a.resource])
+    if (passCount_ >= kInvalidId)
+        throw GraphError("render graph: too many passes (at '" + std::string(builder.name_) + "')");
+}
+
+PassId RenderGraph::commitPass(const PassBuilder& builder, uint32_t executeEntry) {
+    const std::vector<AccessDecl>& staged = staging_[builder.depth_];
+    for (const AccessDecl& a : staged)
+        if (isWrite(a.access) && a.version + 1 > states_[a.resource].latest)
             setLatestVersion(a.resource, a.version + 1);
     if (setupDepth_ == 0)
         versionUndo_.clear();
-    desc_.passes.push_back(std::move(staged));
-    execute_.push_back(entry);
-    return static_cast<PassId>(desc_.passes.size() - 1);
+    PassDecl* p;
+    if (passCount_ < desc_.passes.size()) {
+        p = &desc_.passes[passCount_];
+    } else if (!sparePasses_.empty()) {
+        p = &desc_.passes.emplace_back(std::move(sparePasses_.back()));
+        sparePasses_.pop_back();
+    } else {
+        p = &desc_.passes.emplace_back();
+    }
+    static_assert(sizeof(PassDecl) == 72, "a new PassDecl field must be set here too");
+    assignName(p->name, builder.name_);
+    p->kind = builder.kind_;
+    p->accesses.assign(staged.begin(), staged.end()); // within its capacity of last frame
+    p->sideEffect = builder.sideEffect_;
+    execute_.push_back(executeEntry);
+    return static_cast<PassId>(passCount_++);
 }
 
 void RenderGraph::checkHandle(const char* what, ResourceKind kind, ResourceId id, uint32_t version) const {
-    if (id == kInvalidId || id >= desc_.resources.size())
+    if (id == kInvalidId || id >= resourceCount_)
         throw GraphError(std::string("render graph: ") + what + " names a " + kindName(kind) +
                          " handle this graph did not create");
     const ResourceDecl& r = desc_.resources[id];
@@ -301,7 +430,7 @@ void RenderGraph::checkHandle(const char* what, ResourceKind kind, ResourceId id
                          kindName(r.kind) + " used through a " + kindName(kind) + " handle");
     // A setup may mark what its own pass writes: staged versions count (and are rolled back
     // with the output if that setup throws).
-    uint32_t latest = latestVersion_[id];
+    uint32_t latest = states_[id].latest;
     for (const PassBuilder* builder : activeBuilders_)
         latest = std::max(latest, builder->produced(id));
     if (version > latest)

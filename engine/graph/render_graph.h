@@ -6,6 +6,8 @@
 #include "graph/graph_desc.h"
 #include "graph/pass_callables.h"
 
+#include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
@@ -62,34 +64,35 @@ public:
 
 private:
     friend class RenderGraph;
-    // Accesses go to `staged`, which the graph commits only once setup has returned.
-    PassBuilder(const RenderGraph& graph, PassDecl& staged) : graph_(graph), staged_(staged) {}
+    // Everything a setup callback may add, so a throwing setup can be undone.
+    struct Mark {
+        std::size_t resources, passes, outputs, undo, callables;
+    };
+    // Accesses go to the graph's staging list for this nesting depth, which the graph
+    // commits only once setup has returned.
+    PassBuilder(RenderGraph& graph, std::string_view name, PassKind kind)
+        : graph_(graph), name_(name), kind_(kind) {}
+    std::vector<AccessDecl>& staged() const;
     uint32_t declare(ResourceKind kind, ResourceId id, uint32_t version, Access access,
-                     SubresourceRange range, std::optional<ClearValue> clear);
+                     SubresourceRange range, const std::optional<ClearValue>& clear);
+    // declare() with every check and its message (the fast path's fallback).
+    uint32_t declareChecked(ResourceKind kind, ResourceId id, uint32_t version, Access access,
+                            SubresourceRange range, const std::optional<ClearValue>& clear);
     // The newest version this pass's staged writes make of `id` (0: none). A scan of the
     // pass's own accesses, a handful: no map to allocate per pass and frame.
     uint32_t produced(ResourceId id) const;
-    const RenderGraph& graph_;
-    PassDecl& staged_;
+    std::string passLabel() const;
+    RenderGraph& graph_;
+    std::string_view name_; // the caller's, alive until addPass returns
+    PassKind kind_;
+    bool sideEffect_ = false;
+    uint32_t depth_ = 0; // index of its staging list
+    Mark mark_{};
 };
 
 // What a pass may be given as its execute step: any callable taking PassContext& (stored
 // in the graph's arena, see pass_callables.h), this std::function among them.
 using ExecuteFn = std::function<void(PassContext&)>;
-
-// A non-owning reference to a setup callable: addPass runs it before returning, so there
-// is nothing to copy or allocate.
-class SetupRef {
-public:
-    template <class F> SetupRef(F& f) : object_(const_cast<void*>(static_cast<const void*>(&f))) {
-        call_ = [](void* o, PassBuilder& b) { (*static_cast<F*>(o))(b); };
-    }
-    void operator()(PassBuilder& b) const { call_(object_, b); }
-
-private:
-    void* object_;
-    void (*call_)(void*, PassBuilder&);
-};
 
 // A VkImage (and views) a host renderer owns. The host keeps them alive until every frame
 // that used them has completed; glint creates and destroys nothing for them.
@@ -140,70 +143,114 @@ public:
 
     // `setup(PassBuilder&)` runs before addPass returns; `execute(PassContext&)` is kept
     // (copied or moved into the graph's arena) until reset() or the graph's end.
+    // Transactional: the pass and its accesses are staged and committed only when setup
+    // returns. A setup that throws leaves the graph as it was (including anything it
+    // declared itself), so the pass list and the execute callbacks can never get out of
+    // step. Inline, so that the setup is called directly (no type-erased trampoline).
     template <class Setup, class Execute>
     PassId addPass(std::string_view name, PassKind kind, Setup&& setup, Execute&& execute) {
-        using E = std::decay_t<Execute>;
-        static_assert(std::is_invocable_v<E&, PassContext&>, "execute must take PassContext&");
+        static_assert(std::is_invocable_v<std::decay_t<Execute>&, PassContext&>,
+                      "execute must take PassContext&");
         static_assert(std::is_invocable_v<Setup&, PassBuilder&>, "setup must take PassBuilder&");
-        auto run = [&setup](PassBuilder& b) { setup(b); }; // also for a plain function
-        auto store = [&] { return callables_.add(std::forward<Execute>(execute)); };
-        return addPassErased(name, kind, SetupRef(run), StoreExecute(store));
+        PassBuilder builder(*this, name, kind);
+        beginSetup(builder);
+        try {
+            setup(builder);
+        } catch (...) {
+            endSetup(builder, true);
+            throw;
+        }
+        endSetup(builder, false);
+        uint32_t entry = PassCallables::kNone;
+        try {
+            entry = callables_.add(std::forward<Execute>(execute));
+        } catch (...) {
+            rollback(builder.mark_);
+            throw;
+        }
+        return commitPass(builder, entry);
     }
 
     // The passes producing this resource's last version survive culling.
     void markOutput(TextureHandle texture);
     void markOutput(BufferHandle buffer);
 
-    const GraphDesc& desc() const { return desc_; }
+    // What has been declared since the last reset(). Take it again after declaring more.
+    const GraphDesc& desc() const {
+        if (desc_.resources.size() != resourceCount_ || desc_.passes.size() != passCount_)
+            setSparesAside();
+        return desc_;
+    }
     PassExecute executeFn(PassId pass) const { return {&callables_, execute_[pass]}; }
-    gpu::Image* importedImage(ResourceId id) const { return importedImages_[id]; }
-    gpu::Buffer* importedBuffer(ResourceId id) const { return importedBuffers_[id]; }
+    gpu::Image* importedImage(ResourceId id) const { return imports_[id].image; }
+    gpu::Buffer* importedBuffer(ResourceId id) const { return imports_[id].buffer; }
 
     // The newest version of a resource that any committed write produced.
-    uint32_t latestVersion(ResourceId id) const { return latestVersion_[id]; }
+    uint32_t latestVersion(ResourceId id) const { return states_[id].latest; }
 
 private:
-    // Everything a setup callback may add, so a throwing setup can be undone.
-    struct Mark {
-        std::size_t resources, passes, outputs, undo, callables;
+    friend class PassBuilder;
+    using Mark = PassBuilder::Mark;
+    // What PassBuilder checks of a resource on every access, 8 bytes instead of the
+    // 168-byte ResourceDecl.
+    struct ResourceState {
+        uint32_t latest = 0; // latestVersion()
+        ResourceKind kind = ResourceKind::Texture;
     };
-    // Stores the execute callable of the pass being committed; returns its entry.
-    class StoreExecute {
-    public:
-        template <class F> StoreExecute(F& f) : object_(&f) {
-            call_ = [](void* o) { return (*static_cast<F*>(o))(); };
-        }
-        uint32_t operator()() const { return call_(object_); }
-
-    private:
-        void* object_;
-        uint32_t (*call_)(void*);
+    struct ImportedObjects {
+        gpu::Image* image = nullptr;
+        gpu::Buffer* buffer = nullptr;
     };
-    PassId addPassErased(std::string_view name, PassKind kind, SetupRef setup, StoreExecute storeExecute);
-    // A new resource named `name`, in a declaration reused from an earlier frame if there is one.
+    void beginSetup(PassBuilder& builder);
+    void endSetup(PassBuilder& builder, bool failed);
+    PassId commitPass(const PassBuilder& builder, uint32_t executeEntry);
+    // A new resource named `name` with every other field at its default, in a declaration
+    // reused from an earlier frame if there is one.
     ResourceDecl& addResource(std::string_view name, ResourceKind kind);
-    ResourceId lastResource() const { return static_cast<ResourceId>(desc_.resources.size() - 1); }
+    ResourceId lastResource() const { return static_cast<ResourceId>(resourceCount_ - 1); }
+    // Whether checkTextureDecl would surely pass `desc` (a few compares, no extent math):
+    // only the others pay for the full check, which throws or passes as it always did.
+    bool plainlyValid(const TextureDesc& desc) const;
+    void checkTexture(std::string_view name, const TextureDesc& desc);
     void checkHandle(const char* what, ResourceKind kind, ResourceId id, uint32_t version) const;
     void setLatestVersion(ResourceId id, uint32_t version);
     void rollback(const Mark& mark);
-    GraphDesc desc_;
-    std::vector<uint32_t> latestVersion_;
-    uint32_t setupDepth_ = 0; // > 0 while a setup callback runs (it may declare more)
+    // Moves the declarations past the counts (last frame's, not reused) into the spares,
+    // so desc() holds exactly this frame's.
+    void setSparesAside() const;
+
+    // desc_.resources and desc_.passes hold this frame's declarations up to the counts;
+    // past them, until desc() sets them aside, last frame's, reused in place by the next
+    // declarations (the same index usually gets the same name, which is then not even
+    // rewritten). Mutable for desc(): what it moves is invisible to the caller.
+    mutable GraphDesc desc_;
+    std::size_t resourceCount_ = 0;
+    std::size_t passCount_ = 0;
+    std::vector<ResourceState> states_; // per resource
+    uint32_t setupDepth_ = 0;           // > 0 while a setup callback runs (it may declare more)
     // Builders whose setup is running: their staged writes count for markOutput.
     std::vector<const PassBuilder*> activeBuilders_;
+    // Per setup nesting depth: the accesses of the pass being set up (they keep capacity).
+    std::vector<std::vector<AccessDecl>> staging_;
     std::vector<std::pair<ResourceId, uint32_t>> versionUndo_; // (id, old latest) while in setup
     std::vector<uint32_t> execute_;                            // per pass: its entry in callables_
     PassCallables callables_;
-    // Declarations of earlier frames, emptied, whose names and access lists keep their
-    // capacity (back() is the first to be reused, so each index gets its own again).
-    std::vector<ResourceDecl> spareResources_;
-    std::vector<PassDecl> sparePasses_;
-    std::vector<gpu::Image*> importedImages_;
-    std::vector<gpu::Buffer*> importedBuffers_;
+    // Declarations of earlier frames that desc() set aside, whose names and access lists
+    // keep their capacity for a later, larger frame.
+    mutable std::vector<ResourceDecl> spareResources_;
+    mutable std::vector<PassDecl> sparePasses_;
+    // Formats below 256 (all that gpu::formatInfo knows) that passed the format check once:
+    // a bit test instead of formatInfo's lookup per texture.
+    uint64_t knownFormats_[4]{};
+    std::vector<ImportedObjects> imports_; // per resource
     // Non-owning wrappers of ExternalImage/ExternalBuffer imports; shared so that a graph
     // stays copyable and the wrappers outlive the executor's use of this graph.
     std::vector<std::shared_ptr<gpu::Image>> externalImages_;
     std::vector<std::shared_ptr<gpu::Buffer>> externalBuffers_;
 };
+
+inline std::vector<AccessDecl>& PassBuilder::staged() const {
+    return graph_.staging_[depth_];
+}
 
 } // namespace glint::graph
