@@ -65,7 +65,7 @@ void PassCallables::clear() noexcept {
     used_ = 0;
 }
 
-void* PassCallables::allocate(std::size_t size, std::size_t align) {
+void* PassCallables::allocateSlow(std::size_t size, std::size_t align) {
     for (; block_ < blocks_.size(); ++block_, used_ = 0) {
         Block& b = blocks_[block_];
         const std::size_t start = alignedOffset(b.bytes.get(), used_, align);

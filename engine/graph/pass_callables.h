@@ -68,7 +68,20 @@ private:
         std::unique_ptr<std::byte[]> bytes;
         std::size_t size = 0;
     };
-    void* allocate(std::size_t size, std::size_t align);
+    // Bump allocation in the current block; allocateSlow moves on to the next block.
+    void* allocate(std::size_t size, std::size_t align) {
+        if (block_ < blocks_.size()) {
+            Block& b = blocks_[block_];
+            const auto address = reinterpret_cast<std::uintptr_t>(b.bytes.get()) + used_;
+            const std::size_t start = used_ + ((align - address % align) % align);
+            if (start + size <= b.size) {
+                used_ = start + size;
+                return b.bytes.get() + start;
+            }
+        }
+        return allocateSlow(size, align);
+    }
+    void* allocateSlow(std::size_t size, std::size_t align);
     void copyFrom(const PassCallables& other);
 
     std::vector<Entry> entries_;

@@ -36,12 +36,6 @@ bool validAccess(Access access, ResourceKind kind) {
     return a < kAccessCount && (kValidAccess.bits[static_cast<std::size_t>(kind)] >> a & 1u) != 0;
 }
 
-// Mip ranges that fit every texture: each one has at least one mip (created textures have
-// mipLevels >= 1 or the full chain of an extent >= 1x1, imports state theirs, >= 1).
-bool fitsAnyTexture(SubresourceRange range) {
-    return range.baseMip == 0 && (range.mipCount == 1 || range.mipCount == kAllMips);
-}
-
 template <class T> T load(const char* p) {
     T v;
     std::memcpy(&v, p, sizeof(T));
@@ -50,7 +44,7 @@ template <class T> T load(const char* p) {
 
 // a[0, n) == b[0, n) for names: up to 16 bytes with two overlapping loads per side, no
 // memcmp call.
-bool sameBytes(const char* a, const char* b, std::size_t n) {
+inline bool sameBytes(const char* a, const char* b, std::size_t n) {
     if (n >= 8) {
         if (n > 16)
             return std::memcmp(a, b, n) == 0;
@@ -64,7 +58,7 @@ bool sameBytes(const char* a, const char* b, std::size_t n) {
 }
 
 // A reused declaration usually had the same name last frame: then it is left as it is.
-void assignName(std::string& to, std::string_view name) {
+inline void assignName(std::string& to, std::string_view name) {
     if (to.size() == name.size() && sameBytes(to.data(), name.data(), name.size()))
         return;
     to.assign(name.data(), name.size());
@@ -92,22 +86,15 @@ std::string PassBuilder::passLabel() const {
     return "pass '" + std::string(name_) + "'";
 }
 
-// Every handle is checked against this graph when it is declared: an id or version this
-// graph never produced (a handle from another graph, a default-constructed one, a corrupted
-// version) would otherwise reach the compiler's per-version tables. The usual access (a
-// handle of this graph, of the right kind, a version already committed, a mip range every
-// texture has) passes a handful of compares on 8 bytes of state; anything else takes
-// declareChecked, which makes every check in order with its message.
+// Buffer accesses: as PassBuilder::declareTexture, with the access kind checked too.
 inline uint32_t PassBuilder::declare(ResourceKind kind, ResourceId id, uint32_t version, Access access,
                                      SubresourceRange range, const std::optional<ClearValue>& clear) {
     const RenderGraph& g = graph_;
     if (id < g.resourceCount_) [[likely]] {
         const RenderGraph::ResourceState s = g.states_[id];
-        // version < latest + 1: a committed version (latest + 1 wraps only at UINT32_MAX,
-        // which declareChecked handles).
         if (s.kind == kind && version < s.latest + 1 && validAccess(access, kind) &&
             (kind == ResourceKind::Buffer || fitsAnyTexture(range))) [[likely]] {
-            staged().push_back({id, version, access, range, clear});
+            accesses_->push_back({id, version, access, range, clear});
             return isWrite(access) ? version + 1 : version;
         }
     }
@@ -140,7 +127,7 @@ uint32_t PassBuilder::declareChecked(ResourceKind kind, ResourceId id, uint32_t 
         if (!validMipRange(range, mips))
             checkMipRange(where(), range, mips); // throws, with the reason
     }
-    staged().push_back({id, version, access, range, clear});
+    accesses_->push_back({id, version, access, range, clear});
     if (!isWrite(access))
         return version;
     if (version == std::numeric_limits<uint32_t>::max())
@@ -150,42 +137,12 @@ uint32_t PassBuilder::declareChecked(ResourceKind kind, ResourceId id, uint32_t 
 
 uint32_t PassBuilder::produced(ResourceId id) const {
     uint32_t made = 0;
-    for (const AccessDecl& a : staged())
+    for (const AccessDecl& a : *accesses_)
         if (a.resource == id && isWrite(a.access))
             made = std::max(made, a.version + 1);
     return made;
 }
 
-TextureHandle PassBuilder::sample(TextureHandle t, SubresourceRange r) {
-    return {t.id, declare(ResourceKind::Texture, t.id, t.version, Access::SampledRead, r, {})};
-}
-TextureHandle PassBuilder::readStorage(TextureHandle t, SubresourceRange r) {
-    return {t.id, declare(ResourceKind::Texture, t.id, t.version, Access::StorageRead, r, {})};
-}
-TextureHandle PassBuilder::writeStorage(TextureHandle t, SubresourceRange r) {
-    return {t.id, declare(ResourceKind::Texture, t.id, t.version, Access::StorageWrite, r, {})};
-}
-TextureHandle PassBuilder::readWriteStorage(TextureHandle t, SubresourceRange r) {
-    return {t.id, declare(ResourceKind::Texture, t.id, t.version, Access::StorageReadWrite, r, {})};
-}
-TextureHandle PassBuilder::colorAttachment(TextureHandle t, std::optional<ClearValue> clear, uint32_t mip) {
-    return {t.id, declare(ResourceKind::Texture, t.id, t.version, Access::ColorAttachment,
-                          SubresourceRange::mip(mip), clear)};
-}
-TextureHandle PassBuilder::depthAttachment(TextureHandle t, std::optional<ClearValue> clear) {
-    return {t.id, declare(ResourceKind::Texture, t.id, t.version, Access::DepthAttachment,
-                          SubresourceRange::mip(0), clear)};
-}
-TextureHandle PassBuilder::depthReadOnly(TextureHandle t) {
-    return {t.id,
-            declare(ResourceKind::Texture, t.id, t.version, Access::DepthRead, SubresourceRange::mip(0), {})};
-}
-TextureHandle PassBuilder::copySource(TextureHandle t) {
-    return {t.id, declare(ResourceKind::Texture, t.id, t.version, Access::TransferSrc, {}, {})};
-}
-TextureHandle PassBuilder::copyDestination(TextureHandle t) {
-    return {t.id, declare(ResourceKind::Texture, t.id, t.version, Access::TransferDst, {}, {})};
-}
 BufferHandle PassBuilder::read(BufferHandle b, Access access) {
     if (isWrite(access))
         throw GraphError("render graph: " + passLabel() + " reads a buffer with the write access " +
@@ -197,9 +154,6 @@ BufferHandle PassBuilder::write(BufferHandle b, Access access) {
         throw GraphError("render graph: " + passLabel() + " writes a buffer with the read access " +
                          accessName(access));
     return {b.id, declare(ResourceKind::Buffer, b.id, b.version, access, {}, {})};
-}
-void PassBuilder::sideEffect() {
-    sideEffect_ = true;
 }
 
 RenderGraph::RenderGraph(Extent outputExtent) {
@@ -224,6 +178,7 @@ void RenderGraph::reset(Extent outputExtent) {
 }
 
 void RenderGraph::setSparesAside() const {
+    stageInPlaceBuilder();
     // Backwards, so that back() of the spares is the first to be reused.
     for (std::size_t i = desc_.resources.size(); i-- > resourceCount_;)
         spareResources_.push_back(std::move(desc_.resources[i]));
@@ -373,13 +328,42 @@ HistoryTexture RenderGraph::createHistoryTexture(std::string_view name, const Te
     return {{currentId, 0}, {lastResource(), 0}};
 }
 
+PassDecl& RenderGraph::nextPass() const {
+    if (passCount_ < desc_.passes.size())
+        return desc_.passes[passCount_];
+    if (sparePasses_.empty())
+        return desc_.passes.emplace_back();
+    PassDecl& p = desc_.passes.emplace_back(std::move(sparePasses_.back()));
+    sparePasses_.pop_back();
+    return p;
+}
+
+void RenderGraph::stageInPlaceBuilder() const {
+    // Only the outermost setup's builder can be in place (beginSetup).
+    if (activeBuilders_.empty() || !activeBuilders_.front()->inPlace_)
+        return;
+    PassBuilder& outer = *activeBuilders_.front();
+    if (staging_.empty())
+        staging_.emplace_back();
+    staging_[0].assign(outer.accesses_->begin(), outer.accesses_->end());
+    outer.accesses_ = &staging_[0];
+    outer.inPlace_ = false;
+}
+
 void RenderGraph::beginSetup(PassBuilder& builder) {
     builder.mark_ = {resourceCount_, passCount_, desc_.outputs.size(), versionUndo_.size(),
                      callables_.size()};
-    builder.depth_ = setupDepth_;
-    if (staging_.size() <= setupDepth_)
-        staging_.emplace_back();
-    staging_[setupDepth_].clear();
+    if (setupDepth_ == 0) {
+        builder.accesses_ = &nextPass().accesses;
+        builder.inPlace_ = true;
+    } else {
+        // A nested pass is committed first, into the declaration the outer one was using.
+        stageInPlaceBuilder();
+        if (staging_.size() <= setupDepth_)
+            staging_.resize(setupDepth_ + 1);
+        builder.accesses_ = &staging_[setupDepth_];
+    }
+    builder.accesses_->clear();
     ++setupDepth_;
     activeBuilders_.push_back(&builder);
 }
@@ -396,26 +380,19 @@ void RenderGraph::endSetup(PassBuilder& builder, bool failed) {
 }
 
 PassId RenderGraph::commitPass(const PassBuilder& builder, uint32_t executeEntry) {
-    const std::vector<AccessDecl>& staged = staging_[builder.depth_];
-    for (const AccessDecl& a : staged)
+    for (const AccessDecl& a : *builder.accesses_)
         if (isWrite(a.access) && a.version + 1 > states_[a.resource].latest)
             setLatestVersion(a.resource, a.version + 1);
     if (setupDepth_ == 0)
         versionUndo_.clear();
-    PassDecl* p;
-    if (passCount_ < desc_.passes.size()) {
-        p = &desc_.passes[passCount_];
-    } else if (!sparePasses_.empty()) {
-        p = &desc_.passes.emplace_back(std::move(sparePasses_.back()));
-        sparePasses_.pop_back();
-    } else {
-        p = &desc_.passes.emplace_back();
-    }
     static_assert(sizeof(PassDecl) == 72, "a new PassDecl field must be set here too");
-    assignName(p->name, builder.name_);
-    p->kind = builder.kind_;
-    p->accesses.assign(staged.begin(), staged.end()); // within its capacity of last frame
-    p->sideEffect = builder.sideEffect_;
+    PassDecl& p = nextPass();
+    if (!builder.inPlace_)
+        p.accesses.assign(builder.accesses_->begin(),
+                          builder.accesses_->end()); // within last frame's capacity
+    assignName(p.name, builder.name_);
+    p.kind = builder.kind_;
+    p.sideEffect = builder.sideEffect_;
     execute_.push_back(executeEntry);
     return static_cast<PassId>(passCount_++);
 }

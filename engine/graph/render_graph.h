@@ -68,11 +68,15 @@ private:
     struct Mark {
         std::size_t resources, passes, outputs, undo, callables;
     };
-    // Accesses go to the graph's staging list for this nesting depth, which the graph
-    // commits only once setup has returned.
+    // The accesses of a pass that no other pass's setup interrupts go straight into the
+    // declaration it will be committed as (the next free one); a nested pass's setup
+    // moves them to a staging list first (RenderGraph::beginSetup). The graph commits the
+    // pass only once setup has returned.
     PassBuilder(RenderGraph& graph, std::string_view name, PassKind kind)
         : graph_(graph), name_(name), kind_(kind) {}
-    std::vector<AccessDecl>& staged() const;
+    // The fast test of every texture access; the rest goes to declareChecked.
+    uint32_t declareTexture(ResourceId id, uint32_t version, Access access, SubresourceRange range,
+                            const std::optional<ClearValue>& clear = std::nullopt);
     uint32_t declare(ResourceKind kind, ResourceId id, uint32_t version, Access access,
                      SubresourceRange range, const std::optional<ClearValue>& clear);
     // declare() with every check and its message (the fast path's fallback).
@@ -86,7 +90,8 @@ private:
     std::string_view name_; // the caller's, alive until addPass returns
     PassKind kind_;
     bool sideEffect_ = false;
-    uint32_t depth_ = 0; // index of its staging list
+    bool inPlace_ = false; // accesses_ is the next free pass declaration's list
+    std::vector<AccessDecl>* accesses_ = nullptr;
     Mark mark_{};
 };
 
@@ -218,6 +223,11 @@ private:
     // Moves the declarations past the counts (last frame's, not reused) into the spares,
     // so desc() holds exactly this frame's.
     void setSparesAside() const;
+    // The next free pass declaration (reused, a spare, or new), past passCount_.
+    PassDecl& nextPass() const;
+    // A builder writing into the next free pass declaration moves its accesses to its
+    // staging list (something else needs that declaration).
+    void stageInPlaceBuilder() const;
 
     // desc_.resources and desc_.passes hold this frame's declarations up to the counts;
     // past them, until desc() sets them aside, last frame's, reused in place by the next
@@ -229,9 +239,10 @@ private:
     std::vector<ResourceState> states_; // per resource
     uint32_t setupDepth_ = 0;           // > 0 while a setup callback runs (it may declare more)
     // Builders whose setup is running: their staged writes count for markOutput.
-    std::vector<const PassBuilder*> activeBuilders_;
-    // Per setup nesting depth: the accesses of the pass being set up (they keep capacity).
-    std::vector<std::vector<AccessDecl>> staging_;
+    mutable std::vector<PassBuilder*> activeBuilders_;
+    // Per setup nesting depth: the accesses of a pass whose setup was interrupted by a
+    // nested pass's (they keep capacity).
+    mutable std::vector<std::vector<AccessDecl>> staging_;
     std::vector<std::pair<ResourceId, uint32_t>> versionUndo_; // (id, old latest) while in setup
     std::vector<uint32_t> execute_;                            // per pass: its entry in callables_
     PassCallables callables_;
@@ -249,8 +260,62 @@ private:
     std::vector<std::shared_ptr<gpu::Buffer>> externalBuffers_;
 };
 
-inline std::vector<AccessDecl>& PassBuilder::staged() const {
-    return graph_.staging_[depth_];
+// Mip ranges that fit every texture: each one has at least one mip (created textures have
+// mipLevels >= 1 or the full chain of an extent >= 1x1, imports state theirs, >= 1).
+inline bool fitsAnyTexture(SubresourceRange range) {
+    return range.baseMip == 0 && (range.mipCount == 1 || range.mipCount == kAllMips);
+}
+
+// Every handle is checked against this graph when it is declared. The usual texture access
+// (a handle of this graph, a texture, a version already committed, a mip range every
+// texture has) passes a few compares on 8 bytes of state, inline in the caller's setup;
+// anything else takes declareChecked, which makes every check in order, with its message.
+// Every texture access kind is valid for a texture (validFor).
+inline uint32_t PassBuilder::declareTexture(ResourceId id, uint32_t version, Access access,
+                                            SubresourceRange range, const std::optional<ClearValue>& clear) {
+    if (id < graph_.resourceCount_) [[likely]] {
+        const RenderGraph::ResourceState s = graph_.states_[id];
+        // version < latest + 1: a committed version (latest + 1 wraps only at UINT32_MAX,
+        // which declareChecked handles).
+        if (s.kind == ResourceKind::Texture && version < s.latest + 1 && fitsAnyTexture(range)) [[likely]] {
+            accesses_->push_back({id, version, access, range, clear});
+            return isWrite(access) ? version + 1 : version;
+        }
+    }
+    return declareChecked(ResourceKind::Texture, id, version, access, range, clear);
+}
+
+inline TextureHandle PassBuilder::sample(TextureHandle t, SubresourceRange r) {
+    return {t.id, declareTexture(t.id, t.version, Access::SampledRead, r)};
+}
+inline TextureHandle PassBuilder::readStorage(TextureHandle t, SubresourceRange r) {
+    return {t.id, declareTexture(t.id, t.version, Access::StorageRead, r)};
+}
+inline TextureHandle PassBuilder::writeStorage(TextureHandle t, SubresourceRange r) {
+    return {t.id, declareTexture(t.id, t.version, Access::StorageWrite, r)};
+}
+inline TextureHandle PassBuilder::readWriteStorage(TextureHandle t, SubresourceRange r) {
+    return {t.id, declareTexture(t.id, t.version, Access::StorageReadWrite, r)};
+}
+inline TextureHandle PassBuilder::colorAttachment(TextureHandle t, std::optional<ClearValue> clear,
+                                                  uint32_t mip) {
+    return {t.id,
+            declareTexture(t.id, t.version, Access::ColorAttachment, SubresourceRange::mip(mip), clear)};
+}
+inline TextureHandle PassBuilder::depthAttachment(TextureHandle t, std::optional<ClearValue> clear) {
+    return {t.id, declareTexture(t.id, t.version, Access::DepthAttachment, SubresourceRange::mip(0), clear)};
+}
+inline TextureHandle PassBuilder::depthReadOnly(TextureHandle t) {
+    return {t.id, declareTexture(t.id, t.version, Access::DepthRead, SubresourceRange::mip(0))};
+}
+inline TextureHandle PassBuilder::copySource(TextureHandle t) {
+    return {t.id, declareTexture(t.id, t.version, Access::TransferSrc, {})};
+}
+inline TextureHandle PassBuilder::copyDestination(TextureHandle t) {
+    return {t.id, declareTexture(t.id, t.version, Access::TransferDst, {})};
+}
+inline void PassBuilder::sideEffect() {
+    sideEffect_ = true;
 }
 
 } // namespace glint::graph
