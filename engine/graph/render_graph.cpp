@@ -188,32 +188,32 @@ void RenderGraph::setSparesAside() const {
     desc_.passes.resize(passCount_);
 }
 
-ResourceDecl& RenderGraph::addResource(std::string_view name, ResourceKind kind) {
-    if (resourceCount_ >= kInvalidId)
-        throw GraphError("render graph: too many resources (at '" + std::string(name) + "')");
-    ResourceDecl* d;
-    if (resourceCount_ < desc_.resources.size()) {
-        d = &desc_.resources[resourceCount_];
-        resetAllButName(*d);
-    } else if (!spareResources_.empty()) {
-        d = &desc_.resources.emplace_back(std::move(spareResources_.back()));
-        spareResources_.pop_back();
-        resetAllButName(*d);
-    } else {
-        d = &desc_.resources.emplace_back();
-    }
-    assignName(d->name, name);
-    d->kind = kind;
+void RenderGraph::tooManyResources(std::string_view name) {
+    throw GraphError("render graph: too many resources (at '" + std::string(name) + "')");
+}
+
+ResourceDecl& RenderGraph::appendResource() {
+    if (spareResources_.empty())
+        return desc_.resources.emplace_back();
+    ResourceDecl& d = desc_.resources.emplace_back(std::move(spareResources_.back()));
+    spareResources_.pop_back();
+    return d;
+}
+
+// Inline in each kind of declaration, so that the defaults a caller overwrites at once are
+// never stored.
+inline ResourceDecl& RenderGraph::addResource(std::string_view name, ResourceKind kind) {
+    if (resourceCount_ >= kInvalidId) [[unlikely]]
+        tooManyResources(name);
+    ResourceDecl& d =
+        resourceCount_ < desc_.resources.size() ? desc_.resources[resourceCount_] : appendResource();
+    assignName(d.name, name);
+    resetAllButName(d);
+    d.kind = kind;
     states_.push_back({0, kind});
     imports_.push_back({});
     ++resourceCount_;
-    return *d;
-}
-
-void RenderGraph::setLatestVersion(ResourceId id, uint32_t version) {
-    if (setupDepth_ > 0)
-        versionUndo_.emplace_back(id, states_[id].latest);
-    states_[id].latest = version;
+    return d;
 }
 
 void RenderGraph::rollback(const Mark& mark) {
@@ -328,14 +328,16 @@ HistoryTexture RenderGraph::createHistoryTexture(std::string_view name, const Te
     return {{currentId, 0}, {lastResource(), 0}};
 }
 
-PassDecl& RenderGraph::nextPass() const {
-    if (passCount_ < desc_.passes.size())
-        return desc_.passes[passCount_];
+PassDecl& RenderGraph::appendPass() const {
     if (sparePasses_.empty())
         return desc_.passes.emplace_back();
     PassDecl& p = desc_.passes.emplace_back(std::move(sparePasses_.back()));
     sparePasses_.pop_back();
     return p;
+}
+
+inline PassDecl& RenderGraph::nextPass() const {
+    return passCount_ < desc_.passes.size() ? desc_.passes[passCount_] : appendPass();
 }
 
 void RenderGraph::stageInPlaceBuilder() const {
@@ -380,10 +382,19 @@ void RenderGraph::endSetup(PassBuilder& builder, bool failed) {
 }
 
 PassId RenderGraph::commitPass(const PassBuilder& builder, uint32_t executeEntry) {
-    for (const AccessDecl& a : *builder.accesses_)
-        if (isWrite(a.access) && a.version + 1 > states_[a.resource].latest)
-            setLatestVersion(a.resource, a.version + 1);
-    if (setupDepth_ == 0)
+    // A nested pass's versions are undone with its outer pass if that one's setup throws.
+    const bool nested = setupDepth_ > 0;
+    for (const AccessDecl& a : *builder.accesses_) {
+        if (!isWrite(a.access))
+            continue;
+        uint32_t& latest = states_[a.resource].latest;
+        if (a.version + 1 > latest) {
+            if (nested)
+                versionUndo_.emplace_back(a.resource, latest);
+            latest = a.version + 1;
+        }
+    }
+    if (!nested)
         versionUndo_.clear();
     static_assert(sizeof(PassDecl) == 72, "a new PassDecl field must be set here too");
     PassDecl& p = nextPass();

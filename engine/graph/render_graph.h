@@ -212,19 +212,21 @@ private:
     // A new resource named `name` with every other field at its default, in a declaration
     // reused from an earlier frame if there is one.
     ResourceDecl& addResource(std::string_view name, ResourceKind kind);
+    ResourceDecl& appendResource(); // past the reused ones: a spare or a new one
+    [[noreturn]] static void tooManyResources(std::string_view name);
     ResourceId lastResource() const { return static_cast<ResourceId>(resourceCount_ - 1); }
     // Whether checkTextureDecl would surely pass `desc` (a few compares, no extent math):
     // only the others pay for the full check, which throws or passes as it always did.
     bool plainlyValid(const TextureDesc& desc) const;
     void checkTexture(std::string_view name, const TextureDesc& desc);
     void checkHandle(const char* what, ResourceKind kind, ResourceId id, uint32_t version) const;
-    void setLatestVersion(ResourceId id, uint32_t version);
     void rollback(const Mark& mark);
     // Moves the declarations past the counts (last frame's, not reused) into the spares,
     // so desc() holds exactly this frame's.
     void setSparesAside() const;
     // The next free pass declaration (reused, a spare, or new), past passCount_.
     PassDecl& nextPass() const;
+    PassDecl& appendPass() const; // past the reused ones: a spare or a new one
     // A builder writing into the next free pass declaration moves its accesses to its
     // staging list (something else needs that declaration).
     void stageInPlaceBuilder() const;
