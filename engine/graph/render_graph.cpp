@@ -202,7 +202,8 @@ ResourceDecl& RenderGraph::appendResource() {
 
 // Inline in each kind of declaration, so that the defaults a caller overwrites at once are
 // never stored.
-inline ResourceDecl& RenderGraph::addResource(std::string_view name, ResourceKind kind) {
+[[gnu::always_inline]] inline ResourceDecl& RenderGraph::addResource(std::string_view name,
+                                                                     ResourceKind kind) {
     if (resourceCount_ >= kInvalidId) [[unlikely]]
         tooManyResources(name);
     ResourceDecl& d =
@@ -337,7 +338,7 @@ PassDecl& RenderGraph::appendPass() const {
 }
 
 inline PassDecl& RenderGraph::nextPass() const {
-    return passCount_ < desc_.passes.size() ? desc_.passes[passCount_] : appendPass();
+    return desc_.passes.begin() + passCount_ < desc_.passes.end() ? desc_.passes[passCount_] : appendPass();
 }
 
 void RenderGraph::stageInPlaceBuilder() const {
@@ -352,9 +353,7 @@ void RenderGraph::stageInPlaceBuilder() const {
     outer.inPlace_ = false;
 }
 
-void RenderGraph::beginSetup(PassBuilder& builder) {
-    builder.mark_ = {resourceCount_, passCount_, desc_.outputs.size(), versionUndo_.size(),
-                     callables_.size()};
+void RenderGraph::beginSetupSlow(PassBuilder& builder) {
     if (setupDepth_ == 0) {
         builder.accesses_ = &nextPass().accesses;
         builder.inPlace_ = true;

@@ -207,6 +207,7 @@ private:
         gpu::Buffer* buffer = nullptr;
     };
     void beginSetup(PassBuilder& builder);
+    void beginSetupSlow(PassBuilder& builder); // a new declaration, or a nested setup
     void endSetup(PassBuilder& builder, bool failed);
     PassId commitPass(const PassBuilder& builder, uint32_t executeEntry);
     // A new resource named `name` with every other field at its default, in a declaration
@@ -316,6 +317,21 @@ inline TextureHandle PassBuilder::copySource(TextureHandle t) {
 inline TextureHandle PassBuilder::copyDestination(TextureHandle t) {
     return {t.id, declareTexture(t.id, t.version, Access::TransferDst, {})};
 }
+// The usual case inline: an outermost pass reusing last frame's declaration in place.
+inline void RenderGraph::beginSetup(PassBuilder& builder) {
+    builder.mark_ = {resourceCount_, passCount_, desc_.outputs.size(), versionUndo_.size(),
+                     callables_.size()};
+    if (setupDepth_ == 0 && desc_.passes.begin() + passCount_ < desc_.passes.end()) [[likely]] {
+        builder.accesses_ = &desc_.passes[passCount_].accesses;
+        builder.inPlace_ = true;
+        builder.accesses_->clear();
+        ++setupDepth_;
+        activeBuilders_.push_back(&builder);
+        return;
+    }
+    beginSetupSlow(builder);
+}
+
 inline void PassBuilder::sideEffect() {
     sideEffect_ = true;
 }
