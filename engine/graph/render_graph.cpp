@@ -167,6 +167,9 @@ void RenderGraph::reset(Extent outputExtent) {
     resourceCount_ = 0;
     passCount_ = 0;
     desc_.outputs.clear();
+    if (!(outputExtent == desc_.outputExtent))
+        std::fill(checkedTexture_.begin(), checkedTexture_.end(),
+                  uint8_t(0)); // checked against the old extent
     desc_.outputExtent = outputExtent;
     states_.clear();
     versionUndo_.clear();
@@ -183,6 +186,7 @@ void RenderGraph::setSparesAside() const {
     for (std::size_t i = desc_.resources.size(); i-- > resourceCount_;)
         spareResources_.push_back(std::move(desc_.resources[i]));
     desc_.resources.resize(resourceCount_);
+    checkedTexture_.resize(resourceCount_);
     for (std::size_t i = desc_.passes.size(); i-- > passCount_;)
         sparePasses_.push_back(std::move(desc_.passes[i]));
     desc_.passes.resize(passCount_);
@@ -193,6 +197,7 @@ void RenderGraph::tooManyResources(std::string_view name) {
 }
 
 ResourceDecl& RenderGraph::appendResource() {
+    checkedTexture_.push_back(0);
     if (spareResources_.empty())
         return desc_.resources.emplace_back();
     ResourceDecl& d = desc_.resources.emplace_back(std::move(spareResources_.back()));
@@ -206,10 +211,12 @@ ResourceDecl& RenderGraph::appendResource() {
                                                                      ResourceKind kind) {
     if (resourceCount_ >= kInvalidId) [[unlikely]]
         tooManyResources(name);
-    ResourceDecl& d =
-        resourceCount_ < desc_.resources.size() ? desc_.resources[resourceCount_] : appendResource();
+    ResourceDecl& d = desc_.resources.begin() + resourceCount_ < desc_.resources.end()
+                          ? desc_.resources[resourceCount_]
+                          : appendResource();
     assignName(d.name, name);
     resetAllButName(d);
+    checkedTexture_[resourceCount_] = 0;
     d.kind = kind;
     states_.push_back({0, kind});
     imports_.push_back({});
@@ -255,8 +262,23 @@ bool RenderGraph::plainlyValid(const TextureDesc& desc) const {
     return scaleOk(s.scaleX, desc_.outputExtent.width) && scaleOk(s.scaleY, desc_.outputExtent.height);
 }
 
-void RenderGraph::checkTexture(std::string_view name, const TextureDesc& desc) {
-    if (plainlyValid(desc))
+// `desc` equal to the one last frame's declaration in the same place had (the usual case:
+// frame code declares the same textures in the same order), which passed the checks against
+// the same output extent, passes them again: a 32-byte compare instead of the checks.
+inline bool RenderGraph::checkedBefore(const TextureDesc& desc) const {
+    static_assert(sizeof(TextureDesc) == 32, "compared as four words: no padding");
+    const std::size_t i = resourceCount_;
+    if (!(desc_.resources.begin() + i < desc_.resources.end()) || !checkedTexture_[i])
+        return false;
+    const auto* a = reinterpret_cast<const char*>(&desc_.resources[i].texture);
+    const auto* b = reinterpret_cast<const char*>(&desc);
+    return ((load<uint64_t>(a) ^ load<uint64_t>(b)) | (load<uint64_t>(a + 8) ^ load<uint64_t>(b + 8)) |
+            (load<uint64_t>(a + 16) ^ load<uint64_t>(b + 16)) |
+            (load<uint64_t>(a + 24) ^ load<uint64_t>(b + 24))) == 0;
+}
+
+inline void RenderGraph::checkTexture(std::string_view name, const TextureDesc& desc) {
+    if (checkedBefore(desc) || plainlyValid(desc))
         return;
     checkTextureDecl(name, desc, desc_.outputExtent);
     // It passed, so its format is one formatInfo knows.
@@ -268,6 +290,7 @@ void RenderGraph::checkTexture(std::string_view name, const TextureDesc& desc) {
 TextureHandle RenderGraph::createTexture(std::string_view name, const TextureDesc& desc) {
     checkTexture(name, desc);
     addResource(name, ResourceKind::Texture).texture = desc;
+    checkedTexture_[lastResource()] = 1;
     return {lastResource(), 0};
 }
 

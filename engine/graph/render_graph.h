@@ -219,6 +219,7 @@ private:
     // Whether checkTextureDecl would surely pass `desc` (a few compares, no extent math):
     // only the others pay for the full check, which throws or passes as it always did.
     bool plainlyValid(const TextureDesc& desc) const;
+    bool checkedBefore(const TextureDesc& desc) const;
     void checkTexture(std::string_view name, const TextureDesc& desc);
     void checkHandle(const char* what, ResourceKind kind, ResourceId id, uint32_t version) const;
     void rollback(const Mark& mark);
@@ -256,6 +257,9 @@ private:
     // Formats below 256 (all that gpu::formatInfo knows) that passed the format check once:
     // a bit test instead of formatInfo's lookup per texture.
     uint64_t knownFormats_[4]{};
+    // Per declaration in desc_.resources (reused or not): its `texture` passed
+    // checkTextureDecl against the current output extent (createTexture's).
+    mutable std::vector<uint8_t> checkedTexture_;
     std::vector<ImportedObjects> imports_; // per resource
     // Non-owning wrappers of ExternalImage/ExternalBuffer imports; shared so that a graph
     // stays copyable and the wrappers outlive the executor's use of this graph.
