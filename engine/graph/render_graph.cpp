@@ -167,9 +167,9 @@ void RenderGraph::reset(Extent outputExtent) {
     resourceCount_ = 0;
     passCount_ = 0;
     desc_.outputs.clear();
+    // Textures checked against another extent are checked again.
     if (!(outputExtent == desc_.outputExtent))
-        std::fill(checkedTexture_.begin(), checkedTexture_.end(),
-                  uint8_t(0)); // checked against the old extent
+        std::fill(checkedTexture_.begin(), checkedTexture_.end(), uint8_t(0));
     desc_.outputExtent = outputExtent;
     states_.clear();
     versionUndo_.clear();
@@ -364,15 +364,20 @@ inline PassDecl& RenderGraph::nextPass() const {
     return desc_.passes.begin() + passCount_ < desc_.passes.end() ? desc_.passes[passCount_] : appendPass();
 }
 
+std::vector<AccessDecl>& RenderGraph::stagingList(std::size_t depth) const {
+    while (staging_.size() <= depth)
+        staging_.emplace_back();
+    return *std::next(staging_.begin(), static_cast<std::ptrdiff_t>(depth));
+}
+
 void RenderGraph::stageInPlaceBuilder() const {
     // Only the outermost setup's builder can be in place (beginSetup).
     if (activeBuilders_.empty() || !activeBuilders_.front()->inPlace_)
         return;
     PassBuilder& outer = *activeBuilders_.front();
-    if (staging_.empty())
-        staging_.emplace_back();
-    staging_[0].assign(outer.accesses_->begin(), outer.accesses_->end());
-    outer.accesses_ = &staging_[0];
+    std::vector<AccessDecl>& list = stagingList(0);
+    list.assign(outer.accesses_->begin(), outer.accesses_->end());
+    outer.accesses_ = &list;
     outer.inPlace_ = false;
 }
 
@@ -383,9 +388,7 @@ void RenderGraph::beginSetupSlow(PassBuilder& builder) {
     } else {
         // A nested pass is committed first, into the declaration the outer one was using.
         stageInPlaceBuilder();
-        if (staging_.size() <= setupDepth_)
-            staging_.resize(setupDepth_ + 1);
-        builder.accesses_ = &staging_[setupDepth_];
+        builder.accesses_ = &stagingList(setupDepth_);
     }
     builder.accesses_->clear();
     ++setupDepth_;

@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <list>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -232,6 +233,7 @@ private:
     // A builder writing into the next free pass declaration moves its accesses to its
     // staging list (something else needs that declaration).
     void stageInPlaceBuilder() const;
+    std::vector<AccessDecl>& stagingList(std::size_t depth) const;
 
     // desc_.resources and desc_.passes hold this frame's declarations up to the counts;
     // past them, until desc() sets them aside, last frame's, reused in place by the next
@@ -246,7 +248,8 @@ private:
     mutable std::vector<PassBuilder*> activeBuilders_;
     // Per setup nesting depth: the accesses of a pass whose setup was interrupted by a
     // nested pass's (they keep capacity).
-    mutable std::vector<std::vector<AccessDecl>> staging_;
+    // A list, so that a deeper setup's new entry leaves the outer ones where they are.
+    mutable std::list<std::vector<AccessDecl>> staging_;
     std::vector<std::pair<ResourceId, uint32_t>> versionUndo_; // (id, old latest) while in setup
     std::vector<uint32_t> execute_;                            // per pass: its entry in callables_
     PassCallables callables_;
