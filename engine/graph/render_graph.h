@@ -181,7 +181,9 @@ public:
     void markOutput(TextureHandle texture);
     void markOutput(BufferHandle buffer);
 
-    // What has been declared since the last reset(). Take it again after declaring more.
+    // What has been declared since the last reset(). Take it again after declaring more:
+    // until desc() is called, the graph may also hold last frame's unused declarations
+    // (it moves them aside then, so two threads must not call it at once on one graph).
     const GraphDesc& desc() const {
         if (desc_.resources.size() != resourceCount_ || desc_.passes.size() != passCount_)
             setSparesAside();
