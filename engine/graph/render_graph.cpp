@@ -28,12 +28,12 @@ struct ValidAccessMasks {
                     bits[k] |= 1u << a;
     }
 };
-const ValidAccessMasks kValidAccess;
 static_assert(kAccessCount <= 32);
 
 bool validAccess(Access access, ResourceKind kind) {
+    static const ValidAccessMasks masks; // buffer accesses only: texture ones are all valid
     const auto a = static_cast<uint32_t>(access);
-    return a < kAccessCount && (kValidAccess.bits[static_cast<std::size_t>(kind)] >> a & 1u) != 0;
+    return a < kAccessCount && (masks.bits[static_cast<std::size_t>(kind)] >> a & 1u) != 0;
 }
 
 template <class T> T load(const char* p) {
@@ -92,8 +92,8 @@ inline uint32_t PassBuilder::declare(ResourceKind kind, ResourceId id, uint32_t 
     const RenderGraph& g = graph_;
     if (id < g.resourceCount_) [[likely]] {
         const RenderGraph::ResourceState s = g.states_[id];
-        if (s.kind == kind && version < s.latest + 1 && validAccess(access, kind) &&
-            (kind == ResourceKind::Buffer || fitsAnyTexture(range))) [[likely]] {
+        if (s.kind == static_cast<uint8_t>(kind) && version < s.latest + 1 && validAccess(access, kind) &&
+            (kind == ResourceKind::Buffer || (s.hasMip && fitsAnyTexture(range)))) [[likely]] {
             accesses_->push_back({id, version, access, range, clear});
             return isWrite(access) ? version + 1 : version;
         }
@@ -218,7 +218,7 @@ ResourceDecl& RenderGraph::appendResource() {
     resetAllButName(d);
     checkedTexture_[resourceCount_] = 0;
     d.kind = kind;
-    states_.push_back({0, kind});
+    states_.push_back({0, static_cast<uint8_t>(kind), true});
     imports_.push_back({});
     ++resourceCount_;
     return d;
@@ -291,6 +291,8 @@ TextureHandle RenderGraph::createTexture(std::string_view name, const TextureDes
     checkTexture(name, desc);
     addResource(name, ResourceKind::Texture).texture = desc;
     checkedTexture_[lastResource()] = 1;
+    // Everything else has a mip: checkTextureDecl rejects 0 mips unless the output is empty.
+    states_.back().hasMip = desc.mipLevels != 0;
     return {lastResource(), 0};
 }
 
@@ -349,6 +351,7 @@ HistoryTexture RenderGraph::createHistoryTexture(std::string_view name, const Te
     previous.name.append("@previous");
     previous.texture = desc;
     previous.historyOf = currentId;
+    states_[currentId].hasMip = states_.back().hasMip = desc.mipLevels != 0;
     return {{currentId, 0}, {lastResource(), 0}};
 }
 

@@ -200,10 +200,14 @@ private:
     friend class PassBuilder;
     using Mark = PassBuilder::Mark;
     // What PassBuilder checks of a resource on every access, 8 bytes instead of the
-    // 168-byte ResourceDecl.
+    // 176-byte ResourceDecl.
     struct ResourceState {
         uint32_t latest = 0; // latestVersion()
-        ResourceKind kind = ResourceKind::Texture;
+        uint8_t kind = 0;    // ResourceKind
+        // A texture with at least one mip, so that mip 0 and "all mips" are valid ranges.
+        // False only for a relative texture declared with 0 mips while the output extent is
+        // empty (the one case the declaration checks leave to the compiler).
+        bool hasMip = true;
     };
     struct ImportedObjects {
         gpu::Image* image = nullptr;
@@ -272,8 +276,7 @@ private:
     std::vector<std::shared_ptr<gpu::Buffer>> externalBuffers_;
 };
 
-// Mip ranges that fit every texture: each one has at least one mip (created textures have
-// mipLevels >= 1 or the full chain of an extent >= 1x1, imports state theirs, >= 1).
+// Mip ranges that fit every texture with at least one mip (ResourceState::hasMip).
 inline bool fitsAnyTexture(SubresourceRange range) {
     return range.baseMip == 0 && (range.mipCount == 1 || range.mipCount == kAllMips);
 }
@@ -289,7 +292,8 @@ inline uint32_t PassBuilder::declareTexture(ResourceId id, uint32_t version, Acc
         const RenderGraph::ResourceState s = graph_.states_[id];
         // version < latest + 1: a committed version (latest + 1 wraps only at UINT32_MAX,
         // which declareChecked handles).
-        if (s.kind == ResourceKind::Texture && version < s.latest + 1 && fitsAnyTexture(range)) [[likely]] {
+        if (s.kind == static_cast<uint8_t>(ResourceKind::Texture) && s.hasMip && version < s.latest + 1 &&
+            fitsAnyTexture(range)) [[likely]] {
             accesses_->push_back({id, version, access, range, clear});
             return isWrite(access) ? version + 1 : version;
         }

@@ -195,5 +195,22 @@ TEST(DeclarationInPlace, TextureErrorsOfAReusedGraphAreAFreshGraphsOnes) {
     }
 }
 
+// The declaration checks leave a relative texture of 0 mips to the compiler while the
+// output extent is empty; its accesses then fail the mip range check, as they always did.
+TEST(DeclarationInPlace, ATextureWithoutMipsFailsItsMipRangeCheck) {
+    for (int frame = 0; frame < 2; ++frame) {
+        RenderGraph g({0, 0});
+        const auto t = g.createTexture("no-mips", {VK_FORMAT_R8G8B8A8_UNORM, TextureSize::relative(), 0});
+        const auto h =
+            g.createHistoryTexture("no-mips-history", {VK_FORMAT_R8G8B8A8_UNORM, TextureSize::relative(), 0});
+        for (const TextureHandle handle : {t, h.current, h.previous})
+            EXPECT_NE(declarationError([&] {
+                          g.addPass(
+                              "reads", PassKind::Compute, [&](PassBuilder& b) { b.sample(handle); }, noop);
+                      }).find("mip range starts at 0 but it has 0 mip level(s)"),
+                      std::string::npos);
+    }
+}
+
 } // namespace
 } // namespace glint::testing
