@@ -10,73 +10,158 @@
 // older residents. Each block keeps, for every byte range ever occupied, the resource that
 // used it last; a new resident waits, in its first barriers, for every one of them that its
 // range overlaps, and then becomes the last user of its range.
+//
+// Costs (issue 13): the resources are sorted by first use with a counting sort (pass indices
+// are small integers), released through one list per last-use pass instead of a heap, and
+// read from one small MemoryItem each instead of the 100-byte ResourcePlan; the stages and
+// writes of every resource come from planLifetimes' walk over the accesses.
 #include "graph/detail/access_info.h"
 #include "graph/detail/compile_phases.h"
 #include "graph/detail/declaration_checks.h"
 
 #include <algorithm>
-#include <functional>
 #include <limits>
 
 namespace glint::graph::detail {
 namespace {
 
+// Overflow-checked sums whose message (naming the resource) is built only on failure:
+// this runs for every transient resource of every frame.
+inline VkDeviceSize addOrFail(VkDeviceSize a, VkDeviceSize b, const GraphDesc& desc, ResourceId r) {
+    if (b > std::numeric_limits<VkDeviceSize>::max() - a) [[unlikely]]
+        return checkedAdd(a, b, resourceLabel(desc, r) + " memory"); // throws with the message
+    return a + b;
+}
+
+inline VkDeviceSize alignOrFail(VkDeviceSize value, VkDeviceSize alignment, const GraphDesc& desc,
+                                ResourceId r) {
+    if (alignment <= 1)
+        return value;
+    return addOrFail(value, alignment - 1, desc, r) / alignment * alignment;
+}
+
+// offset % alignment == 0 without a division for the usual power-of-two alignment.
+inline bool aligned(VkDeviceSize offset, VkDeviceSize alignment) {
+    if ((alignment & (alignment - 1)) == 0)
+        return (offset & (alignment - 1)) == 0;
+    return offset % alignment == 0;
+}
+
+// Sorts and deduplicates the handful of residents one new range overlaps (usually one).
+void sortUnique(std::vector<ResourceId>& ids) {
+    if (ids.size() < 2)
+        return;
+    if (ids.size() <= 16) {
+        for (std::size_t i = 1; i < ids.size(); ++i)
+            for (std::size_t j = i; j > 0 && ids[j] < ids[j - 1]; --j)
+                std::swap(ids[j], ids[j - 1]);
+    } else {
+        std::sort(ids.begin(), ids.end());
+    }
+    ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+}
+
 // Makes `r` the last user of [begin, end) and appends to `waitFor` every earlier resident
 // of any byte of it. O(log n + ranges overlapped + the ranges after it, moved in place).
 void occupy(BlockState& block, VkDeviceSize begin, VkDeviceSize end, ResourceId r,
             std::vector<ResourceId>& waitFor) {
-    auto& users = block.lastUsers;
-    auto first = std::lower_bound(users.begin(), users.end(), begin,
-                                  [](const LastUser& u, VkDeviceSize at) { return u.begin < at; });
-    if (first != users.begin() && std::prev(first)->end > begin)
+    std::vector<LastUser>& users = block.lastUsers;
+    const std::size_t n = users.size();
+    // The first range starting at or after `begin` (binary search), or the one before it
+    // when that one reaches into the new range.
+    std::size_t first = 0;
+    for (std::size_t count = n; count > 0;) {
+        const std::size_t half = count / 2;
+        if (users[first + half].begin < begin) {
+            first += half + 1;
+            count -= half + 1;
+        } else {
+            count = half;
+        }
+    }
+    if (first != 0 && users[first - 1].end > begin)
         --first;
-    auto last = first;
-    while (last != users.end() && last->begin < end)
-        waitFor.push_back((last++)->resource);
+    std::size_t last = first;
+    while (last != n && users[last].begin < end)
+        waitFor.push_back(users[last++].resource);
     // The overlapped ranges become: the part before the new range, the new range, the part after.
     LastUser pieces[3];
     std::size_t count = 0;
-    if (first != last && first->begin < begin)
-        pieces[count++] = {first->begin, begin, first->resource};
+    if (first != last && users[first].begin < begin)
+        pieces[count++] = {users[first].begin, begin, users[first].resource};
     pieces[count++] = {begin, end, r};
-    if (first != last && std::prev(last)->end > end)
-        pieces[count++] = {end, std::prev(last)->end, std::prev(last)->resource};
-    const auto at = static_cast<std::size_t>(first - users.begin());
-    const auto replaced = static_cast<std::size_t>(last - first);
+    if (first != last && users[last - 1].end > end)
+        pieces[count++] = {end, users[last - 1].end, users[last - 1].resource};
+    const std::size_t replaced = last - first;
+    const auto at = static_cast<std::ptrdiff_t>(first);
     if (count > replaced)
-        users.insert(users.begin() + static_cast<std::ptrdiff_t>(at), count - replaced, LastUser{});
-    else
-        users.erase(users.begin() + static_cast<std::ptrdiff_t>(at + count),
-                    users.begin() + static_cast<std::ptrdiff_t>(at + replaced));
-    std::copy(pieces, pieces + count, users.begin() + static_cast<std::ptrdiff_t>(at));
-    std::sort(waitFor.begin(), waitFor.end());
-    waitFor.erase(std::unique(waitFor.begin(), waitFor.end()), waitFor.end());
+        users.insert(users.begin() + at, count - replaced, LastUser{});
+    else if (count < replaced)
+        users.erase(users.begin() + at + static_cast<std::ptrdiff_t>(count),
+                    users.begin() + at + static_cast<std::ptrdiff_t>(replaced));
+    for (std::size_t i = 0; i < count; ++i)
+        users[first + i] = pieces[i];
+    sortUnique(waitFor);
+}
+
+// Index of the first free slot not less than (size, slot) in freeBySize's order.
+std::size_t freeLowerBound(const std::vector<FreeSlot>& free, VkDeviceSize size, uint32_t slot) {
+    std::size_t first = 0;
+    for (std::size_t count = free.size(); count > 0;) {
+        const std::size_t half = count / 2;
+        const FreeSlot& f = free[first + half];
+        if (f.size < size || (f.size == size && f.slot < slot)) {
+            first += half + 1;
+            count -= half + 1;
+        } else {
+            count = half;
+        }
+    }
+    return first;
 }
 
 void releaseSlot(BlockState& block, uint32_t slot) {
-    block.slots[slot].free = true;
-    const std::pair<VkDeviceSize, uint32_t> entry{block.slots[slot].size, slot};
-    block.freeBySize.insert(std::lower_bound(block.freeBySize.begin(), block.freeBySize.end(), entry), entry);
+    Slot& s = block.slots[slot];
+    s.free = true;
+    const std::size_t at = freeLowerBound(block.freeBySize, s.size, slot);
+    block.freeBySize.insert(block.freeBySize.begin() + static_cast<std::ptrdiff_t>(at),
+                            FreeSlot{s.size, s.offset, slot});
 }
 
 void forgetFree(BlockState& block, uint32_t slot) {
-    const std::pair<VkDeviceSize, uint32_t> entry{block.slots[slot].size, slot};
-    auto it = std::lower_bound(block.freeBySize.begin(), block.freeBySize.end(), entry);
-    if (it != block.freeBySize.end() && *it == entry)
-        block.freeBySize.erase(it);
-    block.slots[slot].free = false;
+    Slot& s = block.slots[slot];
+    const std::size_t at = freeLowerBound(block.freeBySize, s.size, slot);
+    if (at != block.freeBySize.size() && block.freeBySize[at].slot == slot)
+        block.freeBySize.erase(block.freeBySize.begin() + static_cast<std::ptrdiff_t>(at));
+    s.free = false;
+}
+
+// The smallest free slot that fits (ties: the lowest slot index) at an aligned offset,
+// taken; kInvalidId when there is none.
+uint32_t takeFreeSlot(BlockState& block, const MemoryItem& item) {
+    std::vector<FreeSlot>& free = block.freeBySize;
+    for (std::size_t i = freeLowerBound(free, item.size, 0); i < free.size(); ++i)
+        if (aligned(free[i].offset, item.alignment)) {
+            const uint32_t slot = free[i].slot;
+            free.erase(free.begin() + static_cast<std::ptrdiff_t>(i));
+            block.slots[slot].free = false;
+            return slot;
+        }
+    return kInvalidId;
 }
 
 // When no single free slot fits: the smallest run of neighbouring free slots that does
 // (the last run may grow past the block's end), merged into one slot. kInvalidId when there
 // is none.
-uint32_t takeMergedRun(BlockState& block, const MemoryRequirements& req) {
+uint32_t takeMergedRun(BlockState& block, const MemoryItem& req) {
+    if (block.freeBySize.empty()) // every run starts at a free slot
+        return kInvalidId;
     const auto count = static_cast<uint32_t>(block.slots.size());
     uint32_t bestFirst = kInvalidId, bestLast = 0;
     VkDeviceSize bestSize = ~VkDeviceSize(0);
     for (uint32_t first = 0; first < count; ++first) {
         const Slot& start = block.slots[first];
-        if (!start.free || start.merged || start.offset % req.alignment != 0)
+        if (!start.free || start.merged || !aligned(start.offset, req.alignment))
             continue;
         for (uint32_t last = first; last < count; ++last) {
             const Slot& s = block.slots[last];
@@ -114,21 +199,71 @@ uint32_t takeMergedRun(BlockState& block, const MemoryRequirements& req) {
     return bestFirst;
 }
 
+// The transient resources with their requirements, sorted by first use, ties in declaration
+// order: a counting sort, since first uses are pass indices (std::sort compared through
+// the ResourcePlans and std::stable_sort allocates a buffer on every call).
+void gatherTransient(const GraphDesc& desc, const RequirementsFn& requirements, Workspace& ws,
+                     CompiledGraph& graph) {
+    MemoryPlan& memory = graph.memory;
+    const auto passCount = static_cast<uint32_t>(graph.passes.size());
+    std::vector<MemoryItem>& gathered = ws.gathered;
+    gathered.clear();
+    std::vector<uint32_t>& start = ws.firstUseStart;
+    start.assign(std::size_t(passCount) + 1, 0);
+    ResourcePlan* plans = graph.resources.data();
+    for (ResourceId r = 0; r < desc.resources.size(); ++r) {
+        ResourcePlan& plan = plans[r];
+        if (!plan.used || !plan.aliasable)
+            continue;
+        MemoryRequirements req = requirements(r, desc.resources[r], plan);
+        req.alignment = std::max<VkDeviceSize>(1, req.alignment);
+        // Bounded so that offsets, ends and merged spans below stay far from wrapping.
+        constexpr VkDeviceSize kMaxBytes = VkDeviceSize(1) << 56;
+        if (req.size > kMaxBytes || req.alignment > kMaxBytes) [[unlikely]]
+            throw GraphError("render graph: " + resourceLabel(desc, r) + " needs " +
+                             std::to_string(req.size) + " bytes aligned to " + std::to_string(req.alignment) +
+                             ", more than any memory plan can place");
+        plan.memorySize = req.size;
+        memory.bytesWithoutAliasing = addOrFail(memory.bytesWithoutAliasing, req.size, desc, r);
+        MemoryItem& item = gathered.emplace_back();
+        item.size = req.size;
+        item.alignment = req.alignment;
+        item.typeBits = req.memoryTypeBits;
+        item.firstUse = plan.firstUse;
+        item.lastUse = plan.lastUse;
+        item.resource = r;
+        ++start[plan.firstUse + 1];
+    }
+    for (uint32_t p = 0; p < passCount; ++p)
+        start[p + 1] += start[p];
+    std::vector<MemoryItem>& items = ws.items;
+    items.resize(gathered.size());
+    for (const MemoryItem& item : gathered)
+        items[start[item.firstUse]++] = item;
+}
+
+// The block of `typeBits` (one per memory type; a graph uses a handful), a new one without
+// aliasing or when there is none yet.
+uint32_t blockFor(uint32_t typeBits, bool aliasing, Workspace& ws, uint32_t& blockCount, MemoryPlan& memory) {
+    std::vector<BlockState>& blocks = ws.blocks;
+    if (aliasing)
+        for (uint32_t b = 0; b < blockCount; ++b)
+            if (blocks[b].typeBits == typeBits)
+                return b;
+    const uint32_t index = blockCount++;
+    if (blocks.size() < blockCount)
+        blocks.emplace_back();
+    blocks[index].reset(typeBits);
+    if (memory.blocks.size() < blockCount)
+        memory.blocks.emplace_back();
+    MemoryBlockPlan& planned = memory.blocks[index];
+    planned.size = 0;
+    planned.memoryTypeBits = typeBits;
+    planned.residents.clear();
+    return index;
+}
+
 } // namespace
-
-// Overflow-checked sums whose message (naming the resource) is built only on failure:
-// this runs for every transient resource of every frame.
-VkDeviceSize addOrFail(VkDeviceSize a, VkDeviceSize b, const GraphDesc& desc, ResourceId r) {
-    if (b > std::numeric_limits<VkDeviceSize>::max() - a)
-        return checkedAdd(a, b, resourceLabel(desc, r) + " memory"); // throws with the message
-    return a + b;
-}
-
-VkDeviceSize alignOrFail(VkDeviceSize value, VkDeviceSize alignment, const GraphDesc& desc, ResourceId r) {
-    if (alignment <= 1)
-        return value;
-    return addOrFail(value, alignment - 1, desc, r) / alignment * alignment;
-}
 
 void planMemory(const GraphDesc& desc, const CompileOptions& options, const RequirementsFn& requirements,
                 Workspace& ws, CompiledGraph& graph) {
@@ -136,160 +271,106 @@ void planMemory(const GraphDesc& desc, const CompileOptions& options, const Requ
     memory.aliasing = options.aliasing;
     memory.bytesWithAliasing = 0;
     memory.bytesWithoutAliasing = 0;
-    std::vector<ResourceId>& transient = ws.transient;
-    transient.clear();
-    std::vector<MemoryRequirements>& reqs = ws.reqs;
-    reqs.assign(desc.resources.size(), MemoryRequirements{});
-    for (ResourceId r = 0; r < desc.resources.size(); ++r) {
-        ResourcePlan& plan = graph.resources[r];
-        if (!plan.used || !plan.aliasable)
-            continue;
-        reqs[r] = requirements(r, desc.resources[r], plan);
-        reqs[r].alignment = std::max<VkDeviceSize>(1, reqs[r].alignment);
-        // Bounded so that offsets, ends and merged spans below stay far from wrapping.
-        constexpr VkDeviceSize kMaxBytes = VkDeviceSize(1) << 56;
-        if (reqs[r].size > kMaxBytes || reqs[r].alignment > kMaxBytes)
-            throw GraphError("render graph: " + resourceLabel(desc, r) + " needs " +
-                             std::to_string(reqs[r].size) + " bytes aligned to " +
-                             std::to_string(reqs[r].alignment) + ", more than any memory plan can place");
-        plan.memorySize = reqs[r].size;
-        memory.bytesWithoutAliasing = addOrFail(memory.bytesWithoutAliasing, reqs[r].size, desc, r);
-        transient.push_back(r);
-    }
-    // By first use, ties in declaration order (`transient` is in it): std::sort on the pair,
-    // since std::stable_sort allocates a buffer on every call.
-    std::sort(transient.begin(), transient.end(), [&](ResourceId a, ResourceId b) {
-        const uint32_t fa = graph.resources[a].firstUse, fb = graph.resources[b].firstUse;
-        return fa != fb ? fa < fb : a < b;
-    });
-
-    // Blocks (and the plan's blocks) are reused in place: `blockCount` of them are live.
-    std::vector<BlockState>& blocks = ws.blocks;
-    uint32_t blockCount = 0;
-    // Occupied slots by the pass index after which they become free: a min-heap.
-    auto& busy = ws.busy;
-    busy.clear();
-    const std::greater<> later;
-
-    for (ResourceId r : transient) {
-        ResourcePlan& plan = graph.resources[r];
-        const MemoryRequirements& req = reqs[r];
-        while (!busy.empty() && busy.front().first < plan.firstUse) {
-            const auto [block, slot] = busy.front().second;
-            std::pop_heap(busy.begin(), busy.end(), later);
-            busy.pop_back();
-            releaseSlot(blocks[block], slot);
-        }
-        uint32_t blockIndex = kInvalidId;
-        if (options.aliasing) // one block per memory type; a graph uses a handful
-            for (uint32_t b = 0; b < blockCount; ++b)
-                if (blocks[b].typeBits == req.memoryTypeBits) {
-                    blockIndex = b;
-                    break;
-                }
-        if (blockIndex == kInvalidId) {
-            blockIndex = blockCount++;
-            if (blocks.size() < blockCount)
-                blocks.emplace_back();
-            blocks[blockIndex].reset(req.memoryTypeBits);
-            if (memory.blocks.size() < blockCount)
-                memory.blocks.emplace_back();
-            MemoryBlockPlan& planned = memory.blocks[blockIndex];
-            planned.size = 0;
-            planned.memoryTypeBits = req.memoryTypeBits;
-            planned.residents.clear();
-        }
-        BlockState& block = blocks[blockIndex];
-        uint32_t slotIndex = kInvalidId;
-        for (auto it = std::lower_bound(block.freeBySize.begin(), block.freeBySize.end(),
-                                        std::pair<VkDeviceSize, uint32_t>{req.size, 0});
-             it != block.freeBySize.end(); ++it)
-            if (block.slots[it->second].offset % req.alignment == 0) {
-                slotIndex = it->second;
-                block.freeBySize.erase(it);
-                block.slots[slotIndex].free = false;
-                break;
-            }
-        if (slotIndex == kInvalidId)
-            slotIndex = takeMergedRun(block, req);
-        if (slotIndex == kInvalidId) {
-            const VkDeviceSize offset = alignOrFail(block.end, req.alignment, desc, r);
-            block.slots.push_back({offset, req.size});
-            block.end = addOrFail(offset, req.size, desc, r);
-            slotIndex = static_cast<uint32_t>(block.slots.size() - 1);
-        }
-        const Slot& slot = block.slots[slotIndex];
-        occupy(block, slot.offset, slot.offset + req.size, r, plan.aliasedAfter);
-        plan.memoryBlock = blockIndex;
-        plan.memoryOffset = slot.offset;
-        memory.blocks[blockIndex].residents.push_back(r);
-        memory.blocks[blockIndex].size = std::max(memory.blocks[blockIndex].size, block.end);
-        busy.push_back({plan.lastUse, {blockIndex, slotIndex}});
-        std::push_heap(busy.begin(), busy.end(), later);
-    }
-    memory.blocks.resize(blockCount);
-    for (const MemoryBlockPlan& b : memory.blocks) {
-        if (b.size > std::numeric_limits<VkDeviceSize>::max() - memory.bytesWithAliasing)
-            (void)checkedAdd(memory.bytesWithAliasing, b.size, "memory plan"); // throws
-        memory.bytesWithAliasing += b.size;
-    }
+    gatherTransient(desc, requirements, ws, graph);
+    std::vector<MemoryItem>& items = ws.items;
+    const auto passCount = static_cast<uint32_t>(graph.passes.size());
+    const std::size_t resourceCount = desc.resources.size();
+    ResourcePlan* plans = graph.resources.data();
 
     // A new occupant's first barriers wait for everything the previous one did.
-    std::vector<StageAccess>& uses = ws.uses;
-    uses.assign(desc.resources.size(), StageAccess{});
-    for (const PassPlan& p : graph.passes) {
-        const PassDecl& pass = desc.passes[p.pass];
-        for (const AccessDecl& a : pass.accesses) {
-            const AccessInfo& info = accessInfo(a.access, pass.kind, ws.facts[a.resource].kind);
-            uses[a.resource].stages |= info.stage;
-            uses[a.resource].writes |= info.access & kWriteAccessBits;
-        }
-    }
+    //
     // What a new occupant waits for: its direct predecessors' stages and writes, and what
     // they in turn had to wait for. Chaining through a predecessor's barrier is not enough:
     // that barrier's memory dependency covers only the subresources it names, so bytes of
     // the predecessor's range that it never touched (a mip no pass uses, a buffer's padding
     // up to its memory size) still hold the older occupant's unflushed writes (the Vulkan
     // memory model makes writes available per barrier range, not per allocation; random case 327
-    // of the property test: r0 -> r3, r3 touching mip 1 only -> r5). Predecessors come first
-    // in first-use order, so one pass over `transient` computes every closure.
-    std::vector<StageAccess>& waits = ws.waits;
-    waits.assign(desc.resources.size(), StageAccess{});
-    for (ResourceId r : transient)
-        for (ResourceId before : graph.resources[r].aliasedAfter) {
-            waits[r].stages |= uses[before].stages | waits[before].stages;
-            waits[r].writes |= uses[before].writes | waits[before].writes;
+    // of the property test: r0 -> r3, r3 touching mip 1 only -> r5). Predecessors are placed
+    // first (first-use order), so each closure is complete when its resource is placed.
+    const StageAccess* uses = ws.uses.data();
+    ws.waits.resize(resourceCount); // written for each transient resource before it is read
+    StageAccess* waits = ws.waits.data();
+    ws.aliasState.assign(resourceCount, 0);
+    uint8_t* aliasState = ws.aliasState.data();
+
+    // Blocks (and the plan's blocks) are reused in place: `blockCount` of them are live.
+    std::vector<BlockState>& blocks = ws.blocks;
+    uint32_t blockCount = 0;
+    // Occupied slots by the pass after which they become free: one list per pass index.
+    ws.releaseHead.assign(passCount, kInvalidId);
+    uint32_t* releaseHead = ws.releaseHead.data();
+    uint32_t released = 0; // the lists of passes before this one have been released
+
+    for (uint32_t k = 0; k < items.size(); ++k) {
+        MemoryItem& item = items[k];
+        for (; released < item.firstUse; ++released)
+            for (uint32_t j = releaseHead[released]; j != kInvalidId; j = items[j].nextRelease)
+                releaseSlot(blocks[items[j].block], items[j].slot);
+        const ResourceId r = item.resource;
+        const uint32_t blockIndex = blockFor(item.typeBits, options.aliasing, ws, blockCount, memory);
+        BlockState& block = blocks[blockIndex];
+        uint32_t slotIndex = takeFreeSlot(block, item);
+        if (slotIndex == kInvalidId)
+            slotIndex = takeMergedRun(block, item);
+        if (slotIndex == kInvalidId) {
+            const VkDeviceSize offset = alignOrFail(block.end, item.alignment, desc, r);
+            block.slots.push_back({offset, item.size});
+            block.end = addOrFail(offset, item.size, desc, r);
+            slotIndex = static_cast<uint32_t>(block.slots.size() - 1);
         }
-    auto waitFor = [&](ResourceId r) { return waits[r]; };
-    std::vector<uint8_t>& bufferBarrierFound = ws.bufferBarrierFound;
-    bufferBarrierFound.assign(desc.resources.size(), 0);
-    for (uint32_t i = 0; i < graph.passes.size(); ++i) {
+        const VkDeviceSize offset = block.slots[slotIndex].offset;
+        ResourcePlan& plan = plans[r];
+        occupy(block, offset, offset + item.size, r, plan.aliasedAfter);
+        plan.memoryBlock = blockIndex;
+        plan.memoryOffset = offset;
+        memory.blocks[blockIndex].residents.push_back(r);
+        item.block = blockIndex;
+        item.slot = slotIndex;
+        item.nextRelease = releaseHead[item.lastUse];
+        releaseHead[item.lastUse] = k;
+
+        StageAccess wait;
+        for (ResourceId before : plan.aliasedAfter) {
+            wait.stages |= uses[before].stages | waits[before].stages;
+            wait.writes |= uses[before].writes | waits[before].writes;
+        }
+        waits[r] = wait;
+        aliasState[r] = plan.aliasedAfter.empty() ? 0 : 1;
+    }
+    memory.blocks.resize(blockCount);
+    for (uint32_t b = 0; b < blockCount; ++b) {
+        // A block's end only grows, so its last value is the largest any resident saw.
+        memory.blocks[b].size = blocks[b].end;
+        if (blocks[b].end > std::numeric_limits<VkDeviceSize>::max() - memory.bytesWithAliasing)
+            (void)checkedAdd(memory.bytesWithAliasing, blocks[b].end, "memory plan"); // throws
+        memory.bytesWithAliasing += blocks[b].end;
+    }
+
+    for (uint32_t i = 0; i < passCount; ++i) {
         PassPlan& p = graph.passes[i];
         for (ImageBarrier& b : p.barriers.images)
-            if (b.oldLayout == VK_IMAGE_LAYOUT_UNDEFINED &&
-                !graph.resources[b.resource].aliasedAfter.empty()) {
-                const StageAccess w = waitFor(b.resource); // first touch of a mip: the memory changes hands
+            if (b.oldLayout == VK_IMAGE_LAYOUT_UNDEFINED && aliasState[b.resource] != 0) {
+                const StageAccess w = waits[b.resource]; // first touch of a mip: the memory changes hands
                 b.srcStage |= w.stages;
                 b.srcAccess |= w.writes;
             }
         for (BufferBarrier& b : p.barriers.buffers)
-            if (graph.resources[b.resource].firstUse == i &&
-                !graph.resources[b.resource].aliasedAfter.empty()) {
-                const StageAccess w = waitFor(b.resource);
+            if (aliasState[b.resource] != 0 && plans[b.resource].firstUse == i) {
+                const StageAccess w = waits[b.resource];
                 b.srcStage |= w.stages;
                 b.srcAccess |= w.writes;
-                bufferBarrierFound[b.resource] = 1;
+                aliasState[b.resource] = 2;
             }
     }
-    for (ResourceId r : transient) {
-        const ResourcePlan& plan = graph.resources[r];
-        if (ws.facts[r].kind != ResourceKind::Buffer || plan.aliasedAfter.empty() || bufferBarrierFound[r])
+    for (const MemoryItem& item : items) {
+        const ResourceId r = item.resource;
+        if (aliasState[r] != 1 || ws.facts[r].kind != ResourceKind::Buffer)
             continue;
-        PassPlan& first = graph.passes[plan.firstUse];
+        PassPlan& first = graph.passes[item.firstUse];
         const PassDecl& pass = desc.passes[first.pass];
         BufferBarrier b;
         b.resource = r;
-        const StageAccess w = waitFor(r);
+        const StageAccess w = waits[r];
         b.srcStage = w.stages;
         b.srcAccess = w.writes;
         for (const AccessDecl& a : pass.accesses)

@@ -128,9 +128,17 @@ struct LastUser {
     ResourceId resource = kInvalidId;
 };
 
+// A free slot as the search for the smallest fitting one reads it: its offset is copied
+// here (a slot's offset never changes) so the alignment test needs no second lookup.
+struct FreeSlot {
+    VkDeviceSize size = 0;
+    VkDeviceSize offset = 0;
+    uint32_t slot = 0;
+};
+
 struct BlockState {
     std::vector<Slot> slots;
-    std::vector<std::pair<VkDeviceSize, uint32_t>> freeBySize; // (slot size, slot index), sorted
+    std::vector<FreeSlot> freeBySize; // sorted by (size, slot index)
     VkDeviceSize end = 0;
     std::vector<LastUser> lastUsers; // disjoint byte ranges sorted by begin -> their last resident
     uint32_t typeBits = 0;
@@ -147,6 +155,20 @@ struct BlockState {
 struct StageAccess {
     VkPipelineStageFlags2 stages = 0;
     VkAccessFlags2 writes = 0;
+};
+
+// One transient resource as the memory plan reads it: everything its placement needs in
+// one small record, in first-use order, instead of the ResourcePlan and a requirements table.
+struct MemoryItem {
+    VkDeviceSize size = 0;
+    VkDeviceSize alignment = 1;
+    uint32_t typeBits = 0;
+    uint32_t firstUse = 0;
+    uint32_t lastUse = 0;
+    ResourceId resource = kInvalidId;
+    uint32_t block = 0;
+    uint32_t slot = 0;
+    uint32_t nextRelease = kInvalidId; // the next item of the same lastUse bucket
 };
 
 struct Workspace {
@@ -178,15 +200,17 @@ struct Workspace {
     std::vector<ResourceId> boundary;      // imported or history: states from outside the frame
     std::vector<SubresourceUse> imageUses; // sized to the largest pass so far, never shrunk
     std::vector<std::pair<ResourceId, MergedUse>> bufferUses;
-    // memory
-    std::vector<ResourceId> transient;
-    std::vector<MemoryRequirements> reqs;
+    // memory (uses: filled by planLifetimes)
+    std::vector<MemoryItem> gathered;    // transient resources in declaration order
+    std::vector<MemoryItem> items;       // the same, stably sorted by first use
+    std::vector<uint32_t> firstUseStart; // counting sort: first item of each first-use pass
+    std::vector<uint32_t> releaseHead;   // per pass: the items whose last use it is (a list)
     std::vector<BlockState> blocks;
-    std::vector<std::pair<uint32_t, std::pair<uint32_t, uint32_t>>> busy; // heap: lastUse, (block, slot)
-    std::vector<ResourceId> waitScratch;
     std::vector<StageAccess> uses;
     std::vector<StageAccess> waits;
-    std::vector<uint8_t> bufferBarrierFound;
+    // Per resource: 0 not an alias successor, 1 waits for earlier residents, 2 and a buffer
+    // barrier at its first use already carries the wait.
+    std::vector<uint8_t> aliasState;
 };
 
 // Resizes `rows` to `n` rows, each emptied but keeping its capacity.
