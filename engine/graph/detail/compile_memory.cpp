@@ -20,6 +20,7 @@
 #include "graph/detail/declaration_checks.h"
 
 #include <algorithm>
+#include <cstring>
 #include <limits>
 
 namespace glint::graph::detail {
@@ -48,17 +49,34 @@ inline bool aligned(VkDeviceSize offset, VkDeviceSize alignment) {
 }
 
 // Sorts and deduplicates the handful of residents one new range overlaps (usually one).
-void sortUnique(std::vector<ResourceId>& ids) {
-    if (ids.size() < 2)
+inline void sortUnique(std::vector<ResourceId>& ids) {
+    const std::size_t n = ids.size();
+    if (n < 2)
         return;
-    if (ids.size() <= 16) {
-        for (std::size_t i = 1; i < ids.size(); ++i)
-            for (std::size_t j = i; j > 0 && ids[j] < ids[j - 1]; --j)
-                std::swap(ids[j], ids[j - 1]);
-    } else {
-        std::sort(ids.begin(), ids.end());
+    if (n == 2) {
+        if (ids[0] == ids[1])
+            ids.pop_back();
+        else if (ids[1] < ids[0])
+            std::swap(ids[0], ids[1]);
+        return;
     }
+    std::sort(ids.begin(), ids.end());
     ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+}
+
+// Index of the first of the `n` sorted entries for which `less(entry)` is false.
+template <class T, class Less> inline std::size_t lowerBound(const T* data, std::size_t n, Less less) {
+    std::size_t first = 0;
+    while (n > 0) {
+        const std::size_t half = n / 2;
+        if (less(data[first + half])) {
+            first += half + 1;
+            n -= half + 1;
+        } else {
+            n = half;
+        }
+    }
+    return first;
 }
 
 // Makes `r` the last user of [begin, end) and appends to `waitFor` every earlier resident
@@ -67,31 +85,21 @@ void occupy(BlockState& block, VkDeviceSize begin, VkDeviceSize end, ResourceId 
             std::vector<ResourceId>& waitFor) {
     std::vector<LastUser>& users = block.lastUsers;
     const std::size_t n = users.size();
-    // The first range starting at or after `begin` (binary search), or the one before it
-    // when that one reaches into the new range.
-    std::size_t first = 0;
-    for (std::size_t count = n; count > 0;) {
-        const std::size_t half = count / 2;
-        if (users[first + half].begin < begin) {
-            first += half + 1;
-            count -= half + 1;
-        } else {
-            count = half;
-        }
-    }
+    // The first range starting at or after `begin`, or the one before it when that one
+    // reaches into the new range.
+    std::size_t first = lowerBound(users.data(), n, [begin](const LastUser& u) { return u.begin < begin; });
     if (first != 0 && users[first - 1].end > begin)
         --first;
     std::size_t last = first;
     while (last != n && users[last].begin < end)
         waitFor.push_back(users[last++].resource);
     // The overlapped ranges become: the part before the new range, the new range, the part after.
-    LastUser pieces[3];
-    std::size_t count = 0;
-    if (first != last && users[first].begin < begin)
-        pieces[count++] = {users[first].begin, begin, users[first].resource};
-    pieces[count++] = {begin, end, r};
-    if (first != last && users[last - 1].end > end)
-        pieces[count++] = {end, users[last - 1].end, users[last - 1].resource};
+    const bool head = first != last && users[first].begin < begin;
+    const bool tail = first != last && users[last - 1].end > end;
+    const LastUser headPiece{head ? users[first].begin : 0, begin, head ? users[first].resource : kInvalidId};
+    const LastUser tailPiece{end, tail ? users[last - 1].end : 0,
+                             tail ? users[last - 1].resource : kInvalidId};
+    const std::size_t count = 1 + std::size_t(head) + std::size_t(tail);
     const std::size_t replaced = last - first;
     const auto at = static_cast<std::ptrdiff_t>(first);
     if (count > replaced)
@@ -99,51 +107,61 @@ void occupy(BlockState& block, VkDeviceSize begin, VkDeviceSize end, ResourceId 
     else if (count < replaced)
         users.erase(users.begin() + at + static_cast<std::ptrdiff_t>(count),
                     users.begin() + at + static_cast<std::ptrdiff_t>(replaced));
-    for (std::size_t i = 0; i < count; ++i)
-        users[first + i] = pieces[i];
+    LastUser* out = users.data() + first;
+    if (head)
+        *out++ = headPiece;
+    *out++ = {begin, end, r};
+    if (tail)
+        *out = tailPiece;
     sortUnique(waitFor);
 }
 
-// Index of the first free slot not less than (size, slot) in freeBySize's order.
-std::size_t freeLowerBound(const std::vector<FreeSlot>& free, VkDeviceSize size, uint32_t slot) {
-    std::size_t first = 0;
-    for (std::size_t count = free.size(); count > 0;) {
-        const std::size_t half = count / 2;
-        const FreeSlot& f = free[first + half];
-        if (f.size < size || (f.size == size && f.slot < slot)) {
-            first += half + 1;
-            count -= half + 1;
-        } else {
-            count = half;
-        }
-    }
-    return first;
+// A free slot's place in freeBySize: by size, then slot index, in one comparison.
+inline FreeKey freeKey(VkDeviceSize size, uint32_t slot) {
+    return FreeKey(size) << 32 | slot;
+}
+
+inline std::size_t freeIndex(const std::vector<FreeSlot>& free, FreeKey key) {
+    return lowerBound(free.data(), free.size(), [key](const FreeSlot& f) { return f.key < key; });
 }
 
 void releaseSlot(BlockState& block, uint32_t slot) {
     Slot& s = block.slots[slot];
     s.free = true;
-    const std::size_t at = freeLowerBound(block.freeBySize, s.size, slot);
-    block.freeBySize.insert(block.freeBySize.begin() + static_cast<std::ptrdiff_t>(at),
-                            FreeSlot{s.size, s.offset, slot});
+    std::vector<FreeSlot>& free = block.freeBySize;
+    const FreeKey key = freeKey(s.size, slot);
+    const std::size_t at = freeIndex(free, key);
+    // One memmove: vector::insert's general path costs more for these short lists.
+    free.emplace_back();
+    FreeSlot* data = free.data();
+    std::memmove(static_cast<void*>(data + at + 1), data + at, (free.size() - 1 - at) * sizeof(FreeSlot));
+    data[at] = {key, s.offset};
+}
+
+void eraseFree(std::vector<FreeSlot>& free, std::size_t at) {
+    FreeSlot* data = free.data();
+    std::memmove(static_cast<void*>(data + at), data + at + 1, (free.size() - 1 - at) * sizeof(FreeSlot));
+    free.pop_back();
 }
 
 void forgetFree(BlockState& block, uint32_t slot) {
     Slot& s = block.slots[slot];
-    const std::size_t at = freeLowerBound(block.freeBySize, s.size, slot);
-    if (at != block.freeBySize.size() && block.freeBySize[at].slot == slot)
-        block.freeBySize.erase(block.freeBySize.begin() + static_cast<std::ptrdiff_t>(at));
+    std::vector<FreeSlot>& free = block.freeBySize;
+    const FreeKey key = freeKey(s.size, slot);
+    const std::size_t at = freeIndex(free, key);
+    if (at != free.size() && free[at].key == key)
+        eraseFree(free, at);
     s.free = false;
 }
 
 // The smallest free slot that fits (ties: the lowest slot index) at an aligned offset,
 // taken; kInvalidId when there is none.
-uint32_t takeFreeSlot(BlockState& block, const MemoryItem& item) {
+inline uint32_t takeFreeSlot(BlockState& block, const MemoryItem& item) {
     std::vector<FreeSlot>& free = block.freeBySize;
-    for (std::size_t i = freeLowerBound(free, item.size, 0); i < free.size(); ++i)
+    for (std::size_t i = freeIndex(free, freeKey(item.size, 0)); i < free.size(); ++i)
         if (aligned(free[i].offset, item.alignment)) {
-            const uint32_t slot = free[i].slot;
-            free.erase(free.begin() + static_cast<std::ptrdiff_t>(i));
+            const auto slot = static_cast<uint32_t>(free[i].key);
+            eraseFree(free, i);
             block.slots[slot].free = false;
             return slot;
         }
@@ -201,17 +219,25 @@ uint32_t takeMergedRun(BlockState& block, const MemoryItem& req) {
 
 // The transient resources with their requirements, sorted by first use, ties in declaration
 // order: a counting sort, since first uses are pass indices (std::sort compared through
-// the ResourcePlans and std::stable_sort allocates a buffer on every call).
+// the ResourcePlans and std::stable_sort allocates a buffer on every call). The first walk
+// counts, the second asks for the requirements and writes each item in its place.
 void gatherTransient(const GraphDesc& desc, const RequirementsFn& requirements, Workspace& ws,
                      CompiledGraph& graph) {
     MemoryPlan& memory = graph.memory;
     const auto passCount = static_cast<uint32_t>(graph.passes.size());
-    std::vector<MemoryItem>& gathered = ws.gathered;
-    gathered.clear();
+    const auto resourceCount = static_cast<ResourceId>(desc.resources.size());
     std::vector<uint32_t>& start = ws.firstUseStart;
     start.assign(std::size_t(passCount) + 1, 0);
+    uint32_t* next = start.data();
     ResourcePlan* plans = graph.resources.data();
-    for (ResourceId r = 0; r < desc.resources.size(); ++r) {
+    for (ResourceId r = 0; r < resourceCount; ++r)
+        if (plans[r].used && plans[r].aliasable)
+            ++next[plans[r].firstUse + 1];
+    for (uint32_t p = 0; p < passCount; ++p)
+        next[p + 1] += next[p];
+    ws.items.resize(next[passCount]);
+    MemoryItem* items = ws.items.data();
+    for (ResourceId r = 0; r < resourceCount; ++r) {
         ResourcePlan& plan = plans[r];
         if (!plan.used || !plan.aliasable)
             continue;
@@ -225,21 +251,14 @@ void gatherTransient(const GraphDesc& desc, const RequirementsFn& requirements, 
                              ", more than any memory plan can place");
         plan.memorySize = req.size;
         memory.bytesWithoutAliasing = addOrFail(memory.bytesWithoutAliasing, req.size, desc, r);
-        MemoryItem& item = gathered.emplace_back();
+        MemoryItem& item = items[next[plan.firstUse]++];
         item.size = req.size;
         item.alignment = req.alignment;
         item.typeBits = req.memoryTypeBits;
         item.firstUse = plan.firstUse;
         item.lastUse = plan.lastUse;
         item.resource = r;
-        ++start[plan.firstUse + 1];
     }
-    for (uint32_t p = 0; p < passCount; ++p)
-        start[p + 1] += start[p];
-    std::vector<MemoryItem>& items = ws.items;
-    items.resize(gathered.size());
-    for (const MemoryItem& item : gathered)
-        items[start[item.firstUse]++] = item;
 }
 
 // The block of `typeBits` (one per memory type; a graph uses a handful), a new one without
@@ -296,6 +315,10 @@ void planMemory(const GraphDesc& desc, const CompileOptions& options, const Requ
     // Blocks (and the plan's blocks) are reused in place: `blockCount` of them are live.
     std::vector<BlockState>& blocks = ws.blocks;
     uint32_t blockCount = 0;
+    uint32_t lastBlock = 0;
+    // Alias successors that are buffers and have no barrier at their first use carrying the
+    // wait yet: each gets one of its own below.
+    uint32_t pendingBuffers = 0;
     // Occupied slots by the pass after which they become free: one list per pass index.
     ws.releaseHead.assign(passCount, kInvalidId);
     uint32_t* releaseHead = ws.releaseHead.data();
@@ -307,7 +330,13 @@ void planMemory(const GraphDesc& desc, const CompileOptions& options, const Requ
             for (uint32_t j = releaseHead[released]; j != kInvalidId; j = items[j].nextRelease)
                 releaseSlot(blocks[items[j].block], items[j].slot);
         const ResourceId r = item.resource;
-        const uint32_t blockIndex = blockFor(item.typeBits, options.aliasing, ws, blockCount, memory);
+        // With aliasing each memory type has one block, so the last one used is the one the
+        // search would find when the types match (they almost always do).
+        const uint32_t blockIndex =
+            options.aliasing && blockCount != 0 && blocks[lastBlock].typeBits == item.typeBits
+                ? lastBlock
+                : blockFor(item.typeBits, options.aliasing, ws, blockCount, memory);
+        lastBlock = blockIndex;
         BlockState& block = blocks[blockIndex];
         uint32_t slotIndex = takeFreeSlot(block, item);
         if (slotIndex == kInvalidId)
@@ -335,7 +364,10 @@ void planMemory(const GraphDesc& desc, const CompileOptions& options, const Requ
             wait.writes |= uses[before].writes | waits[before].writes;
         }
         waits[r] = wait;
-        aliasState[r] = plan.aliasedAfter.empty() ? 0 : 1;
+        if (!plan.aliasedAfter.empty()) {
+            aliasState[r] = 1;
+            pendingBuffers += ws.facts[r].kind == ResourceKind::Buffer ? 1 : 0;
+        }
     }
     memory.blocks.resize(blockCount);
     for (uint32_t b = 0; b < blockCount; ++b) {
@@ -359,10 +391,12 @@ void planMemory(const GraphDesc& desc, const CompileOptions& options, const Requ
                 const StageAccess w = waits[b.resource];
                 b.srcStage |= w.stages;
                 b.srcAccess |= w.writes;
+                pendingBuffers -= aliasState[b.resource] == 1 ? 1 : 0;
                 aliasState[b.resource] = 2;
             }
     }
-    for (const MemoryItem& item : items) {
+    for (uint32_t k = 0; pendingBuffers != 0 && k < items.size(); ++k) {
+        const MemoryItem& item = items[k];
         const ResourceId r = item.resource;
         if (aliasState[r] != 1 || ws.facts[r].kind != ResourceKind::Buffer)
             continue;
@@ -380,6 +414,7 @@ void planMemory(const GraphDesc& desc, const CompileOptions& options, const Requ
                 b.dstAccess |= info.access;
             }
         first.barriers.buffers.push_back(b);
+        --pendingBuffers;
     }
 }
 

@@ -128,17 +128,18 @@ struct LastUser {
     ResourceId resource = kInvalidId;
 };
 
-// A free slot as the search for the smallest fitting one reads it: its offset is copied
-// here (a slot's offset never changes) so the alignment test needs no second lookup.
+// A free slot as the search for the smallest fitting one reads it: its sort key (size in
+// the high bits, slot index in the low 32) and its offset (a slot's offset never changes),
+// so the search compares once per step and the alignment test needs no second lookup.
+__extension__ using FreeKey = unsigned __int128;
 struct FreeSlot {
-    VkDeviceSize size = 0;
+    FreeKey key = 0;
     VkDeviceSize offset = 0;
-    uint32_t slot = 0;
 };
 
 struct BlockState {
     std::vector<Slot> slots;
-    std::vector<FreeSlot> freeBySize; // sorted by (size, slot index)
+    std::vector<FreeSlot> freeBySize; // sorted by key: (size, slot index)
     VkDeviceSize end = 0;
     std::vector<LastUser> lastUsers; // disjoint byte ranges sorted by begin -> their last resident
     uint32_t typeBits = 0;
