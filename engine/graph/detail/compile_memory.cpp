@@ -79,41 +79,81 @@ template <class T, class Less> inline std::size_t lowerBound(const T* data, std:
     return first;
 }
 
-// Makes `r` the last user of [begin, end) and appends to `waitFor` every earlier resident
-// of any byte of it. O(log n + ranges overlapped + the ranges after it, moved in place).
-void occupy(BlockState& block, VkDeviceSize begin, VkDeviceSize end, ResourceId r,
+uint32_t newRange(BlockState& block, VkDeviceSize begin, VkDeviceSize end, ResourceId r, uint32_t next) {
+    uint32_t node = block.freeRange;
+    if (node != kInvalidId) {
+        block.freeRange = block.ranges[node].next;
+    } else {
+        node = static_cast<uint32_t>(block.ranges.size());
+        block.ranges.emplace_back();
+    }
+    block.ranges[node] = {begin, end, r, next};
+    return node;
+}
+
+// Makes `r` the last user of [begin, end) in the range list starting at `head` and appends
+// to `waitFor` every earlier resident of any byte of it: the ranges starting inside it and
+// the one before that reaches into it (the same ranges a search of the whole block's list
+// finds, since the other slots' ranges lie outside this slot). O(ranges of the slot).
+void occupy(BlockState& block, uint32_t& head, VkDeviceSize begin, VkDeviceSize end, ResourceId r,
             std::vector<ResourceId>& waitFor) {
-    std::vector<LastUser>& users = block.lastUsers;
-    const std::size_t n = users.size();
-    // The first range starting at or after `begin`, or the one before it when that one
-    // reaches into the new range.
-    std::size_t first = lowerBound(users.data(), n, [begin](const LastUser& u) { return u.begin < begin; });
-    if (first != 0 && users[first - 1].end > begin)
-        --first;
-    std::size_t last = first;
-    while (last != n && users[last].begin < end)
-        waitFor.push_back(users[last++].resource);
+    std::vector<LastUser>& nodes = block.ranges;
+    // Indices, not pointers: newRange below may grow `nodes`.
+    uint32_t prev = kInvalidId, cur = head;                // kInvalidId as a predecessor: the list head
+    uint32_t before = kInvalidId, beforePrev = kInvalidId; // the last range starting before `begin`
+    while (cur != kInvalidId && nodes[cur].begin < begin) {
+        beforePrev = prev;
+        before = prev = cur;
+        cur = nodes[cur].next;
+    }
+    uint32_t owner = prev; // the node linking to the first overlapped range
+    uint32_t node = cur;
+    if (before != kInvalidId && nodes[before].end > begin) {
+        owner = beforePrev;
+        node = before;
+    }
+    VkDeviceSize headBegin = 0, tailEnd = 0;
+    ResourceId headUser = kInvalidId, tailUser = kInvalidId;
+    bool any = false;
+    while (node != kInvalidId && nodes[node].begin < end) {
+        LastUser& u = nodes[node];
+        waitFor.push_back(u.resource);
+        if (!any) {
+            headBegin = u.begin;
+            headUser = u.resource;
+            any = true;
+        }
+        tailEnd = u.end;
+        tailUser = u.resource;
+        const uint32_t next = u.next;
+        u.next = block.freeRange; // back to the pool
+        block.freeRange = node;
+        node = next;
+    }
     // The overlapped ranges become: the part before the new range, the new range, the part after.
-    const bool head = first != last && users[first].begin < begin;
-    const bool tail = first != last && users[last - 1].end > end;
-    const LastUser headPiece{head ? users[first].begin : 0, begin, head ? users[first].resource : kInvalidId};
-    const LastUser tailPiece{end, tail ? users[last - 1].end : 0,
-                             tail ? users[last - 1].resource : kInvalidId};
-    const std::size_t count = 1 + std::size_t(head) + std::size_t(tail);
-    const std::size_t replaced = last - first;
-    const auto at = static_cast<std::ptrdiff_t>(first);
-    if (count > replaced)
-        users.insert(users.begin() + at, count - replaced, LastUser{});
-    else if (count < replaced)
-        users.erase(users.begin() + at + static_cast<std::ptrdiff_t>(count),
-                    users.begin() + at + static_cast<std::ptrdiff_t>(replaced));
-    LastUser* out = users.data() + first;
-    if (head)
-        *out++ = headPiece;
-    *out++ = {begin, end, r};
-    if (tail)
-        *out = tailPiece;
+    if (any && tailEnd > end)
+        node = newRange(block, end, tailEnd, tailUser, node);
+    node = newRange(block, begin, end, r, node);
+    if (any && headBegin < begin)
+        node = newRange(block, headBegin, begin, headUser, node);
+    if (owner == kInvalidId)
+        head = node;
+    else
+        nodes[owner].next = node;
     sortUnique(waitFor);
+}
+
+// Appends the range list of slot `from` to that of `into` (a merged run: `from` lies after
+// `into`, so the joined list stays sorted).
+void joinRanges(BlockState& block, uint32_t into, uint32_t from) {
+    uint32_t& fromHead = block.slots[from].ranges;
+    if (fromHead == kInvalidId)
+        return;
+    uint32_t* link = &block.slots[into].ranges;
+    while (*link != kInvalidId)
+        link = &block.ranges[*link].next;
+    *link = fromHead;
+    fromHead = kInvalidId;
 }
 
 // A free slot's place in freeBySize: by size, then slot index, in one comparison.
@@ -209,8 +249,10 @@ uint32_t takeMergedRun(BlockState& block, const MemoryItem& req) {
         if (s.merged)
             continue;
         forgetFree(block, i);
-        if (i != bestFirst)
+        if (i != bestFirst) {
             s.merged = true;
+            joinRanges(block, bestFirst, i);
+        }
     }
     merged.size = bestSize;
     block.end = std::max(block.end, merged.offset + merged.size);
@@ -221,7 +263,8 @@ uint32_t takeMergedRun(BlockState& block, const MemoryItem& req) {
 // order: a counting sort, since first uses are pass indices (std::sort compared through
 // the ResourcePlans and std::stable_sort allocates a buffer on every call). The first walk
 // counts, the second asks for the requirements and writes each item in its place.
-void gatherTransient(const GraphDesc& desc, const RequirementsFn& requirements, Workspace& ws,
+// Returns whether any of them has size 0.
+bool gatherTransient(const GraphDesc& desc, const RequirementsFn& requirements, Workspace& ws,
                      CompiledGraph& graph) {
     MemoryPlan& memory = graph.memory;
     const auto passCount = static_cast<uint32_t>(graph.passes.size());
@@ -237,6 +280,7 @@ void gatherTransient(const GraphDesc& desc, const RequirementsFn& requirements, 
         next[p + 1] += next[p];
     ws.items.resize(next[passCount]);
     MemoryItem* items = ws.items.data();
+    bool zeroSized = false;
     for (ResourceId r = 0; r < resourceCount; ++r) {
         ResourcePlan& plan = plans[r];
         if (!plan.used || !plan.aliasable)
@@ -258,7 +302,9 @@ void gatherTransient(const GraphDesc& desc, const RequirementsFn& requirements, 
         item.firstUse = plan.firstUse;
         item.lastUse = plan.lastUse;
         item.resource = r;
+        zeroSized |= req.size == 0;
     }
+    return zeroSized;
 }
 
 // The block of `typeBits` (one per memory type; a graph uses a handful), a new one without
@@ -290,7 +336,7 @@ void planMemory(const GraphDesc& desc, const CompileOptions& options, const Requ
     memory.aliasing = options.aliasing;
     memory.bytesWithAliasing = 0;
     memory.bytesWithoutAliasing = 0;
-    gatherTransient(desc, requirements, ws, graph);
+    const bool zeroSized = gatherTransient(desc, requirements, ws, graph);
     std::vector<MemoryItem>& items = ws.items;
     const auto passCount = static_cast<uint32_t>(graph.passes.size());
     const std::size_t resourceCount = desc.resources.size();
@@ -349,7 +395,11 @@ void planMemory(const GraphDesc& desc, const CompileOptions& options, const Requ
         }
         const VkDeviceSize offset = block.slots[slotIndex].offset;
         ResourcePlan& plan = plans[r];
-        occupy(block, offset, offset + item.size, r, plan.aliasedAfter);
+        // Each slot keeps the ranges inside it. A slot of size 0 can sit at another slot's
+        // offset (and a merged run can grow over it), where that split would change which
+        // ranges overlap: with any resource of size 0 the block keeps one list for all.
+        occupy(block, zeroSized ? block.allRanges : block.slots[slotIndex].ranges, offset, offset + item.size,
+               r, plan.aliasedAfter);
         plan.memoryBlock = blockIndex;
         plan.memoryOffset = offset;
         memory.blocks[blockIndex].residents.push_back(r);

@@ -119,13 +119,16 @@ struct Slot {
     VkDeviceSize offset = 0;
     VkDeviceSize size = 0;
     bool free = false;
-    bool merged = false; // absorbed into its left neighbour: no longer a slot
+    bool merged = false;          // absorbed into its left neighbour: no longer a slot
+    uint32_t ranges = kInvalidId; // its LastUser list (BlockState::ranges)
 };
 
+// A byte range and the resource that used it last: a node of a list sorted by begin.
 struct LastUser {
     VkDeviceSize begin = 0;
     VkDeviceSize end = 0;
     ResourceId resource = kInvalidId;
+    uint32_t next = kInvalidId;
 };
 
 // A free slot as the search for the smallest fitting one reads it: its sort key (size in
@@ -141,13 +144,19 @@ struct BlockState {
     std::vector<Slot> slots;
     std::vector<FreeSlot> freeBySize; // sorted by key: (size, slot index)
     VkDeviceSize end = 0;
-    std::vector<LastUser> lastUsers; // disjoint byte ranges sorted by begin -> their last resident
+    // Every byte range ever occupied -> its last resident, disjoint; one list per slot (the
+    // ranges inside it), or one for the whole block (allRanges) when a resource has size 0.
+    std::vector<LastUser> ranges;    // the nodes of those lists
+    uint32_t freeRange = kInvalidId; // nodes no list holds
+    uint32_t allRanges = kInvalidId;
     uint32_t typeBits = 0;
 
     void reset(uint32_t bits) {
         slots.clear();
         freeBySize.clear();
-        lastUsers.clear();
+        ranges.clear();
+        freeRange = kInvalidId;
+        allRanges = kInvalidId;
         end = 0;
         typeBits = bits;
     }
