@@ -20,7 +20,7 @@
 #include "graph/detail/declaration_checks.h"
 
 #include <algorithm>
-#include <cstring>
+#include <bit>
 #include <limits>
 
 namespace glint::graph::detail {
@@ -64,22 +64,8 @@ inline void sortUnique(std::vector<ResourceId>& ids) {
     ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
 }
 
-// Index of the first of the `n` sorted entries for which `less(entry)` is false.
-template <class T, class Less> inline std::size_t lowerBound(const T* data, std::size_t n, Less less) {
-    std::size_t first = 0;
-    while (n > 0) {
-        const std::size_t half = n / 2;
-        if (less(data[first + half])) {
-            first += half + 1;
-            n -= half + 1;
-        } else {
-            n = half;
-        }
-    }
-    return first;
-}
-
-uint32_t newRange(BlockState& block, VkDeviceSize begin, VkDeviceSize end, ResourceId r, uint32_t next) {
+inline uint32_t newRange(BlockState& block, VkDeviceSize begin, VkDeviceSize end, ResourceId r,
+                         uint32_t next) {
     uint32_t node = block.freeRange;
     if (node != kInvalidId) {
         block.freeRange = block.ranges[node].next;
@@ -156,63 +142,50 @@ void joinRanges(BlockState& block, uint32_t into, uint32_t from) {
     fromHead = kInvalidId;
 }
 
-// A free slot's place in freeBySize: by size, then slot index, in one comparison.
-inline FreeKey freeKey(VkDeviceSize size, uint32_t slot) {
-    return FreeKey(size) << 32 | slot;
-}
-
-inline std::size_t freeIndex(const std::vector<FreeSlot>& free, FreeKey key) {
-    return lowerBound(free.data(), free.size(), [key](const FreeSlot& f) { return f.key < key; });
-}
-
 void releaseSlot(BlockState& block, uint32_t slot) {
-    Slot& s = block.slots[slot];
-    s.free = true;
-    std::vector<FreeSlot>& free = block.freeBySize;
-    const FreeKey key = freeKey(s.size, slot);
-    const std::size_t at = freeIndex(free, key);
-    // One memmove: vector::insert's general path costs more for these short lists.
-    free.emplace_back();
-    FreeSlot* data = free.data();
-    std::memmove(static_cast<void*>(data + at + 1), data + at, (free.size() - 1 - at) * sizeof(FreeSlot));
-    data[at] = {key, s.offset};
-}
-
-void eraseFree(std::vector<FreeSlot>& free, std::size_t at) {
-    FreeSlot* data = free.data();
-    std::memmove(static_cast<void*>(data + at), data + at + 1, (free.size() - 1 - at) * sizeof(FreeSlot));
-    free.pop_back();
+    block.slots[slot].free = true;
+    block.freeMask[slot / 64] |= uint64_t(1) << (slot % 64);
+    ++block.freeCount;
 }
 
 void forgetFree(BlockState& block, uint32_t slot) {
     Slot& s = block.slots[slot];
-    std::vector<FreeSlot>& free = block.freeBySize;
-    const FreeKey key = freeKey(s.size, slot);
-    const std::size_t at = freeIndex(free, key);
-    if (at != free.size() && free[at].key == key)
-        eraseFree(free, at);
+    if (s.free) {
+        block.freeMask[slot / 64] &= ~(uint64_t(1) << (slot % 64));
+        --block.freeCount;
+    }
     s.free = false;
 }
 
 // The smallest free slot that fits (ties: the lowest slot index) at an aligned offset,
-// taken; kInvalidId when there is none.
+// taken; kInvalidId when there is none. A scan of the free slots' bits: a block has a few
+// dozen slots, and keeping a sorted list instead cost a search and a move on every release
+// and every take.
 inline uint32_t takeFreeSlot(BlockState& block, const MemoryItem& item) {
-    std::vector<FreeSlot>& free = block.freeBySize;
-    for (std::size_t i = freeIndex(free, freeKey(item.size, 0)); i < free.size(); ++i)
-        if (aligned(free[i].offset, item.alignment)) {
-            const auto slot = static_cast<uint32_t>(free[i].key);
-            eraseFree(free, i);
-            block.slots[slot].free = false;
-            return slot;
+    if (block.freeCount == 0)
+        return kInvalidId;
+    uint32_t best = kInvalidId;
+    VkDeviceSize bestSize = ~VkDeviceSize(0);
+    const Slot* slots = block.slots.data();
+    for (std::size_t w = 0; w < block.freeMask.size(); ++w)
+        for (uint64_t bits = block.freeMask[w]; bits != 0; bits &= bits - 1) {
+            const auto i = static_cast<uint32_t>(w * 64 + static_cast<unsigned>(std::countr_zero(bits)));
+            const Slot& s = slots[i];
+            if (s.size >= item.size && s.size < bestSize && aligned(s.offset, item.alignment)) {
+                best = i;
+                bestSize = s.size;
+            }
         }
-    return kInvalidId;
+    if (best != kInvalidId)
+        forgetFree(block, best);
+    return best;
 }
 
 // When no single free slot fits: the smallest run of neighbouring free slots that does
 // (the last run may grow past the block's end), merged into one slot. kInvalidId when there
 // is none.
 uint32_t takeMergedRun(BlockState& block, const MemoryItem& req) {
-    if (block.freeBySize.empty()) // every run starts at a free slot
+    if (block.freeCount == 0) // every run starts at a free slot
         return kInvalidId;
     const auto count = static_cast<uint32_t>(block.slots.size());
     uint32_t bestFirst = kInvalidId, bestLast = 0;
@@ -390,6 +363,8 @@ void planMemory(const GraphDesc& desc, const CompileOptions& options, const Requ
         if (slotIndex == kInvalidId) {
             const VkDeviceSize offset = alignOrFail(block.end, item.alignment, desc, r);
             block.slots.push_back({offset, item.size});
+            if (block.slots.size() > block.freeMask.size() * 64)
+                block.freeMask.push_back(0);
             block.end = addOrFail(offset, item.size, desc, r);
             slotIndex = static_cast<uint32_t>(block.slots.size() - 1);
         }

@@ -131,18 +131,10 @@ struct LastUser {
     uint32_t next = kInvalidId;
 };
 
-// A free slot as the search for the smallest fitting one reads it: its sort key (size in
-// the high bits, slot index in the low 32) and its offset (a slot's offset never changes),
-// so the search compares once per step and the alignment test needs no second lookup.
-__extension__ using FreeKey = unsigned __int128;
-struct FreeSlot {
-    FreeKey key = 0;
-    VkDeviceSize offset = 0;
-};
-
 struct BlockState {
     std::vector<Slot> slots;
-    std::vector<FreeSlot> freeBySize; // sorted by key: (size, slot index)
+    std::vector<uint64_t> freeMask; // bit i: slot i is free
+    uint32_t freeCount = 0;
     VkDeviceSize end = 0;
     // Every byte range ever occupied -> its last resident, disjoint; one list per slot (the
     // ranges inside it), or one for the whole block (allRanges) when a resource has size 0.
@@ -153,7 +145,8 @@ struct BlockState {
 
     void reset(uint32_t bits) {
         slots.clear();
-        freeBySize.clear();
+        freeMask.clear();
+        freeCount = 0;
         ranges.clear();
         freeRange = kInvalidId;
         allRanges = kInvalidId;
