@@ -167,13 +167,15 @@ inline uint32_t takeFreeSlot(BlockState& block, const MemoryItem& item) {
     uint32_t best = kInvalidId;
     VkDeviceSize bestSize = ~VkDeviceSize(0);
     const Slot* slots = block.slots.data();
-    for (std::size_t w = 0; w < block.freeMask.size(); ++w)
+    for (std::size_t w = 0; w < block.freeMask.size() && bestSize != item.size; ++w)
         for (uint64_t bits = block.freeMask[w]; bits != 0; bits &= bits - 1) {
             const auto i = static_cast<uint32_t>(w * 64 + static_cast<unsigned>(std::countr_zero(bits)));
             const Slot& s = slots[i];
-            if (s.size >= item.size && s.size < bestSize && aligned(s.offset, item.alignment)) {
+            if (s.size < bestSize && s.size >= item.size && aligned(s.offset, item.alignment)) {
                 best = i;
                 bestSize = s.size;
+                if (bestSize == item.size) // nothing smaller fits, and later slots lose the tie
+                    break;
             }
         }
     if (best != kInvalidId)
