@@ -132,6 +132,27 @@ inline void forgetFree(BlockState& block, uint32_t slot) {
     s.free = false;
 }
 
+// The smallest free slot of at least `size` bytes whose offset `isAligned` accepts (ties:
+// the lowest slot index); kInvalidId when there is none.
+template <class IsAligned>
+inline uint32_t smallestFreeSlot(const BlockState& block, VkDeviceSize size, IsAligned isAligned) {
+    uint32_t best = kInvalidId;
+    VkDeviceSize bestSize = ~VkDeviceSize(0);
+    const Slot* slots = block.slots.data();
+    for (std::size_t w = 0; w < block.freeMask.size(); ++w)
+        for (uint64_t bits = block.freeMask[w]; bits != 0; bits &= bits - 1) {
+            const auto i = static_cast<uint32_t>(w * 64 + static_cast<unsigned>(std::countr_zero(bits)));
+            const Slot& s = slots[i];
+            if (s.size < bestSize && s.size >= size && isAligned(s.offset)) {
+                best = i;
+                bestSize = s.size;
+                if (bestSize == size) // nothing smaller fits, and later slots lose the tie
+                    return best;
+            }
+        }
+    return best;
+}
+
 // The smallest free slot that fits (ties: the lowest slot index) at an aligned offset,
 // taken; kInvalidId when there is none. A scan of the free slots' bits: a block has a few
 // dozen slots, and keeping a sorted list instead cost a search and a move on every release
@@ -139,20 +160,12 @@ inline void forgetFree(BlockState& block, uint32_t slot) {
 inline uint32_t takeFreeSlot(BlockState& block, const MemoryItem& item) {
     if (block.freeCount == 0)
         return kInvalidId;
-    uint32_t best = kInvalidId;
-    VkDeviceSize bestSize = ~VkDeviceSize(0);
-    const Slot* slots = block.slots.data();
-    for (std::size_t w = 0; w < block.freeMask.size() && bestSize != item.size; ++w)
-        for (uint64_t bits = block.freeMask[w]; bits != 0; bits &= bits - 1) {
-            const auto i = static_cast<uint32_t>(w * 64 + static_cast<unsigned>(std::countr_zero(bits)));
-            const Slot& s = slots[i];
-            if (s.size < bestSize && s.size >= item.size && aligned(s.offset, item.alignment)) {
-                best = i;
-                bestSize = s.size;
-                if (bestSize == item.size) // nothing smaller fits, and later slots lose the tie
-                    break;
-            }
-        }
+    const VkDeviceSize alignment = item.alignment;
+    const uint32_t best =
+        (alignment & (alignment - 1)) == 0 // a power of two: a mask instead of a division
+            ? smallestFreeSlot(block, item.size,
+                               [mask = alignment - 1](VkDeviceSize o) { return (o & mask) == 0; })
+            : smallestFreeSlot(block, item.size, [alignment](VkDeviceSize o) { return o % alignment == 0; });
     if (best != kInvalidId)
         forgetFree(block, best);
     return best;
