@@ -295,8 +295,7 @@ struct Workspace {
     std::vector<SubresourceUse> imageUses; // sized to the largest pass so far, never shrunk
     std::vector<std::pair<ResourceId, MergedUse>> bufferUses;
     // memory (uses: filled by planLifetimes)
-    std::vector<MemoryItem> gathered;    // transient resources in declaration order
-    std::vector<MemoryItem> items;       // the same, stably sorted by first use
+    std::vector<MemoryItem> items;       // transient resources by first use, ties in declaration order
     std::vector<uint32_t> firstUseStart; // counting sort: first item of each first-use pass
     std::vector<uint32_t> releaseHead;   // per pass: the items whose last use it is (a list)
     std::vector<BlockState> blocks;
