@@ -27,12 +27,15 @@ void buildRows(std::size_t passCount, const std::vector<std::pair<PassId, PassId
     for (std::size_t p = 0; p < passCount; ++p) {
         PassId* const row = edges.to.data() + begin[p];
         PassId* const rowEnd = edges.to.data() + begin[p + 1];
-        if (rowEnd - row <= 16) // most passes have a few edges: no introsort call for them
+        // Rows of 0 or 1 edges are sorted already (and row + 1 could step past the end, or
+        // off a null data() when no pass has an edge); most rows have a few edges, sorted
+        // without an introsort call.
+        if (rowEnd - row > 16)
+            std::sort(row, rowEnd);
+        else if (rowEnd - row > 1)
             for (PassId* i = row + 1; i < rowEnd; ++i)
                 for (PassId* j = i; j > row && j[-1] > j[0]; --j)
                     std::swap(j[-1], j[0]);
-        else
-            std::sort(row, rowEnd);
         begin[p] = kept;
         for (const PassId* i = row; i != rowEnd; ++i)
             if (i == row || *i != i[-1])
