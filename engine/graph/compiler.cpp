@@ -1,6 +1,7 @@
 #include "graph/compiler.h"
 
 #include "graph/detail/compile_phases.h"
+#include "graph/detail/texture_scale.h"
 
 #include <algorithm>
 #include <bit>
@@ -22,10 +23,8 @@ Extent textureExtent(const GraphDesc& desc, const ResourceDecl& r) {
     const TextureSize& s = r.texture.size;
     if (s.mode == TextureSize::Mode::Absolute)
         return {s.width, s.height};
-    auto scale = [](uint32_t base, float f) {
-        return std::max(1u, static_cast<uint32_t>(std::lround(static_cast<double>(base) * f)));
-    };
-    return {scale(desc.outputExtent.width, s.scaleX), scale(desc.outputExtent.height, s.scaleY)};
+    return {detail::scaledDimension(desc.outputExtent.width, s.scaleX),
+            detail::scaledDimension(desc.outputExtent.height, s.scaleY)};
 }
 
 uint32_t textureMips(const GraphDesc& desc, const ResourceDecl& r) {

@@ -3,6 +3,7 @@
 // access) and the checks of the resource declarations themselves.
 #include "gpu/format.h"
 #include "graph/detail/compile_phases.h"
+#include "graph/detail/texture_scale.h"
 
 #include <algorithm>
 #include <bit>
@@ -40,24 +41,13 @@ uint16_t textureAccesses(const gpu::FormatInfo* info) {
     return allowed;
 }
 
-// std::lround for a non-negative product below 2^52, where x - trunc(x) is exact: the same
-// result without the libm call (two per relative texture, every frame).
-inline long roundHalfAway(double x) {
-    if (!(x >= 0.0 && x < 4503599627370496.0))
-        return std::lround(x);
-    const auto t = static_cast<long>(x);
-    return x - static_cast<double>(t) >= 0.5 ? t + 1 : t;
-}
-
 // textureExtent(), with the relative case inline.
 Extent extentOf(const GraphDesc& desc, const ResourceDecl& r) {
     const TextureSize& s = r.texture.size;
     if (r.imported || s.mode != TextureSize::Mode::OutputRelative)
         return textureExtent(desc, r);
-    auto scale = [](uint32_t base, float f) {
-        return std::max(1u, static_cast<uint32_t>(roundHalfAway(static_cast<double>(base) * f)));
-    };
-    return {scale(desc.outputExtent.width, s.scaleX), scale(desc.outputExtent.height, s.scaleY)};
+    return {scaledDimension(desc.outputExtent.width, s.scaleX),
+            scaledDimension(desc.outputExtent.height, s.scaleY)};
 }
 
 } // namespace

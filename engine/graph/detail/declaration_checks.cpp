@@ -2,6 +2,7 @@
 
 #include "gpu/format.h"
 #include "graph/compiler.h"
+#include "graph/detail/texture_scale.h"
 
 #include <algorithm>
 #include <bit>
@@ -61,17 +62,6 @@ void checkScale(std::string_view name, const char* axis, float scale, uint32_t o
              std::to_string(kMaxDeclaredTextureDimension) + " texels");
 }
 
-// textureExtent()'s max(1, lround(double(output) * scale)) without the libm call, for a
-// scale checkScale accepted: the product is then in [0, kMaxDeclaredTextureDimension], where
-// truncation plus "fraction >= 0.5" is exactly lround's round-half-away-from-zero (x - trunc(x)
-// is exact in double).
-uint32_t scaledDimension(uint32_t output, float scale) {
-    const double x = static_cast<double>(output) * scale;
-    const auto whole = static_cast<uint32_t>(x);
-    const uint32_t rounded = whole + (x - whole >= 0.5 ? 1u : 0u);
-    return std::max(1u, rounded);
-}
-
 } // namespace
 
 void checkTextureDecl(std::string_view name, const TextureDesc& desc, Extent outputExtent) {
@@ -82,8 +72,8 @@ void checkTextureDecl(std::string_view name, const TextureDesc& desc, Extent out
         checkScale(name, "y", s.scaleY, outputExtent.height);
         if (outputExtent.width == 0 || outputExtent.height == 0)
             return; // the compiler reports the empty output extent itself
-        const Extent e{scaledDimension(outputExtent.width, s.scaleX),
-                       scaledDimension(outputExtent.height, s.scaleY)};
+        const Extent e{detail::scaledDimension(outputExtent.width, s.scaleX),
+                       detail::scaledDimension(outputExtent.height, s.scaleY)};
         checkMipsAndLayers(name, e, desc.mipLevels, desc.layers);
         return;
     }
