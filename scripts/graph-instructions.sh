@@ -4,6 +4,9 @@
 # frames of the P-pass synthetic frame) and each function's inclusive count is the
 # difference divided by HIGH - LOW, so start-up and the first frames' sizing cancel out.
 #   scripts/graph-instructions.sh [passes=1000] [bench=build/release/tools/glint-graph-bench]
+# SIM=1 also simulates branch prediction and the caches (slower, about 10x) and prints
+# mispredicted conditional branches and L1 data misses per phase: instruction counts miss
+# what makes a 10,000-pass frame slower per pass than a 1000-pass one.
 set -euo pipefail
 passes=${1:-1000}
 bench=${2:-build/release/tools/glint-graph-bench}
@@ -11,22 +14,33 @@ low=${LOW:-4}
 high=${HIGH:-14}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
+sim=${SIM:-0}
+flags=() show=Ir
+if [ "$sim" = 1 ]; then
+  flags=(--branch-sim=yes --cache-sim=yes) show=Ir,Bcm,D1mr,D1mw
+fi
 for n in $low $high; do
-  valgrind --tool=callgrind --callgrind-out-file="$tmp/cg.$n" "$bench" --profile-frames "$n" \
+  valgrind --tool=callgrind "${flags[@]}" --callgrind-out-file="$tmp/cg.$n" "$bench" --profile-frames "$n" \
     --profile-passes "$passes" > /dev/null 2>&1
-  callgrind_annotate --inclusive=yes --threshold=100 "$tmp/cg.$n" > "$tmp/annotate.$n" 2>/dev/null
+  callgrind_annotate --inclusive=yes --show=$show --threshold=100 "$tmp/cg.$n" > "$tmp/annotate.$n" 2>/dev/null
 done
-python3 - "$tmp/annotate.$low" "$tmp/annotate.$high" $((high - low)) "$passes" <<'PY'
+python3 - "$tmp/annotate.$low" "$tmp/annotate.$high" $((high - low)) "$passes" "$sim" <<'PY'
 import re, sys
+# A row: one "count (percent)" per event shown (or "." for none), then file:function.
+row = re.compile(r"^\s*((?:(?:[\d,]+ \([^)]*\)|\.)\s+)+)\S*?:(.*?)(\(|\s\[|$)")
 def load(path):
     counts = {}
     for line in open(path):
-        m = re.match(r"\s*([\d,]+) \([^)]*\)\s+\S*?:(.*?)(\(|\s\[|$)", line)
+        m = row.match(line)
         if m:
+            values = [0 if t == "." else int(t.replace(",", ""))
+                      for t in re.findall(r"([\d,]+) \([^)]*\)|(\.)", m.group(1)) for t in [t[0] or t[1]]]
             name = m.group(2).strip()
-            counts[name] = counts.get(name, 0) + int(m.group(1).replace(",", ""))
+            old = counts.get(name, [0] * len(values))
+            counts[name] = [a + b for a, b in zip(old, values)]
     return counts
 low, high, frames, passes = load(sys.argv[1]), load(sys.argv[2]), int(sys.argv[3]), sys.argv[4]
+sim = sys.argv[5] == "1"
 rows = [
     ("declare (SyntheticFrame::declare)", "glint::bench::SyntheticFrame::declare"),
     ("compile, all phases", "glint::graph::GraphCompiler::compile"),
@@ -44,8 +58,17 @@ rows = [
     ("  imports into the table (bindImports)", "glint::graph::bindImports"),
     ("plan snapshot save (compiling frames)", "glint::graph::PlanSnapshot::save"),
 ]
-print(f"instructions per frame, {passes} passes (callgrind, frames {sys.argv[1].rsplit('.',1)[1]} to {sys.argv[2].rsplit('.',1)[1]}):")
+def amount(d):
+    return f"{d/1e6:9.3f} M" if d >= 1e5 else f"{d/1e3:9.1f} k"
+span = f"callgrind, frames {sys.argv[1].rsplit('.',1)[1]} to {sys.argv[2].rsplit('.',1)[1]}"
+print(f"per frame, {passes} passes ({span}):")
+print(f"  {'':38s} {'instructions':>11s}" + (f" {'mispredicted':>13s} {'L1 misses':>11s}" if sim else ""))
 for label, fn in rows:
-    d = (high.get(fn, 0) - low.get(fn, 0)) / frames
-    print(f"  {label:38s} {d/1e6:9.3f} M" if d >= 1e5 else f"  {label:38s} {d/1e3:9.1f} k")
+    h, l = high.get(fn), low.get(fn)
+    n = len(h) if h else (4 if sim else 1)
+    d = [(a - b) / frames for a, b in zip(h or [0] * n, l or [0] * n)]
+    line = f"  {label:38s} {amount(d[0])}"
+    if sim:
+        line += f"  {amount(d[1])}  {amount(d[2] + d[3])}"
+    print(line)
 PY
