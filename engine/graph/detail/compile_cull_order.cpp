@@ -9,10 +9,18 @@ namespace glint::graph::detail {
 
 namespace {
 
-// Marks pass p kept; `added` hears of each newly kept pass (a worklist, or nothing).
+// `kept` holds one byte per pass at kept[1 + p] and a spare byte at kept[0], so that
+// kept[producer + 1] is a valid entry for every producer: kInvalidId (the resource's
+// initial content, no pass) wraps around to the spare byte. The walks below then need no
+// test for it.
+inline uint8_t& keptEntry(uint8_t* kept, PassId p) {
+    return kept[static_cast<uint32_t>(p + 1u)];
+}
+
+// Marks pass p kept; `added` hears of each newly kept pass (a worklist).
 template <class Added> inline void keep(PassId p, uint8_t* kept, Added&& added) {
-    if (p != kInvalidId && !kept[p]) {
-        kept[p] = 1;
+    if (p != kInvalidId && !keptEntry(kept, p)) {
+        keptEntry(kept, p) = 1;
         added(p);
     }
 }
@@ -47,6 +55,23 @@ template <class Added> inline void keepInputs(const ContentView& v, PassId p, ui
     }
 }
 
+// The walk of a forward graph, from the last pass back, without data-dependent branches:
+// a 10,000-pass graph is too long for the branch predictor to learn which passes are kept
+// and which accesses need content, and a wrong guess costs more than the work it skips.
+// A culled pass, or an access that needs no content, ORs 0 into its producers.
+void keepInputsForward(const ContentView& v, PassId passCount, uint8_t* kept) {
+    for (PassId p = passCount; p-- > 0;) {
+        const uint8_t keptNow = keptEntry(kept, p);
+        for (const AccessRecord *a = v.records + v.passBegin[p], *end = v.records + v.passBegin[p + 1];
+             a != end; ++a) {
+            const auto need = static_cast<uint8_t>(keptNow & (a->flags / kAccessNeedsContent) & 1);
+            const PassId* mipContent = v.content + v.contentBegin[a->slot];
+            for (uint32_t m = a->mipBegin; m < a->mipEnd; ++m)
+                keptEntry(kept, mipContent[m]) |= need;
+        }
+    }
+}
+
 } // namespace
 
 void cull(const GraphDesc& desc, Workspace& ws, std::vector<bool>& culled) {
@@ -55,7 +80,9 @@ void cull(const GraphDesc& desc, Workspace& ws, std::vector<bool>& culled) {
     // Roots (validate() found them): declared side effects, writes that leave the graph
     // (imports, history for the next frame).
     std::vector<uint8_t>& kept = ws.kept;
-    kept.assign(index.passRoot.begin(), index.passRoot.end());
+    kept.resize(passCount + 1);
+    kept[0] = 0;
+    std::copy(index.passRoot.begin(), index.passRoot.end(), kept.begin() + 1);
     uint8_t* const keptPass = kept.data();
     const ContentView view{index.accesses.data(), index.passBegin.data(), index.contentBegin.data(),
                            index.content.data()};
@@ -65,13 +92,11 @@ void cull(const GraphDesc& desc, Workspace& ws, std::vector<bool>& culled) {
         // Every producer a pass reads was declared before it (GraphIndex::forward), so one
         // walk from the last pass back reaches them all, without a worklist.
         keepOutputProducers(desc, index, keptPass, [](PassId) {});
-        for (PassId p = static_cast<PassId>(passCount); p-- > 0;)
-            if (keptPass[p])
-                keepInputs(view, p, keptPass, [](PassId) {});
+        keepInputsForward(view, static_cast<PassId>(passCount), keptPass);
     } else {
         auto push = [&](PassId p) { work.push_back(p); };
         for (PassId p = 0; p < passCount; ++p)
-            if (keptPass[p])
+            if (keptEntry(keptPass, p))
                 work.push_back(p);
         keepOutputProducers(desc, index, keptPass, push);
         while (!work.empty()) {
@@ -82,7 +107,7 @@ void cull(const GraphDesc& desc, Workspace& ws, std::vector<bool>& culled) {
     }
     culled.resize(passCount);
     for (PassId p = 0; p < passCount; ++p)
-        culled[p] = !keptPass[p];
+        culled[p] = !keptEntry(keptPass, p);
 }
 
 namespace {
