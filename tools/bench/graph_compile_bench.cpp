@@ -17,6 +17,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <string_view>
 #include <vector>
 
@@ -193,11 +194,50 @@ void BM_PlanSave(benchmark::State& state) {
     describe(state, g, passes);
 }
 
+// BM_SetupAndCompile over eight different frames of the same size (seeds 42 to 49), one
+// after the other, each with its own graph, compiler and plan. One frame repeated is the
+// best case: at 1000 passes the branch predictor learns every data-dependent branch of
+// the frame and its working set stays in the core's cache. An engine does other work
+// between two compiles, so its compile starts with neither; this figure is closer to that.
+void BM_SetupAndCompileRotating(benchmark::State& state) {
+    const auto passes = static_cast<uint32_t>(state.range(0));
+    constexpr uint32_t kFrames = 8;
+    struct Frame {
+        bench::SyntheticFrame frame;
+        graph::RenderGraph graph{{1920, 1080}};
+        graph::GraphCompiler compiler;
+        graph::CompiledGraph plan;
+    };
+    std::vector<std::unique_ptr<Frame>> frames;
+    for (uint32_t i = 0; i < kFrames; ++i) {
+        frames.push_back(std::make_unique<Frame>(Frame{bench::SyntheticFrame(passes, 4, 42 + i)}));
+        for (int warm = 0; warm < 2; ++warm) {
+            frames[i]->frame.declare(frames[i]->graph);
+            frames[i]->compiler.compile(frames[i]->graph.desc(), {}, bench::syntheticRequirements,
+                                        frames[i]->plan);
+        }
+    }
+    const bench::InstructionCounter counter;
+    PerCompile count;
+    count.instructionsStart = counter.read();
+    uint32_t next = 0;
+    for (auto _ : state) {
+        Frame& f = *frames[next];
+        next = (next + 1) % kFrames;
+        f.frame.declare(f.graph);
+        f.compiler.compile(f.graph.desc(), {}, bench::syntheticRequirements, f.plan);
+        benchmark::DoNotOptimize(f.plan);
+    }
+    count.report(state, counter);
+    describe(state, frames[0]->graph, passes);
+}
+
 } // namespace
 
 BENCHMARK(BM_Compile)->Arg(10)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Setup)->Arg(10)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SetupAndCompile)->Arg(10)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SetupAndCompileRotating)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_FreshCompile)->Arg(10)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PlanReuse)->Arg(10)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PlanSave)->Arg(10)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
