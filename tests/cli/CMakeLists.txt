@@ -191,6 +191,9 @@ if(GLINT_BUILD_TOOLS)
                        EXPECT "--ssr-variants: unknown key 'bogus'" ARGS --ssr-variants default,bogus=1)
   glint_cli_usage_test(NAME bench_variant_batch_three TARGET glint-bench
                        EXPECT "--ssr-variants: batch=3: the batch is 2 or 4" ARGS --ssr-variants batch=3)
+  glint_cli_usage_test(NAME bench_variant_thickness_unknown TARGET glint-bench
+                       EXPECT "--ssr-variants: thickness=wide: expected view or clip"
+                       ARGS --ssr-variants crossing=off+thickness=wide)
   glint_cli_usage_test(NAME bench_variant_not_key_value TARGET glint-bench
                        EXPECT "--ssr-variants: 'tiles' is not key=value" ARGS --ssr-variants tiles)
   glint_cli_usage_test(NAME bench_unknown_tracer TARGET glint-bench EXPECT "--tracers: unknown tracer 'bogus'"

@@ -95,6 +95,20 @@ void SsrVariant::applyTo(passes::SsrSettings& s) const {
         s.linearBatch = *linearBatch;
     if (halfResolution)
         s.halfResolution = *halfResolution;
+    if (crossingTest)
+        s.crossingTest = *crossingTest;
+    if (depthPlaneTest)
+        s.depthPlaneTest = *depthPlaneTest;
+    if (rejectBackFaces)
+        s.rejectBackFaces = *rejectBackFaces;
+    if (traceTowardCamera)
+        s.traceTowardCamera = *traceTowardCamera;
+    if (refineHits)
+        s.refineHits = *refineHits;
+    if (thicknessMode) {
+        s.thicknessMode = *thicknessMode;
+        s.maxThickness = *thicknessMode == passes::SsrThickness::ClipSpace ? 0.001f : 0.03f;
+    }
 }
 
 SsrVariant parseSsrVariant(const std::string& text) {
@@ -111,20 +125,38 @@ SsrVariant parseSsrVariant(const std::string& text) {
             throw cli::UsageError("--ssr-variants",
                                   "'" + change +
                                       "' is not key=value (tiles=on|off, exit=K, batch=2|4, "
-                                      "half=on|off) or 'default'");
+                                      "half=on|off, crossing/plane/backfaces/toward/refine=on|off, "
+                                      "thickness=view|clip) or 'default'");
         const std::string key = change.substr(0, eq), value = change.substr(eq + 1);
         if (key == "tiles")
             v.classifyTiles = onOff(key, value);
         else if (key == "half")
             v.halfResolution = onOff(key, value);
-        else if (key == "exit")
+        else if (key == "crossing")
+            v.crossingTest = onOff(key, value);
+        else if (key == "plane")
+            v.depthPlaneTest = onOff(key, value);
+        else if (key == "backfaces")
+            v.rejectBackFaces = onOff(key, value);
+        else if (key == "toward")
+            v.traceTowardCamera = onOff(key, value);
+        else if (key == "refine")
+            v.refineHits = onOff(key, value);
+        else if (key == "thickness") {
+            if (value != "view" && value != "clip")
+                throw cli::UsageError("--ssr-variants", "thickness=" + value + ": expected view or clip");
+            v.thicknessMode =
+                value == "clip" ? passes::SsrThickness::ClipSpace : passes::SsrThickness::ViewSpace;
+        } else if (key == "exit")
             v.minTraceOccupancy = static_cast<uint32_t>(cli::parseUnsigned("--ssr-variants", value, 0, 128));
         else if (key == "batch") {
             v.linearBatch = static_cast<uint32_t>(cli::parseUnsigned("--ssr-variants", value, 2, 4));
             if (*v.linearBatch == 3)
                 throw cli::UsageError("--ssr-variants", "batch=3: the batch is 2 or 4");
         } else
-            throw cli::UsageError("--ssr-variants", "unknown key '" + key + "' (tiles, exit, batch, half)");
+            throw cli::UsageError("--ssr-variants", "unknown key '" + key +
+                                                        "' (tiles, exit, batch, half, crossing, plane, "
+                                                        "backfaces, toward, refine, thickness)");
         begin = end + 1;
     }
     return v;
@@ -160,7 +192,8 @@ std::optional<int> parseBenchOptions(int argc, char** argv, BenchOptions& option
     app.add_option(
            "--ssr-variants", raw.variants,
            "comma-separated SSR performance variants over the defaults: 'default' or key=value changes "
-           "joined by '+' (tiles=on|off, exit=K lanes, batch=2|4, half=on|off), e.g. "
+           "joined by '+' (tiles=on|off, exit=K lanes, batch=2|4, half=on|off; issue #10's "
+           "tests and guards: crossing, plane, backfaces, toward, refine=on|off, thickness=view|clip), e.g. "
            "default,tiles=off,exit=16,batch=2+tiles=off")
         ->capture_default_str();
     app.add_flag("--ceiling", options.ceiling,

@@ -21,6 +21,9 @@ struct SsrVariant {
     std::optional<uint32_t> minTraceOccupancy;
     std::optional<uint32_t> linearBatch;
     std::optional<bool> halfResolution;
+    // Issue #10's per-sample tests and guards, to price each one (all on by default).
+    std::optional<bool> crossingTest, depthPlaneTest, rejectBackFaces, traceTowardCamera, refineHits;
+    std::optional<passes::SsrThickness> thicknessMode; // with its default window (0.03 view, 0.001 clip)
     void applyTo(passes::SsrSettings& settings) const;
 };
 
