@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <cstring>
 
 namespace glint::graph::detail {
 namespace {
@@ -55,8 +56,13 @@ Extent extentOf(const GraphDesc& desc, const ResourceDecl& r) {
 void indexResources(const GraphDesc& desc, Workspace& ws) {
     GraphIndex& index = ws.index;
     const std::size_t resourceCount = desc.resources.size();
-    // Every entry is written below: resize, no fill. Raw pointers: the byte stores could
-    // alias the vectors otherwise, and every store would reload their data.
+    // A resource whose mips change (or a new count) needs a new slot layout; cleared before
+    // anything is written, so a frame that throws half way cannot leave a stale layout valid.
+    if (index.mips.size() != resourceCount)
+        ws.layoutValid = false;
+    // Every entry is written below or left as the key says it is: resize, no fill. Raw
+    // pointers: the byte stores could alias the vectors otherwise, and every store would
+    // reload their data.
     index.extents.resize(resourceCount);
     index.mips.resize(resourceCount);
     ws.facts.resize(resourceCount);
@@ -64,6 +70,22 @@ void indexResources(const GraphDesc& desc, Workspace& ws) {
     ws.allowedAccess.resize(resourceCount);
     ws.importUsage.resize(resourceCount);
     ws.resourceFlags.resize(resourceCount);
+    ws.resourceKeys.resize(resourceCount); // new entries: epoch 0, never equal
+    // A relative extent depends on the output extent: a new one starts a new epoch, which no
+    // key holds.
+    if (!(ws.keyExtent == desc.outputExtent) || ws.keyEpoch == 0) {
+        ws.keyExtent = desc.outputExtent;
+        if (++ws.keyEpoch == 0) { // wrapped: epoch 0 must mean "no key"
+            std::fill(ws.resourceKeys.begin(), ws.resourceKeys.end(), Workspace::ResourceKey{});
+            ws.keyEpoch = 1;
+        }
+    }
+    // A resource left in place keeps its facts; only the output marks of the last validate()
+    // differ from what this loop would write.
+    for (const ResourceId r : ws.marked)
+        if (r < resourceCount)
+            ws.facts[r].output = false;
+    ws.marked.clear();
     Extent* const extents = index.extents.data();
     uint32_t* const mips = index.mips.data();
     ResourceFacts* const facts = ws.facts.data();
@@ -71,6 +93,8 @@ void indexResources(const GraphDesc& desc, Workspace& ws) {
     uint16_t* const allowed = ws.allowedAccess.data();
     VkImageUsageFlags* const importUsage = ws.importUsage.data();
     uint8_t* const resourceFlags = ws.resourceFlags.data();
+    Workspace::ResourceKey* const keys = ws.resourceKeys.data();
+    const uint32_t epoch = ws.keyEpoch;
     // Frames use a few formats and sizes over and over: tiny caches instead of a lookup and
     // two roundings per texture (keyed by the value, so a miss only costs the lookup).
     struct FormatSlot {
@@ -88,6 +112,14 @@ void indexResources(const GraphDesc& desc, Workspace& ws) {
     for (ResourceId r = 0; r < resourceCount; ++r) {
         const ResourceDecl& res = desc.resources[r];
         const bool texture = res.kind == ResourceKind::Texture;
+        // A plain transient texture's entries depend on its TextureDesc and the output
+        // extent only: equal to the key, they are what this loop wrote for it before (and
+        // its checks passed then). Bitwise & keeps the test one branch.
+        const bool plain = texture & !res.imported & (res.historyOf == kInvalidId) & !res.hasHistory;
+        if (plain && keys[r].epoch == epoch &&
+            std::memcmp(&keys[r].texture, &res.texture, sizeof(TextureDesc)) == 0)
+            continue;
+        keys[r].epoch = 0; // until this resource's checks pass
         Extent extent{};
         uint32_t mipCount = 1;
         const gpu::FormatInfo* info = nullptr;
@@ -98,7 +130,8 @@ void indexResources(const GraphDesc& desc, Workspace& ws) {
             const ResourceDecl& shape = res.historyOf < resourceCount ? desc.resources[res.historyOf] : res;
             const TextureSize& size = shape.texture.size;
             if (!shape.imported && size.mode == TextureSize::Mode::OutputRelative) {
-                SizeSlot& cached = sizes[(std::bit_cast<uint32_t>(size.scaleX) >> 21) & 3];
+                // The exponent's low bits: 1, 0.5 and 0.25 take different slots.
+                SizeSlot& cached = sizes[(std::bit_cast<uint32_t>(size.scaleX) >> 23) & 3];
                 if (!cached.valid ||
                     std::bit_cast<uint32_t>(cached.x) != std::bit_cast<uint32_t>(size.scaleX) ||
                     std::bit_cast<uint32_t>(cached.y) != std::bit_cast<uint32_t>(size.scaleY))
@@ -121,6 +154,8 @@ void indexResources(const GraphDesc& desc, Workspace& ws) {
         } else if (res.kind != ResourceKind::Buffer) // a hand-built kind: what validFor() allows it
             allowedHere =
                 kStorageAccesses | bit(Access::TransferSrc) | bit(Access::TransferDst) | kOtherAccess;
+        if (mips[r] != mipCount) // before the stores and any throw below
+            ws.layoutValid = false;
         extents[r] = extent;
         mips[r] = mipCount;
         formatInfos[r] = info;
@@ -143,6 +178,8 @@ void indexResources(const GraphDesc& desc, Workspace& ws) {
         resourceFlags[r] = static_cast<uint8_t>(
             (texture ? kResourceTexture : 0) | (initial ? kResourceInitialContent : 0) |
             (res.imported || res.hasHistory ? kResourceRoot : 0) | (usage != 0 ? kResourceUsageLimited : 0));
+        if (plain)
+            keys[r] = {res.texture, epoch};
     }
     ws.histories = histories;
     ws.undefinedImport = undefinedImport;

@@ -132,9 +132,8 @@ bool indexAccesses(const GraphDesc& desc, Workspace& ws, bool& contentDone, bool
     std::size_t accessCount = 0;
     for (const PassDecl& pass : desc.passes)
         accessCount += pass.accesses.size();
-    const bool reuse = mayReuse && ws.layoutValid && index.versionBase.size() == resourceCount + 1 &&
-                       ws.layoutMips.size() == resourceCount &&
-                       std::equal(index.mips.begin(), index.mips.end(), ws.layoutMips.begin());
+    // layoutValid: no resource's mips changed since (indexResources() clears it).
+    const bool reuse = mayReuse && ws.layoutValid && index.versionBase.size() == resourceCount + 1;
     ws.layoutValid = false;
     if (!reuse && !layoutVersions(desc, ws, accessCount))
         return false;
@@ -286,7 +285,6 @@ bool indexAccesses(const GraphDesc& desc, Workspace& ws, bool& contentDone, bool
                 return indexAccesses(desc, ws, contentDone, false); // the last layout is too large
         }
     ws.layoutValid = true;
-    ws.layoutMips.assign(index.mips.begin(), index.mips.end());
     index.forward = forward;
     contentDone = inOrder;
     return true;
@@ -366,6 +364,7 @@ void validate(const GraphDesc& desc, Workspace& ws) {
         if (o.resource >= desc.resources.size())
             reportFirstError(desc, ws);
         ws.facts[o.resource].output = true;
+        ws.marked.push_back(o.resource); // indexResources() clears it next time
     }
     bool contentDone = false;
     if (!indexAccesses(desc, ws, contentDone) || (!contentDone && !trackContent(desc, ws)))

@@ -264,10 +264,22 @@ struct Workspace {
     std::vector<uint8_t> resourceFlags; // per resource: ResourceFlag bits, the facts the access loop needs
     std::vector<PassId> lastPassOf;     // per resource: the last pass that named it
     // The slot layout (index.versionBase, contentBegin) of the last compile, reused while
-    // the mips and every resource's version count stay the same.
+    // the mips and every resource's version count stay the same. indexResources() clears it
+    // when it changes a resource's mips or the resource count.
     bool layoutValid = false;
-    std::vector<uint32_t> layoutMips;
     uint32_t layoutContentSize = 0;
+    // validate, indexResources() (compile_resources.cpp): per resource, the texture
+    // description its per-resource entries above were computed from, when it is a plain
+    // transient texture (not imported, no history link); epoch 0: none. A declaration equal
+    // to its key, at the same output extent (keyEpoch), leaves those entries as they are.
+    struct ResourceKey {
+        TextureDesc texture;
+        uint32_t epoch = 0;
+    };
+    std::vector<ResourceKey> resourceKeys;
+    uint32_t keyEpoch = 0;          // bumped when the output extent changes
+    Extent keyExtent;               // the output extent of keyEpoch
+    std::vector<ResourceId> marked; // the resources validate() set facts[].output on
     // Per content entry (version, mip): kMipCovered, the write of that version covers the
     // mip; kMipMustExist, a pass reads it and missing content is an error.
     std::vector<uint8_t> mipMarks;
