@@ -37,6 +37,68 @@ namespace {
     return static_cast<std::size_t>(h ^ (h >> 29));
 }
 
+// Whether n bytes at a and b are equal: word loads, the last one overlapping (names are
+// short, and a call to memcmp would cost more than the compare).
+[[gnu::always_inline]] inline bool sameBytes(const char* a, const char* b, std::size_t n) {
+    auto load8 = [](const char* p) {
+        uint64_t v;
+        std::memcpy(&v, p, 8);
+        return v;
+    };
+    auto load4 = [](const char* p) {
+        uint32_t v;
+        std::memcpy(&v, p, 4);
+        return v;
+    };
+    uint64_t diff = 0;
+    if (n >= 8) {
+        for (std::size_t i = 0; i + 8 < n; i += 8)
+            diff |= load8(a + i) ^ load8(b + i);
+        diff |= load8(a + n - 8) ^ load8(b + n - 8);
+    } else if (n >= 4)
+        diff = (load4(a) ^ load4(b)) | (load4(a + n - 4) ^ load4(b + n - 4));
+    else
+        for (std::size_t i = 0; i < n; ++i)
+            diff |= static_cast<unsigned char>(a[i] ^ b[i]);
+    return diff == 0;
+}
+
+// Whether the pass names are the ones of the last compile that found them all different.
+bool sameNamesAsLast(const GraphDesc& desc, const Workspace& ws) {
+    const std::size_t passCount = desc.passes.size();
+    if (!ws.passNamesUnique || ws.passNameEnd.size() != passCount)
+        return false;
+    const char* const bytes = ws.passNameBytes.data();
+    const uint32_t* const ends = ws.passNameEnd.data();
+    uint32_t begin = 0;
+    for (PassId p = 0; p < passCount; ++p) {
+        const std::string& name = desc.passes[p].name;
+        if (name.size() != ends[p] - begin || !sameBytes(name.data(), bytes + begin, name.size()))
+            return false;
+        begin = ends[p];
+    }
+    return true;
+}
+
+void saveNames(const GraphDesc& desc, Workspace& ws) {
+    std::size_t total = 0;
+    for (const PassDecl& pass : desc.passes)
+        total += pass.name.size();
+    if (total > UINT32_MAX)
+        return; // offsets would not fit: hash again next time
+    ws.passNameBytes.resize(total);
+    ws.passNameEnd.resize(desc.passes.size());
+    char* const bytes = ws.passNameBytes.data();
+    uint32_t end = 0;
+    for (PassId p = 0; p < desc.passes.size(); ++p) {
+        const std::string& name = desc.passes[p].name;
+        std::memcpy(bytes + end, name.data(), name.size());
+        end += static_cast<uint32_t>(name.size());
+        ws.passNameEnd[p] = end;
+    }
+    ws.passNamesUnique = true;
+}
+
 } // namespace
 
 void NameTable::reset(std::size_t names) {
@@ -66,11 +128,15 @@ void NameTable::reset(std::size_t names) {
 
 void checkDeclarations(const GraphDesc& desc, Workspace& ws) {
     // Pass names label timings, errors and exported plans: two alike make them ambiguous.
-    ws.names.reset(desc.passes.size());
-    for (PassId p = 0; p < desc.passes.size(); ++p)
-        if (const uint32_t first = ws.names.insert(desc.passes[p].name, p); first != kInvalidId)
-            fail("two passes are named '" + desc.passes[p].name + "' (passes " + std::to_string(first) +
-                 " and " + std::to_string(p) + "); pass names must be unique");
+    if (!sameNamesAsLast(desc, ws)) {
+        ws.passNamesUnique = false;
+        ws.names.reset(desc.passes.size());
+        for (PassId p = 0; p < desc.passes.size(); ++p)
+            if (const uint32_t first = ws.names.insert(desc.passes[p].name, p); first != kInvalidId)
+                fail("two passes are named '" + desc.passes[p].name + "' (passes " + std::to_string(first) +
+                     " and " + std::to_string(p) + "); pass names must be unique");
+        saveNames(desc, ws);
+    }
     // A history's name is its identity across frames (the executor keeps its images by it).
     // validate() counted the histories and saw whether an import has content in UNDEFINED.
     if (ws.histories == 0 && !ws.undefinedImport)
