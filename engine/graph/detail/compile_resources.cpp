@@ -67,7 +67,7 @@ void indexResources(const GraphDesc& desc, Workspace& ws) {
     index.mips.resize(resourceCount);
     ws.facts.resize(resourceCount);
     ws.formats.resize(resourceCount);
-    ws.allowedAccess.resize(resourceCount);
+    ws.targets.resize(resourceCount);
     ws.importUsage.resize(resourceCount);
     ws.resourceFlags.resize(resourceCount);
     ws.resourceKeys.resize(resourceCount); // new entries: epoch 0, never equal
@@ -90,7 +90,7 @@ void indexResources(const GraphDesc& desc, Workspace& ws) {
     uint32_t* const mips = index.mips.data();
     ResourceFacts* const facts = ws.facts.data();
     const gpu::FormatInfo** const formatInfos = ws.formats.data();
-    uint16_t* const allowed = ws.allowedAccess.data();
+    Workspace::AccessTarget* const targets = ws.targets.data();
     VkImageUsageFlags* const importUsage = ws.importUsage.data();
     uint8_t* const resourceFlags = ws.resourceFlags.data();
     Workspace::ResourceKey* const keys = ws.resourceKeys.data();
@@ -159,7 +159,6 @@ void indexResources(const GraphDesc& desc, Workspace& ws) {
         extents[r] = extent;
         mips[r] = mipCount;
         formatInfos[r] = info;
-        allowed[r] = allowedHere;
         importUsage[r] = usage;
         if (res.historyOf != kInvalidId &&
             (res.historyOf >= resourceCount || desc.resources[res.historyOf].kind != ResourceKind::Texture))
@@ -178,6 +177,9 @@ void indexResources(const GraphDesc& desc, Workspace& ws) {
         resourceFlags[r] = static_cast<uint8_t>(
             (texture ? kResourceTexture : 0) | (initial ? kResourceInitialContent : 0) |
             (res.imported || res.hasHistory ? kResourceRoot : 0) | (usage != 0 ? kResourceUsageLimited : 0));
+        targets[r].mips = mipCount;
+        targets[r].allowed = allowedHere;
+        targets[r].flags = resourceFlags[r];
         if (plain)
             keys[r] = {res.texture, epoch};
     }

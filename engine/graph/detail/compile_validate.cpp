@@ -11,6 +11,7 @@
 #include "graph/detail/compile_phases.h"
 
 #include <algorithm>
+#include <optional>
 #include <utility>
 
 namespace glint::graph::detail {
@@ -42,15 +43,12 @@ bool layoutsClash(const AccessRecord* first, const AccessRecord* end, PassKind k
 }
 
 // What an Access value implies, one table load per access instead of chains of
-// comparisons: its AccessFlag bits that do not depend on the version (kAccessNeedsContent:
-// at version 0 too), its bit in the allowed-access masks, and keepsIfLater: needs content
-// only past version 0 (1: a write that keeps the mips it does not name; 2: an attachment
-// without a clear value).
+// comparisons: its AccessFlag bits (flags[version > 0][has a clear value], from the inline
+// predicates: kAccessNeedsContent depends on both) and its bit in the allowed-access masks.
 struct AccessClass {
     struct Kind {
-        uint8_t flags;
+        uint8_t flags[2][2];
         uint8_t bit;
-        uint8_t keepsIfLater;
     };
     Kind kinds[256];
 };
@@ -59,16 +57,17 @@ AccessClass makeAccessClass() {
     for (unsigned i = 0; i < 256; ++i) {
         AccessDecl a;
         a.access = static_cast<Access>(i);
-        const bool write = isWrite(a.access);
-        a.version = 0;
-        const bool atZero = needsContent(a);
         AccessClass::Kind& k = c.kinds[i];
-        k.flags = static_cast<uint8_t>((write ? kAccessWrite : 0) | (atZero ? kAccessNeedsContent : 0) |
-                                       (readsContent(a) ? kAccessReadsContent : 0) |
-                                       (isAttachment(a.access) ? kAccessAttachment : 0));
+        for (const uint32_t later : {0u, 1u})
+            for (const bool clear : {false, true}) {
+                a.version = later;
+                a.clear = clear ? std::optional<ClearValue>(ClearValue{}) : std::nullopt;
+                k.flags[later][clear] = static_cast<uint8_t>(
+                    (isWrite(a.access) ? kAccessWrite : 0) | (needsContent(a) ? kAccessNeedsContent : 0) |
+                    (readsContent(a) ? kAccessReadsContent : 0) |
+                    (isAttachment(a.access) ? kAccessAttachment : 0) | (clear ? kAccessClear : 0));
+            }
         k.bit = static_cast<uint8_t>(accessBit(a.access));
-        a.version = 1;
-        k.keepsIfLater = atZero || !needsContent(a) ? 0 : isAttachment(a.access) ? 2 : 1;
     }
     return c;
 }
@@ -94,12 +93,16 @@ bool layoutVersions(const GraphDesc& desc, Workspace& ws, std::size_t accessCoun
             if ((a.resource >= resourceCount) | (a.version > accessCount)) // one branch, not two
                 return false;
             const uint32_t count =
-                a.version + 1 + (kAccessClass.kinds[uint8_t(a.access)].flags & kAccessWrite);
+                a.version + 1 + (kAccessClass.kinds[uint8_t(a.access)].flags[0][0] & kAccessWrite);
             versionBase[a.resource] = std::max(versionBase[a.resource], count);
         }
     uint32_t slots = 0;
-    for (ResourceId r = 0; r < resourceCount; ++r)
+    Workspace::AccessTarget* const targets = ws.targets.data();
+    for (ResourceId r = 0; r < resourceCount; ++r) {
+        targets[r].versions = versionBase[r];
+        targets[r].versionBase = slots;
         slots += std::exchange(versionBase[r], slots);
+    }
     versionBase[resourceCount] = slots;
     index.contentBegin.resize(slots);
     const uint32_t* const mips = index.mips.data();
@@ -142,15 +145,13 @@ bool indexAccesses(const GraphDesc& desc, Workspace& ws, bool& contentDone, bool
     // One more: the slot after a resource's last version is the next resource's version 0
     // or this sentinel, never produced, so "was the next version written" needs no bound.
     index.producer.assign(slots + 1, kInvalidId);
-    const uint32_t* const mips = index.mips.data();
     index.content.assign(ws.layoutContentSize, kInvalidId); // version 0: the initial content
     index.accesses.resize(accessCount);
     index.passBegin.resize(passCount + 1);
     index.passRoot.resize(passCount);
     ws.lastPassOf.assign(resourceCount, kInvalidId);
 
-    const uint16_t* const allowedAccess = ws.allowedAccess.data();
-    const uint8_t* const resourceFlags = ws.resourceFlags.data();
+    const Workspace::AccessTarget* const targets = ws.targets.data();
     const Extent* const extents = index.extents.data();
     const uint32_t* const contentBegin = index.contentBegin.data();
     PassId* const producer = index.producer.data();
@@ -177,15 +178,15 @@ bool indexAccesses(const GraphDesc& desc, Workspace& ws, bool& contentDone, bool
             if ((r >= resourceCount) | (a.version > accessCount)) // one branch, not two
                 return false;
             const AccessClass::Kind& kind = kAccessClass.kinds[uint8_t(a.access)];
-            if (a.version + 1 + (kind.flags & kAccessWrite) > versionBase[r + 1] - versionBase[r])
+            const Workspace::AccessTarget& t = targets[r];
+            if (a.version + 1 + (kind.flags[0][0] & kAccessWrite) > t.versions)
                 return indexAccesses(desc, ws, contentDone, false); // the last layout is too small
-
-            if (!((allowedAccess[r] & passAllowed) >> kind.bit & 1))
+            if (!((t.allowed & passAllowed) >> kind.bit & 1))
                 return false;
-            const uint8_t res = resourceFlags[r];
-            uint8_t flags = kind.flags;
-            if (a.version > 0 && (kind.keepsIfLater == 1 || (kind.keepsIfLater == 2 && !a.clear)))
-                flags |= kAccessNeedsContent;
+            const uint8_t res = t.flags;
+            uint8_t flags = kind.flags[0][0];
+            if (a.version > 0)
+                flags = kind.flags[1][a.clear.has_value()];
             if (res & kResourceUsageLimited) {
                 const VkImageUsageFlags usage = ws.importUsage[r];
                 const VkImageUsageFlags needed =
@@ -196,7 +197,7 @@ bool indexAccesses(const GraphDesc& desc, Workspace& ws, bool& contentDone, bool
             uint32_t begin = a.range.baseMip;
             uint32_t end;
             if (res & kResourceTexture) {
-                const uint32_t count = mips[r];
+                const uint32_t count = t.mips;
                 if (begin >= count || (a.range.mipCount != kAllMips && begin + a.range.mipCount > count))
                     return false;
                 end = std::max(begin, mipEnd(a, count)); // a wrapped count names nothing
@@ -219,7 +220,7 @@ bool indexAccesses(const GraphDesc& desc, Workspace& ws, bool& contentDone, bool
             lastPassOf[r] = p;
             if (a.clear)
                 flags |= kAccessClear;
-            const uint32_t slot = versionBase[r] + a.version;
+            const uint32_t slot = t.versionBase + a.version;
             rec->resource = r;
             rec->version = a.version;
             rec->slot = slot;
@@ -260,7 +261,7 @@ bool indexAccesses(const GraphDesc& desc, Workspace& ws, bool& contentDone, bool
                     if (a.version > 0 && (before == kInvalidId || before == p))
                         inOrder = false;
                     const PassId* const kept = content + contentBegin[slot];
-                    for (uint32_t m = 0; m < mips[r]; ++m)
+                    for (uint32_t m = 0; m < t.mips; ++m)
                         next[m] = kept[m];
                 }
                 for (uint32_t m = begin; m < end; ++m)

@@ -263,10 +263,20 @@ struct Workspace {
     NameTable historyNames;       // history names
     std::size_t histories = 0;    // resources with a history
     bool undefinedImport = false; // an imported texture with content in layout UNDEFINED
-    // Per resource: the accesses its format, kind and import allow (bit = Access value, bit
-    // 15 for values past the enum), and the usage an imported image was created with (0: any).
-    std::vector<uint16_t> allowedAccess;
+    // Per resource, the usage an imported image was created with (0: any).
     std::vector<VkImageUsageFlags> importUsage;
+    // validate's access loop (compile_validate.cpp): per resource, everything an access
+    // reads about it in one 16-byte record, one load instead of one per array.
+    struct AccessTarget {
+        uint32_t versionBase = 0; // index.versionBase[r] (layoutVersions())
+        uint32_t versions = 0;    // its slots: versionBase[r + 1] - versionBase[r]
+        uint32_t mips = 0;        // index.mips[r] (indexResources())
+        uint16_t allowed = 0;     // the accesses its format, kind and import allow (bit = Access
+                                  // value, bit 15 for values past the enum)
+        uint8_t flags = 0;        // resourceFlags[r]
+        uint8_t unused = 0;
+    };
+    std::vector<AccessTarget> targets;
     std::vector<uint8_t> resourceFlags; // per resource: ResourceFlag bits, the facts the access loop needs
     std::vector<PassId> lastPassOf;     // per resource: the last pass that named it
     // The slot layout (index.versionBase, contentBegin) of the last compile, reused while
