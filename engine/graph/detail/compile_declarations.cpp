@@ -63,8 +63,9 @@ namespace {
     return diff == 0;
 }
 
-// Whether the pass names are the ones of the last compile that found them all different.
-bool sameNamesAsLast(const GraphDesc& desc, const Workspace& ws) {
+// Whether the pass names are the ones of the last compile that found them all different;
+// counts the accesses on the way (`accesses`, complete when true).
+bool sameNamesAsLast(const GraphDesc& desc, const Workspace& ws, std::size_t& accesses) {
     const std::size_t passCount = desc.passes.size();
     if (!ws.passNamesUnique || ws.passNameEnd.size() != passCount)
         return false;
@@ -76,6 +77,7 @@ bool sameNamesAsLast(const GraphDesc& desc, const Workspace& ws) {
         if (name.size() != ends[p] - begin || !sameBytes(name.data(), bytes + begin, name.size()))
             return false;
         begin = ends[p];
+        accesses += desc.passes[p].accesses.size();
     }
     return true;
 }
@@ -128,15 +130,22 @@ void NameTable::reset(std::size_t names) {
 
 void checkDeclarations(const GraphDesc& desc, Workspace& ws) {
     // Pass names label timings, errors and exported plans: two alike make them ambiguous.
-    if (!sameNamesAsLast(desc, ws)) {
+    // The walk over the passes also counts their accesses for indexAccesses(): one walk over
+    // the 72-byte declarations instead of two.
+    std::size_t accesses = 0;
+    if (!sameNamesAsLast(desc, ws, accesses)) {
         ws.passNamesUnique = false;
         ws.names.reset(desc.passes.size());
-        for (PassId p = 0; p < desc.passes.size(); ++p)
+        accesses = 0;
+        for (PassId p = 0; p < desc.passes.size(); ++p) {
             if (const uint32_t first = ws.names.insert(desc.passes[p].name, p); first != kInvalidId)
                 fail("two passes are named '" + desc.passes[p].name + "' (passes " + std::to_string(first) +
                      " and " + std::to_string(p) + "); pass names must be unique");
+            accesses += desc.passes[p].accesses.size();
+        }
         saveNames(desc, ws);
     }
+    ws.accessCount = accesses;
     // A history's name is its identity across frames (the executor keeps its images by it).
     // validate() counted the histories and saw whether an import has content in UNDEFINED.
     if (ws.histories == 0 && !ws.undefinedImport)

@@ -131,10 +131,8 @@ bool indexAccesses(const GraphDesc& desc, Workspace& ws, bool& contentDone, bool
     const std::size_t resourceCount = desc.resources.size();
     const std::size_t passCount = desc.passes.size();
     // Versions count the writes before them, and each version past 0 needs a write of the
-    // one before, so none can exceed the number of accesses.
-    std::size_t accessCount = 0;
-    for (const PassDecl& pass : desc.passes)
-        accessCount += pass.accesses.size();
+    // one before, so none can exceed the number of accesses (counted by checkDeclarations()).
+    const std::size_t accessCount = ws.accessCount;
     // layoutValid: no resource's mips changed since (indexResources() clears it).
     const bool reuse = mayReuse && ws.layoutValid && index.versionBase.size() == resourceCount + 1;
     ws.layoutValid = false;

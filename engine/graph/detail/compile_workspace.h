@@ -260,6 +260,7 @@ struct Workspace {
     std::vector<char> passNameBytes;
     std::vector<uint32_t> passNameEnd;
     bool passNamesUnique = false;
+    std::size_t accessCount = 0;  // of all passes, counted on that walk
     NameTable historyNames;       // history names
     std::size_t histories = 0;    // resources with a history
     bool undefinedImport = false; // an imported texture with content in layout UNDEFINED
