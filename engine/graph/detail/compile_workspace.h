@@ -253,21 +253,50 @@ struct Workspace {
     // null for a format glint does not know (reported at the first access, as before).
     std::vector<const gpu::FormatInfo*> formats;
     // validate
-    NameTable names;              // pass names
+    NameTable names; // pass names
+    // checkDeclarations(): the pass names of the last compile whose names were all different,
+    // back to back (pass p's end at passNameEnd[p]). Frames repeat their names: the same
+    // sequence again is unique again, proven by comparing bytes in order, not by hashing.
+    std::vector<char> passNameBytes;
+    std::vector<uint32_t> passNameEnd;
+    bool passNamesUnique = false;
+    std::size_t accessCount = 0;  // of all passes, counted on that walk
     NameTable historyNames;       // history names
     std::size_t histories = 0;    // resources with a history
     bool undefinedImport = false; // an imported texture with content in layout UNDEFINED
-    // Per resource: the accesses its format, kind and import allow (bit = Access value, bit
-    // 15 for values past the enum), and the usage an imported image was created with (0: any).
-    std::vector<uint16_t> allowedAccess;
+    // Per resource, the usage an imported image was created with (0: any).
     std::vector<VkImageUsageFlags> importUsage;
+    // validate's access loop (compile_validate.cpp): per resource, everything an access
+    // reads about it in one 16-byte record, one load instead of one per array.
+    struct AccessTarget {
+        uint32_t versionBase = 0; // index.versionBase[r] (layoutVersions())
+        uint32_t versions = 0;    // its slots: versionBase[r + 1] - versionBase[r]
+        uint32_t mips = 0;        // index.mips[r] (indexResources())
+        uint16_t allowed = 0;     // the accesses its format, kind and import allow (bit = Access
+                                  // value, bit 15 for values past the enum)
+        uint8_t flags = 0;        // resourceFlags[r]
+        uint8_t unused = 0;
+    };
+    std::vector<AccessTarget> targets;
     std::vector<uint8_t> resourceFlags; // per resource: ResourceFlag bits, the facts the access loop needs
     std::vector<PassId> lastPassOf;     // per resource: the last pass that named it
     // The slot layout (index.versionBase, contentBegin) of the last compile, reused while
-    // the mips and every resource's version count stay the same.
+    // the mips and every resource's version count stay the same. indexResources() clears it
+    // when it changes a resource's mips or the resource count.
     bool layoutValid = false;
-    std::vector<uint32_t> layoutMips;
     uint32_t layoutContentSize = 0;
+    // validate, indexResources() (compile_resources.cpp): per resource, the texture
+    // description its per-resource entries above were computed from, when it is a plain
+    // transient texture (not imported, no history link); epoch 0: none. A declaration equal
+    // to its key, at the same output extent (keyEpoch), leaves those entries as they are.
+    struct ResourceKey {
+        TextureDesc texture;
+        uint32_t epoch = 0;
+    };
+    std::vector<ResourceKey> resourceKeys;
+    uint32_t keyEpoch = 0;          // bumped when the output extent changes
+    Extent keyExtent;               // the output extent of keyEpoch
+    std::vector<ResourceId> marked; // the resources validate() set facts[].output on
     // Per content entry (version, mip): kMipCovered, the write of that version covers the
     // mip; kMipMustExist, a pass reads it and missing content is an error.
     std::vector<uint8_t> mipMarks;
