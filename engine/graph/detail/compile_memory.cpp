@@ -172,11 +172,9 @@ void planMemory(const GraphDesc& desc, const CompileOptions& options, const Requ
             slotIndex = takeMergedRun(block, item);
         if (slotIndex == kInvalidId) {
             const VkDeviceSize offset = alignOrFail(block.end, item.alignment, desc, r);
-            block.slots.push_back({offset, item.size});
-            if (block.slots.size() > block.freeMask.size() * 64)
-                block.freeMask.push_back(0);
-            block.end = addOrFail(offset, item.size, desc, r);
-            slotIndex = static_cast<uint32_t>(block.slots.size() - 1);
+            const VkDeviceSize end = addOrFail(offset, item.size, desc, r);
+            slotIndex = appendSlot(block, offset, item.size);
+            block.end = end;
         }
         const VkDeviceSize offset = block.slots[slotIndex].offset;
         ResourcePlan& plan = plans[r];

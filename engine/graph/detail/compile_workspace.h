@@ -193,6 +193,7 @@ struct Slot {
     bool free = false;
     bool merged = false;          // absorbed into its left neighbour: no longer a slot
     uint32_t ranges = kInvalidId; // its LastUser list (BlockState::ranges)
+    uint32_t sizeClass = 0;       // index of `size` in BlockState::classSize
 };
 
 // A byte range and the resource that used it last: a node of a list sorted by begin.
@@ -205,8 +206,17 @@ struct LastUser {
 
 struct BlockState {
     std::vector<Slot> slots;
-    std::vector<uint64_t> freeMask; // bit i: slot i is free
+    // Free slots by size (memory_free_slots.h): classSize holds every size a slot of this
+    // block has had, each once, sorted while there are at most 64; bit i of word w of class
+    // c, classFree[c * words + w], says slot 64 w + i is free and of that size.
+    std::vector<VkDeviceSize> classSize;
+    std::vector<uint64_t> classFree;
+    std::vector<uint64_t> freeMask; // bit i of word w: slot 64 w + i is free, whatever its size
+    uint32_t words = 0;             // 64-slot words per bit set
     uint32_t freeCount = 0;
+    // Bit i of word w: slot 64 w + i starts at a multiple of alignedFor (0: not computed yet).
+    std::vector<uint64_t> alignedMask;
+    VkDeviceSize alignedFor = 0;
     VkDeviceSize end = 0;
     // Every byte range ever occupied -> its last resident, disjoint; one list per slot (the
     // ranges inside it), or one for the whole block (allRanges) when a resource has size 0.
@@ -217,8 +227,13 @@ struct BlockState {
 
     void reset(uint32_t bits) {
         slots.clear();
+        classSize.clear();
+        classFree.clear();
         freeMask.clear();
+        words = 0;
         freeCount = 0;
+        alignedMask.clear();
+        alignedFor = 0;
         ranges.clear();
         freeRange = kInvalidId;
         allRanges = kInvalidId;

@@ -3,25 +3,16 @@
 // them are free, and the last user of every byte range ever occupied. Inline: these run
 // for every transient resource of every frame.
 //
-// Free slots are a bit set scanned for the smallest fitting aligned one: a block has a few
-// dozen slots, and a sorted list cost a search and a move on every release and every take.
-// The last-user ranges are kept per slot, as linked lists in one node pool: every range lies
-// inside one slot (slots only merge, never split), so occupying a slot walks its one or two
+// Free slots: memory_free_slots.h. The last-user ranges are kept per slot, as linked lists in one node pool:
+// every range lies inside one slot (slots only merge, never split), so occupying a slot walks its one or two
 // ranges instead of searching the whole block's.
-#include "graph/detail/compile_workspace.h"
+#include "graph/detail/memory_free_slots.h"
 
 #include <algorithm>
 #include <bit>
 #include <vector>
 
 namespace glint::graph::detail {
-
-// offset % alignment == 0 without a division for the usual power-of-two alignment.
-inline bool aligned(VkDeviceSize offset, VkDeviceSize alignment) {
-    if ((alignment & (alignment - 1)) == 0)
-        return (offset & (alignment - 1)) == 0;
-    return offset % alignment == 0;
-}
 
 // Sorts and deduplicates the handful of residents one new range overlaps (usually one).
 inline void sortUnique(std::vector<ResourceId>& ids) {
@@ -117,60 +108,6 @@ inline void joinRanges(BlockState& block, uint32_t into, uint32_t from) {
     fromHead = kInvalidId;
 }
 
-inline void releaseSlot(BlockState& block, uint32_t slot) {
-    block.slots[slot].free = true;
-    block.freeMask[slot / 64] |= uint64_t(1) << (slot % 64);
-    ++block.freeCount;
-}
-
-inline void forgetFree(BlockState& block, uint32_t slot) {
-    Slot& s = block.slots[slot];
-    if (s.free) {
-        block.freeMask[slot / 64] &= ~(uint64_t(1) << (slot % 64));
-        --block.freeCount;
-    }
-    s.free = false;
-}
-
-// The smallest free slot of at least `size` bytes whose offset `isAligned` accepts (ties:
-// the lowest slot index); kInvalidId when there is none.
-template <class IsAligned>
-inline uint32_t smallestFreeSlot(const BlockState& block, VkDeviceSize size, IsAligned isAligned) {
-    uint32_t best = kInvalidId;
-    VkDeviceSize bestSize = ~VkDeviceSize(0);
-    const Slot* slots = block.slots.data();
-    for (std::size_t w = 0; w < block.freeMask.size(); ++w)
-        for (uint64_t bits = block.freeMask[w]; bits != 0; bits &= bits - 1) {
-            const auto i = static_cast<uint32_t>(w * 64 + static_cast<unsigned>(std::countr_zero(bits)));
-            const Slot& s = slots[i];
-            if (s.size < bestSize && s.size >= size && isAligned(s.offset)) {
-                best = i;
-                bestSize = s.size;
-                if (bestSize == size) // nothing smaller fits, and later slots lose the tie
-                    return best;
-            }
-        }
-    return best;
-}
-
-// The smallest free slot that fits (ties: the lowest slot index) at an aligned offset,
-// taken; kInvalidId when there is none. A scan of the free slots' bits: a block has a few
-// dozen slots, and keeping a sorted list instead cost a search and a move on every release
-// and every take.
-inline uint32_t takeFreeSlot(BlockState& block, const MemoryItem& item) {
-    if (block.freeCount == 0)
-        return kInvalidId;
-    const VkDeviceSize alignment = item.alignment;
-    const uint32_t best =
-        (alignment & (alignment - 1)) == 0 // a power of two: a mask instead of a division
-            ? smallestFreeSlot(block, item.size,
-                               [mask = alignment - 1](VkDeviceSize o) { return (o & mask) == 0; })
-            : smallestFreeSlot(block, item.size, [alignment](VkDeviceSize o) { return o % alignment == 0; });
-    if (best != kInvalidId)
-        forgetFree(block, best);
-    return best;
-}
-
 // When no single free slot fits: the smallest run of neighbouring free slots that does
 // (the last run may grow past the block's end), merged into one slot. kInvalidId when there
 // is none.
@@ -218,6 +155,7 @@ inline uint32_t takeMergedRun(BlockState& block, const MemoryItem& req) {
         }
     }
     merged.size = bestSize;
+    merged.sizeClass = classOf(block, bestSize); // taken: in no class's free bits until released
     block.end = std::max(block.end, merged.offset + merged.size);
     return bestFirst;
 }
