@@ -214,9 +214,11 @@ struct BlockState {
     std::vector<uint64_t> freeMask; // bit i of word w: slot 64 w + i is free, whatever its size
     uint32_t words = 0;             // 64-slot words per bit set
     uint32_t freeCount = 0;
+    uint64_t classHasFree = 0; // bit c: class c has a free slot (while the classes are sorted)
     // Bit i of word w: slot 64 w + i starts at a multiple of alignedFor (0: not computed yet).
     std::vector<uint64_t> alignedMask;
     VkDeviceSize alignedFor = 0;
+    uint32_t unaligned = 0; // slots whose offset is not a multiple of alignedFor
     VkDeviceSize end = 0;
     // Every byte range ever occupied -> its last resident, disjoint; one list per slot (the
     // ranges inside it), or one for the whole block (allRanges) when a resource has size 0.
@@ -232,8 +234,10 @@ struct BlockState {
         freeMask.clear();
         words = 0;
         freeCount = 0;
+        classHasFree = 0;
         alignedMask.clear();
         alignedFor = 0;
+        unaligned = 0;
         ranges.clear();
         freeRange = kInvalidId;
         allRanges = kInvalidId;

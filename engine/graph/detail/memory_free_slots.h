@@ -48,9 +48,14 @@ inline uint32_t classOf(BlockState& block, VkDeviceSize size) {
     const uint32_t words = block.words;
     block.classSize.insert(block.classSize.begin() + at, size);
     block.classFree.insert(block.classFree.begin() + std::ptrdiff_t(at) * words, words, 0);
-    if (at != count)
+    if (at != count) {
         for (Slot& s : block.slots)
             s.sizeClass += s.sizeClass >= at ? 1 : 0;
+        if (count < kSortedClasses) { // the classes from `at` on move up one bit
+            const uint64_t below = (uint64_t(1) << at) - 1;
+            block.classHasFree = (block.classHasFree & below) | ((block.classHasFree & ~below) << 1);
+        }
+    }
     return at;
 }
 
@@ -58,10 +63,13 @@ inline uint32_t classOf(BlockState& block, VkDeviceSize size) {
 // resource's alignment differs from the last one's: they rarely do).
 inline void markAligned(BlockState& block, VkDeviceSize alignment) {
     block.alignedFor = alignment;
+    block.unaligned = 0;
     std::fill(block.alignedMask.begin(), block.alignedMask.end(), 0);
     for (uint32_t i = 0; i < block.slots.size(); ++i)
         if (aligned(block.slots[i].offset, alignment))
             block.alignedMask[i / 64] |= slotBit(i);
+        else
+            ++block.unaligned;
 }
 
 // The next slot starts a new 64-slot word: every class gets one more word.
@@ -89,8 +97,12 @@ inline uint32_t appendSlot(BlockState& block, VkDeviceSize offset, VkDeviceSize 
     s.size = size;
     block.slots.push_back(s);
     block.slots.back().sizeClass = classOf(block, size); // after push_back: classOf renumbers slots
-    if (block.alignedFor != 0 && aligned(offset, block.alignedFor))
-        block.alignedMask[index / 64] |= slotBit(index);
+    if (block.alignedFor != 0) {
+        if (aligned(offset, block.alignedFor))
+            block.alignedMask[index / 64] |= slotBit(index);
+        else
+            ++block.unaligned;
+    }
     return index;
 }
 
@@ -98,20 +110,33 @@ inline uint64_t& classWord(BlockState& block, const Slot& s, uint32_t slot) {
     return block.classFree[std::size_t(s.sizeClass) * block.words + slot / 64];
 }
 
+// Bit c of classHasFree, meaningful while the classes are sorted (c < 64).
+inline uint64_t classBit(const Slot& s) {
+    return uint64_t(1) << (s.sizeClass % 64);
+}
+
 inline void releaseSlot(BlockState& block, uint32_t slot) {
     Slot& s = block.slots[slot];
     s.free = true;
     classWord(block, s, slot) |= slotBit(slot);
     block.freeMask[slot / 64] |= slotBit(slot);
+    block.classHasFree |= classBit(s);
     ++block.freeCount;
 }
 
 inline void forgetFree(BlockState& block, uint32_t slot) {
     Slot& s = block.slots[slot];
     if (s.free) {
-        classWord(block, s, slot) &= ~slotBit(slot);
+        const uint64_t left = classWord(block, s, slot) &= ~slotBit(slot);
         block.freeMask[slot / 64] &= ~slotBit(slot);
         --block.freeCount;
+        bool empty = left == 0;
+        if (block.words > 1) { // the class's other words (tested first: `empty` is unpredictable)
+            const uint64_t* row = block.classFree.data() + std::size_t(s.sizeClass) * block.words;
+            for (uint32_t w = 0; w < block.words; ++w)
+                empty &= row[w] == 0;
+        }
+        block.classHasFree &= ~(uint64_t(empty) << (s.sizeClass % 64));
     }
     s.free = false;
 }
@@ -160,17 +185,38 @@ inline uint64_t fittingClasses(const BlockState& block, VkDeviceSize size) {
     return fitting;
 }
 
+// How many of the n (>= 1) sorted sizes are smaller than `size`: a binary search whose
+// steps select instead of branching (and whose trip count depends on n only).
+inline uint32_t sizesBelow(const VkDeviceSize* sizes, uint32_t n, VkDeviceSize size) {
+    const VkDeviceSize* base = sizes;
+    while (n > 1) {
+        const uint32_t half = n / 2;
+        base = base[half] < size ? base + half : base;
+        n -= half;
+    }
+    return static_cast<uint32_t>(base - sizes) + (*base < size ? 1 : 0);
+}
+
 // The smallest free slot that fits (ties: the lowest slot index) at an aligned offset,
 // taken; kInvalidId when there is none. The classes are sorted by size, so the first
 // fitting class is the smallest size, and its lowest free aligned bit the lowest index.
+// When every slot is aligned (the usual case: one alignment for all), the fitting classes
+// are those with a free slot from the first size that fits on.
 inline uint32_t takeFreeSlot(BlockState& block, const MemoryItem& item) {
     if (block.freeCount == 0)
         return kInvalidId;
     if (block.alignedFor != item.alignment)
         markAligned(block, item.alignment);
     uint32_t slot = kInvalidId;
-    if (block.classSize.size() <= kSortedClasses) {
-        const uint64_t fitting = fittingClasses(block, item.size);
+    const auto classes = static_cast<uint32_t>(block.classSize.size());
+    if (classes <= kSortedClasses) {
+        uint64_t fitting;
+        if (block.unaligned == 0) {
+            const uint32_t below = sizesBelow(block.classSize.data(), classes, item.size);
+            fitting = below < 64 ? block.classHasFree & (~uint64_t(0) << below) : 0;
+        } else {
+            fitting = fittingClasses(block, item.size);
+        }
         if (fitting == 0)
             return kInvalidId;
         const auto best = static_cast<uint32_t>(std::countr_zero(fitting));
