@@ -42,32 +42,46 @@ inline VkDeviceSize alignOrFail(VkDeviceSize value, VkDeviceSize alignment, cons
     return addOrFail(value, alignment - 1, desc, r) / alignment * alignment;
 }
 
-// The transient resources with their requirements, sorted by first use, ties in declaration
-// order: a counting sort, since first uses are pass indices (std::sort compared through
-// the ResourcePlans and std::stable_sort allocates a buffer on every call). The first walk
-// counts, the second asks for the requirements and writes each item in its place.
-// Returns whether any of them has size 0.
-bool gatherTransient(const GraphDesc& desc, const RequirementsFn& requirements, Workspace& ws,
-                     CompiledGraph& graph) {
-    MemoryPlan& memory = graph.memory;
-    const auto passCount = static_cast<uint32_t>(graph.passes.size());
-    const auto resourceCount = static_cast<ResourceId>(desc.resources.size());
+// Stable counting sort of the items by first use (pass indices are small integers;
+// std::stable_sort allocates a buffer on every call), into ws.items.
+void sortByFirstUse(Workspace& ws, uint32_t passCount) {
     std::vector<uint32_t>& start = ws.firstUseStart;
     start.assign(std::size_t(passCount) + 1, 0);
     uint32_t* next = start.data();
-    ResourcePlan* plans = graph.resources.data();
-    for (ResourceId r = 0; r < resourceCount; ++r)
-        if (plans[r].used && plans[r].aliasable)
-            ++next[plans[r].firstUse + 1];
+    for (const MemoryItem& item : ws.items)
+        ++next[item.firstUse + 1];
     for (uint32_t p = 0; p < passCount; ++p)
         next[p + 1] += next[p];
-    ws.items.resize(next[passCount]);
+    ws.sortedItems.resize(ws.items.size());
+    for (const MemoryItem& item : ws.items)
+        ws.sortedItems[next[item.firstUse]++] = item;
+    std::swap(ws.items, ws.sortedItems); // both keep their capacity
+}
+
+// The transient resources with their requirements, sorted by first use, ties in declaration
+// order, in one walk over the ResourcePlans (which asks for the requirements in declaration
+// order, as before). Resources are usually declared in first-use order, and then the walk's
+// order is already the sorted one; otherwise a counting sort follows. Every other resource
+// gets no alias wait. Returns whether any of them has size 0.
+bool gatherTransient(const GraphDesc& desc, const RequirementsFn& requirements, Workspace& ws,
+                     CompiledGraph& graph) {
+    MemoryPlan& memory = graph.memory;
+    const auto resourceCount = static_cast<ResourceId>(desc.resources.size());
+    ResourcePlan* plans = graph.resources.data();
+    const ResourceFacts* facts = ws.facts.data();
+    StageAccess* waits = ws.waits.data();
+    ws.items.resize(resourceCount);
     MemoryItem* items = ws.items.data();
+    uint32_t count = 0;
+    uint32_t lastFirstUse = 0;
+    bool sorted = true;
     bool zeroSized = false;
     for (ResourceId r = 0; r < resourceCount; ++r) {
         ResourcePlan& plan = plans[r];
-        if (!plan.used || !plan.aliasable)
+        if (!plan.used || !plan.aliasable) {
+            waits[r] = StageAccess{};
             continue;
+        }
         MemoryRequirements req = requirements(r, desc.resources[r], plan);
         req.alignment = std::max<VkDeviceSize>(1, req.alignment);
         // Bounded so that offsets, ends and merged spans below stay far from wrapping.
@@ -78,15 +92,21 @@ bool gatherTransient(const GraphDesc& desc, const RequirementsFn& requirements, 
                              ", more than any memory plan can place");
         plan.memorySize = req.size;
         memory.bytesWithoutAliasing = addOrFail(memory.bytesWithoutAliasing, req.size, desc, r);
-        MemoryItem& item = items[next[plan.firstUse]++];
+        MemoryItem& item = items[count++];
         item.size = req.size;
         item.alignment = req.alignment;
         item.typeBits = req.memoryTypeBits;
         item.firstUse = plan.firstUse;
         item.lastUse = plan.lastUse;
         item.resource = r;
+        item.buffer = facts[r].kind == ResourceKind::Buffer;
+        sorted &= plan.firstUse >= lastFirstUse;
+        lastFirstUse = plan.firstUse;
         zeroSized |= req.size == 0;
     }
+    ws.items.resize(count);
+    if (!sorted)
+        sortByFirstUse(ws, static_cast<uint32_t>(graph.passes.size()));
     return zeroSized;
 }
 
@@ -119,10 +139,11 @@ void planMemory(const GraphDesc& desc, const CompileOptions& options, const Requ
     memory.aliasing = options.aliasing;
     memory.bytesWithAliasing = 0;
     memory.bytesWithoutAliasing = 0;
+    const std::size_t resourceCount = desc.resources.size();
+    ws.waits.resize(resourceCount); // every entry is written before it is read
     const bool zeroSized = gatherTransient(desc, requirements, ws, graph);
     std::vector<MemoryItem>& items = ws.items;
     const auto passCount = static_cast<uint32_t>(graph.passes.size());
-    const std::size_t resourceCount = desc.resources.size();
     ResourcePlan* plans = graph.resources.data();
 
     // A new occupant's first barriers wait for everything the previous one did.
@@ -136,7 +157,6 @@ void planMemory(const GraphDesc& desc, const CompileOptions& options, const Requ
     // of the property test: r0 -> r3, r3 touching mip 1 only -> r5). Predecessors are placed
     // first (first-use order), so each closure is complete when its resource is placed.
     const StageAccess* uses = ws.uses.data();
-    ws.waits.resize(resourceCount); // written for each transient resource before it is read
     StageAccess* waits = ws.waits.data();
     ws.aliasState.assign(resourceCount, 0);
     uint8_t* aliasState = ws.aliasState.data();
@@ -199,7 +219,7 @@ void planMemory(const GraphDesc& desc, const CompileOptions& options, const Requ
         waits[r] = wait;
         if (!plan.aliasedAfter.empty()) {
             aliasState[r] = 1;
-            pendingBuffers += ws.facts[r].kind == ResourceKind::Buffer ? 1 : 0;
+            pendingBuffers += item.buffer ? 1 : 0;
         }
     }
     memory.blocks.resize(blockCount);
@@ -213,12 +233,14 @@ void planMemory(const GraphDesc& desc, const CompileOptions& options, const Requ
 
     for (uint32_t i = 0; i < passCount; ++i) {
         PassPlan& p = graph.passes[i];
-        for (ImageBarrier& b : p.barriers.images)
-            if (b.oldLayout == VK_IMAGE_LAYOUT_UNDEFINED && aliasState[b.resource] != 0) {
-                const StageAccess w = waits[b.resource]; // first touch of a mip: the memory changes hands
-                b.srcStage |= w.stages;
-                b.srcAccess |= w.writes;
-            }
+        // The first touch of a mip (from UNDEFINED): the memory changes hands. Without a
+        // branch: the waits of every resource that is no alias successor are empty.
+        for (ImageBarrier& b : p.barriers.images) {
+            const StageAccess w = waits[b.resource];
+            const uint64_t first = uint64_t(0) - uint64_t(b.oldLayout == VK_IMAGE_LAYOUT_UNDEFINED);
+            b.srcStage |= w.stages & first;
+            b.srcAccess |= w.writes & first;
+        }
         for (BufferBarrier& b : p.barriers.buffers)
             if (aliasState[b.resource] != 0 && plans[b.resource].firstUse == i) {
                 const StageAccess w = waits[b.resource];

@@ -263,6 +263,7 @@ struct MemoryItem {
     uint32_t block = 0;
     uint32_t slot = 0;
     uint32_t nextRelease = kInvalidId; // the next item of the same lastUse bucket
+    bool buffer = false;
 };
 
 struct Workspace {
@@ -315,6 +316,7 @@ struct Workspace {
     std::vector<std::pair<ResourceId, MergedUse>> bufferUses;
     // memory (uses: filled by planLifetimes)
     std::vector<MemoryItem> items;       // transient resources by first use, ties in declaration order
+    std::vector<MemoryItem> sortedItems; // the counting sort's output, swapped with items
     std::vector<uint32_t> firstUseStart; // counting sort: first item of each first-use pass
     std::vector<uint32_t> releaseHead;   // per pass: the items whose last use it is (a list)
     std::vector<BlockState> blocks;
