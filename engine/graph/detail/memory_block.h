@@ -50,6 +50,16 @@ inline uint32_t newRange(BlockState& block, VkDeviceSize begin, VkDeviceSize end
 inline void occupy(BlockState& block, uint32_t& head, VkDeviceSize begin, VkDeviceSize end, ResourceId r,
                    std::vector<ResourceId>& waitFor) {
     std::vector<LastUser>& nodes = block.ranges;
+    // Most often the new resident takes exactly the bytes of the slot's one last user: it
+    // hands that range over (what the general walk below would make of it, without a new node).
+    if (head != kInvalidId) {
+        LastUser& first = nodes[head];
+        if (first.begin == begin && first.end == end && begin < end) {
+            waitFor.push_back(first.resource);
+            first.resource = r;
+            return;
+        }
+    }
     // Indices, not pointers: newRange below may grow `nodes`.
     uint32_t prev = kInvalidId, cur = head;                // kInvalidId as a predecessor: the list head
     uint32_t before = kInvalidId, beforePrev = kInvalidId; // the last range starting before `begin`
