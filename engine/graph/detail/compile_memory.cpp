@@ -201,8 +201,22 @@ void planMemory(const GraphDesc& desc, const CompileOptions& options, const Requ
         // Each slot keeps the ranges inside it. A slot of size 0 can sit at another slot's
         // offset (and a merged run can grow over it), where that split would change which
         // ranges overlap: with any resource of size 0 the block keeps one list for all.
-        occupy(block, zeroSized ? block.allRanges : block.slots[slotIndex].ranges, offset, offset + item.size,
-               r, plan.aliasedAfter);
+        uint32_t& head = zeroSized ? block.allRanges : block.slots[slotIndex].ranges;
+        std::vector<ResourceId>& after = plan.aliasedAfter;
+        StageAccess wait;
+        if (const ResourceId before = handOver(block, head, offset, offset + item.size, r);
+            before != kInvalidId) {
+            after.push_back(before);
+            wait.stages = uses[before].stages | waits[before].stages;
+            wait.writes = uses[before].writes | waits[before].writes;
+        } else {
+            occupy(block, head, offset, offset + item.size, r, after);
+            for (ResourceId earlier : after) {
+                wait.stages |= uses[earlier].stages | waits[earlier].stages;
+                wait.writes |= uses[earlier].writes | waits[earlier].writes;
+            }
+        }
+        waits[r] = wait;
         plan.memoryBlock = blockIndex;
         plan.memoryOffset = offset;
         memory.blocks[blockIndex].residents.push_back(r);
@@ -210,14 +224,7 @@ void planMemory(const GraphDesc& desc, const CompileOptions& options, const Requ
         item.slot = slotIndex;
         item.nextRelease = releaseHead[item.lastUse];
         releaseHead[item.lastUse] = k;
-
-        StageAccess wait;
-        for (ResourceId before : plan.aliasedAfter) {
-            wait.stages |= uses[before].stages | waits[before].stages;
-            wait.writes |= uses[before].writes | waits[before].writes;
-        }
-        waits[r] = wait;
-        if (!plan.aliasedAfter.empty()) {
+        if (!after.empty()) {
             aliasState[r] = 1;
             pendingBuffers += item.buffer ? 1 : 0;
         }

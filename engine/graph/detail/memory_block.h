@@ -43,6 +43,22 @@ inline uint32_t newRange(BlockState& block, VkDeviceSize begin, VkDeviceSize end
     return node;
 }
 
+// Most often a new resident takes exactly the bytes of its slot's one last user: it takes
+// that range over (what occupy() would make of it, without a new node) and returns that
+// user. kInvalidId: some other case, for occupy().
+inline ResourceId handOver(BlockState& block, uint32_t head, VkDeviceSize begin, VkDeviceSize end,
+                           ResourceId r) {
+    if (head == kInvalidId)
+        return kInvalidId;
+    LastUser& first = block.ranges[head];
+    // Bitwise: which of these fails is unpredictable, whether all hold less so.
+    if (!(unsigned(first.begin == begin) & unsigned(first.end == end) & unsigned(begin < end)))
+        return kInvalidId;
+    const ResourceId before = first.resource;
+    first.resource = r;
+    return before;
+}
+
 // Makes `r` the last user of [begin, end) in the range list starting at `head` and appends
 // to `waitFor` every earlier resident of any byte of it: the ranges starting inside it and
 // the one before that reaches into it (the same ranges a search of the whole block's list
@@ -50,16 +66,6 @@ inline uint32_t newRange(BlockState& block, VkDeviceSize begin, VkDeviceSize end
 inline void occupy(BlockState& block, uint32_t& head, VkDeviceSize begin, VkDeviceSize end, ResourceId r,
                    std::vector<ResourceId>& waitFor) {
     std::vector<LastUser>& nodes = block.ranges;
-    // Most often the new resident takes exactly the bytes of the slot's one last user: it
-    // hands that range over (what the general walk below would make of it, without a new node).
-    if (head != kInvalidId) {
-        LastUser& first = nodes[head];
-        if (first.begin == begin && first.end == end && begin < end) {
-            waitFor.push_back(first.resource);
-            first.resource = r;
-            return;
-        }
-    }
     // Indices, not pointers: newRange below may grow `nodes`.
     uint32_t prev = kInvalidId, cur = head;                // kInvalidId as a predecessor: the list head
     uint32_t before = kInvalidId, beforePrev = kInvalidId; // the last range starting before `begin`

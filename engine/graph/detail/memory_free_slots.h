@@ -124,21 +124,25 @@ inline void releaseSlot(BlockState& block, uint32_t slot) {
     ++block.freeCount;
 }
 
+// Takes the free slot `slot`.
+inline void takeSlot(BlockState& block, Slot& s, uint32_t slot) {
+    const uint64_t left = classWord(block, s, slot) &= ~slotBit(slot);
+    block.freeMask[slot / 64] &= ~slotBit(slot);
+    --block.freeCount;
+    bool empty = left == 0;
+    if (block.words > 1) { // the class's other words (tested first: `empty` is unpredictable)
+        const uint64_t* row = block.classFree.data() + std::size_t(s.sizeClass) * block.words;
+        for (uint32_t w = 0; w < block.words; ++w)
+            empty &= row[w] == 0;
+    }
+    block.classHasFree &= ~(uint64_t(empty) << (s.sizeClass % 64));
+    s.free = false;
+}
+
 inline void forgetFree(BlockState& block, uint32_t slot) {
     Slot& s = block.slots[slot];
-    if (s.free) {
-        const uint64_t left = classWord(block, s, slot) &= ~slotBit(slot);
-        block.freeMask[slot / 64] &= ~slotBit(slot);
-        --block.freeCount;
-        bool empty = left == 0;
-        if (block.words > 1) { // the class's other words (tested first: `empty` is unpredictable)
-            const uint64_t* row = block.classFree.data() + std::size_t(s.sizeClass) * block.words;
-            for (uint32_t w = 0; w < block.words; ++w)
-                empty &= row[w] == 0;
-        }
-        block.classHasFree &= ~(uint64_t(empty) << (s.sizeClass % 64));
-    }
-    s.free = false;
+    if (s.free)
+        takeSlot(block, s, slot);
 }
 
 // With more than kSortedClasses sizes: every free slot in turn, the smallest aligned one of
@@ -229,7 +233,7 @@ inline uint32_t takeFreeSlot(BlockState& block, const MemoryItem& item) {
         if (slot == kInvalidId)
             return kInvalidId;
     }
-    forgetFree(block, slot);
+    takeSlot(block, block.slots[slot], slot);
     return slot;
 }
 
