@@ -173,11 +173,13 @@ void planMemory(const GraphDesc& desc, const CompileOptions& options, const Requ
     uint32_t* releaseHead = ws.releaseHead.data();
     uint32_t released = 0; // the lists of passes before this one have been released
 
-    for (uint32_t k = 0; k < items.size(); ++k) {
-        MemoryItem& item = items[k];
+    MemoryItem* const itemData = items.data();
+    const auto itemCount = static_cast<uint32_t>(items.size());
+    for (uint32_t k = 0; k < itemCount; ++k) {
+        MemoryItem& item = itemData[k];
         for (; released < item.firstUse; ++released)
-            for (uint32_t j = releaseHead[released]; j != kInvalidId; j = items[j].nextRelease)
-                releaseSlot(blocks[items[j].block], items[j].slot);
+            for (uint32_t j = releaseHead[released]; j != kInvalidId; j = itemData[j].nextRelease)
+                releaseSlot(blocks[itemData[j].block], itemData[j].slot);
         const ResourceId r = item.resource;
         // With aliasing each memory type has one block, so the last one used is the one the
         // search would find when the types match (they almost always do).
@@ -224,9 +226,9 @@ void planMemory(const GraphDesc& desc, const CompileOptions& options, const Requ
         item.slot = slotIndex;
         item.nextRelease = releaseHead[item.lastUse];
         releaseHead[item.lastUse] = k;
-        if (!after.empty()) {
+        if (item.buffer && !after.empty()) { // images take their wait from `waits` alone
             aliasState[r] = 1;
-            pendingBuffers += item.buffer ? 1 : 0;
+            ++pendingBuffers;
         }
     }
     memory.blocks.resize(blockCount);

@@ -321,9 +321,9 @@ struct Workspace {
     std::vector<uint32_t> releaseHead;   // per pass: the items whose last use it is (a list)
     std::vector<BlockState> blocks;
     std::vector<StageAccess> uses;
-    std::vector<StageAccess> waits;
-    // Per resource: 0 not an alias successor, 1 waits for earlier residents, 2 and a buffer
-    // barrier at its first use already carries the wait.
+    std::vector<StageAccess> waits; // per resource: empty unless an alias successor
+    // Per buffer: 0 not an alias successor, 1 waits for earlier residents, 2 and a buffer
+    // barrier at its first use already carries the wait (textures: always 0).
     std::vector<uint8_t> aliasState;
 };
 

@@ -207,12 +207,12 @@ inline uint32_t sizesBelow(const VkDeviceSize* sizes, uint32_t n, VkDeviceSize s
 // When every slot is aligned (the usual case: one alignment for all), the fitting classes
 // are those with a free slot from the first size that fits on.
 inline uint32_t takeFreeSlot(BlockState& block, const MemoryItem& item) {
-    if (block.freeCount == 0)
+    const auto classes = static_cast<uint32_t>(block.classSize.size());
+    if (block.classHasFree == 0 && classes <= kSortedClasses) // nothing free
         return kInvalidId;
     if (block.alignedFor != item.alignment)
         markAligned(block, item.alignment);
     uint32_t slot = kInvalidId;
-    const auto classes = static_cast<uint32_t>(block.classSize.size());
     if (classes <= kSortedClasses) {
         uint64_t fitting;
         if (block.unaligned == 0) {
@@ -229,6 +229,8 @@ inline uint32_t takeFreeSlot(BlockState& block, const MemoryItem& item) {
             if (const uint64_t bits = row[w] & block.alignedMask[w]; bits != 0)
                 slot = w * 64 + static_cast<uint32_t>(std::countr_zero(bits));
     } else {
+        if (block.freeCount == 0)
+            return kInvalidId;
         slot = smallestFreeSlot(block, item.size, item.alignment);
         if (slot == kInvalidId)
             return kInvalidId;
