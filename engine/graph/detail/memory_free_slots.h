@@ -124,9 +124,9 @@ inline void releaseSlot(BlockState& block, uint32_t slot) {
     ++block.freeCount;
 }
 
-// Takes the free slot `slot`.
-inline void takeSlot(BlockState& block, Slot& s, uint32_t slot) {
-    const uint64_t left = classWord(block, s, slot) &= ~slotBit(slot);
+// Takes the free slot `slot`, whose bit is in `word` (classWord()).
+inline void takeSlot(BlockState& block, Slot& s, uint32_t slot, uint64_t& word) {
+    const uint64_t left = word &= ~slotBit(slot);
     block.freeMask[slot / 64] &= ~slotBit(slot);
     --block.freeCount;
     bool empty = left == 0;
@@ -142,7 +142,7 @@ inline void takeSlot(BlockState& block, Slot& s, uint32_t slot) {
 inline void forgetFree(BlockState& block, uint32_t slot) {
     Slot& s = block.slots[slot];
     if (s.free)
-        takeSlot(block, s, slot);
+        takeSlot(block, s, slot, classWord(block, s, slot));
 }
 
 // With more than kSortedClasses sizes: every free slot in turn, the smallest aligned one of
@@ -208,34 +208,36 @@ inline uint32_t sizesBelow(const VkDeviceSize* sizes, uint32_t n, VkDeviceSize s
 // are those with a free slot from the first size that fits on.
 inline uint32_t takeFreeSlot(BlockState& block, const MemoryItem& item) {
     const auto classes = static_cast<uint32_t>(block.classSize.size());
-    if (block.classHasFree == 0 && classes <= kSortedClasses) // nothing free
+    if (classes > kSortedClasses) {
+        const uint32_t slot =
+            block.freeCount == 0 ? kInvalidId : smallestFreeSlot(block, item.size, item.alignment);
+        if (slot != kInvalidId)
+            forgetFree(block, slot);
+        return slot;
+    }
+    if (block.classHasFree == 0) // nothing free
         return kInvalidId;
     if (block.alignedFor != item.alignment)
         markAligned(block, item.alignment);
-    uint32_t slot = kInvalidId;
-    if (classes <= kSortedClasses) {
-        uint64_t fitting;
-        if (block.unaligned == 0) {
-            const uint32_t below = sizesBelow(block.classSize.data(), classes, item.size);
-            fitting = below < 64 ? block.classHasFree & (~uint64_t(0) << below) : 0;
-        } else {
-            fitting = fittingClasses(block, item.size);
-        }
-        if (fitting == 0)
-            return kInvalidId;
-        const auto best = static_cast<uint32_t>(std::countr_zero(fitting));
-        const uint64_t* row = block.classFree.data() + std::size_t(best) * block.words;
-        for (uint32_t w = 0; slot == kInvalidId; ++w)
-            if (const uint64_t bits = row[w] & block.alignedMask[w]; bits != 0)
-                slot = w * 64 + static_cast<uint32_t>(std::countr_zero(bits));
+    uint64_t fitting;
+    if (block.unaligned == 0) {
+        const uint32_t below = sizesBelow(block.classSize.data(), classes, item.size);
+        fitting = below < 64 ? block.classHasFree & (~uint64_t(0) << below) : 0;
     } else {
-        if (block.freeCount == 0)
-            return kInvalidId;
-        slot = smallestFreeSlot(block, item.size, item.alignment);
-        if (slot == kInvalidId)
-            return kInvalidId;
+        fitting = fittingClasses(block, item.size);
     }
-    takeSlot(block, block.slots[slot], slot);
+    if (fitting == 0)
+        return kInvalidId;
+    const auto best = static_cast<uint32_t>(std::countr_zero(fitting));
+    uint64_t* row = block.classFree.data() + std::size_t(best) * block.words;
+    uint32_t w = 0;
+    uint64_t bits = row[0] & block.alignedMask[0];
+    while (bits == 0) { // a fitting class has a free aligned slot in some word
+        ++w;
+        bits = row[w] & block.alignedMask[w];
+    }
+    const auto slot = w * 64 + static_cast<uint32_t>(std::countr_zero(bits));
+    takeSlot(block, block.slots[slot], slot, row[w]);
     return slot;
 }
 
