@@ -2,8 +2,8 @@
 // Resources are visited in order of first use; each takes the smallest free slot (a
 // range of a block whose last occupant is done) that fits it, growing the slot at the
 // end of the block if that one is free, else a new slot is appended. O(n + passes) to sort,
-// then per resource O(free slots + ranges of its slot) (memory_block.h), a few dozen at most
-// in practice, so a thousand-pass graph plans in microseconds.
+// then per resource O(log sizes + ranges of its slot): free slots are kept per slot size
+// (memory_free_slots.h), ranges per slot (memory_block.h).
 //
 // Who must be waited for is tracked by byte range, not by slot: a slot can be larger than
 // its occupant (a smaller resource took a bigger free slot, or a merged run outgrew it), so
@@ -12,10 +12,13 @@
 // used it last; a new resident waits, in its first barriers, for every one of them that its
 // range overlaps, and then becomes the last user of its range.
 //
-// Costs (issue 13): the resources are sorted by first use with a counting sort (pass indices
-// are small integers), released through one list per last-use pass instead of a heap, and
-// read from one small MemoryItem each instead of the 100-byte ResourcePlan; the stages and
-// writes of every resource come from planLifetimes' walk over the accesses.
+// Costs (issue 13): one walk over the ResourcePlans gathers the resources (in first-use
+// order already when they are declared in it; else a counting sort), released through one
+// list per last-use pass instead of a heap, and read from one small MemoryItem each instead
+// of the 88-byte ResourcePlan; the stages and writes of every resource come from
+// planLifetimes' walk over the accesses. At 10,000 passes branch mispredictions cost as
+// much as instructions, so the hot tests (the free-slot search, a slot's hand-over, the
+// alias waits in the barriers) are bitwise where their outcome is unpredictable.
 #include "graph/detail/access_info.h"
 #include "graph/detail/compile_phases.h"
 #include "graph/detail/declaration_checks.h"
