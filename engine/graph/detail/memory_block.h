@@ -1,11 +1,12 @@
 #pragma once
-// Internal: one memory block of the memory plan (compile_memory.cpp): its slots, which of
-// them are free, and the last user of every byte range ever occupied. Inline: these run
-// for every transient resource of every frame.
+// Internal: one memory block of the memory plan (compile_memory.cpp): its slots' merging
+// and the last user of every byte range ever occupied (which slots are free, and the search
+// among them: memory_free_slots.h). Inline: these run for every transient resource of every
+// frame.
 //
-// Free slots: memory_free_slots.h. The last-user ranges are kept per slot, as linked lists in one node pool:
-// every range lies inside one slot (slots only merge, never split), so occupying a slot walks its one or two
-// ranges instead of searching the whole block's.
+// The last-user ranges are kept per slot, as linked lists in one node pool: every range
+// lies inside one slot (slots only merge, never split), so occupying a slot walks its one or
+// two ranges instead of searching the whole block's.
 #include "graph/detail/memory_free_slots.h"
 
 #include <algorithm>
