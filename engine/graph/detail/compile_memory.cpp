@@ -2,8 +2,8 @@
 // Resources are visited in order of first use; each takes the smallest free slot (a
 // range of a block whose last occupant is done) that fits it, growing the slot at the
 // end of the block if that one is free, else a new slot is appended. O(n + passes) to sort,
-// then per resource O(free slots + ranges of its slot) (memory_block.h), a few dozen at most
-// in practice, so a thousand-pass graph plans in microseconds.
+// then per resource O(log sizes + ranges of its slot): free slots are kept per slot size
+// (memory_free_slots.h), ranges per slot (memory_block.h).
 //
 // Who must be waited for is tracked by byte range, not by slot: a slot can be larger than
 // its occupant (a smaller resource took a bigger free slot, or a merged run outgrew it), so
@@ -12,10 +12,13 @@
 // used it last; a new resident waits, in its first barriers, for every one of them that its
 // range overlaps, and then becomes the last user of its range.
 //
-// Costs (issue 13): the resources are sorted by first use with a counting sort (pass indices
-// are small integers), released through one list per last-use pass instead of a heap, and
-// read from one small MemoryItem each instead of the 100-byte ResourcePlan; the stages and
-// writes of every resource come from planLifetimes' walk over the accesses.
+// Costs (issue 13): one walk over the ResourcePlans gathers the resources (in first-use
+// order already when they are declared in it; else a counting sort), released through one
+// list per last-use pass instead of a heap, and read from one small MemoryItem each instead
+// of the 88-byte ResourcePlan; the stages and writes of every resource come from
+// planLifetimes' walk over the accesses. At 10,000 passes branch mispredictions cost as
+// much as instructions, so the hot tests (the free-slot search, a slot's hand-over, the
+// alias waits in the barriers) are bitwise where their outcome is unpredictable.
 #include "graph/detail/access_info.h"
 #include "graph/detail/compile_phases.h"
 #include "graph/detail/declaration_checks.h"
@@ -42,32 +45,46 @@ inline VkDeviceSize alignOrFail(VkDeviceSize value, VkDeviceSize alignment, cons
     return addOrFail(value, alignment - 1, desc, r) / alignment * alignment;
 }
 
-// The transient resources with their requirements, sorted by first use, ties in declaration
-// order: a counting sort, since first uses are pass indices (std::sort compared through
-// the ResourcePlans and std::stable_sort allocates a buffer on every call). The first walk
-// counts, the second asks for the requirements and writes each item in its place.
-// Returns whether any of them has size 0.
-bool gatherTransient(const GraphDesc& desc, const RequirementsFn& requirements, Workspace& ws,
-                     CompiledGraph& graph) {
-    MemoryPlan& memory = graph.memory;
-    const auto passCount = static_cast<uint32_t>(graph.passes.size());
-    const auto resourceCount = static_cast<ResourceId>(desc.resources.size());
+// Stable counting sort of the items by first use (pass indices are small integers;
+// std::stable_sort allocates a buffer on every call), into ws.items.
+void sortByFirstUse(Workspace& ws, uint32_t passCount) {
     std::vector<uint32_t>& start = ws.firstUseStart;
     start.assign(std::size_t(passCount) + 1, 0);
     uint32_t* next = start.data();
-    ResourcePlan* plans = graph.resources.data();
-    for (ResourceId r = 0; r < resourceCount; ++r)
-        if (plans[r].used && plans[r].aliasable)
-            ++next[plans[r].firstUse + 1];
+    for (const MemoryItem& item : ws.items)
+        ++next[item.firstUse + 1];
     for (uint32_t p = 0; p < passCount; ++p)
         next[p + 1] += next[p];
-    ws.items.resize(next[passCount]);
+    ws.sortedItems.resize(ws.items.size());
+    for (const MemoryItem& item : ws.items)
+        ws.sortedItems[next[item.firstUse]++] = item;
+    std::swap(ws.items, ws.sortedItems); // both keep their capacity
+}
+
+// The transient resources with their requirements, sorted by first use, ties in declaration
+// order, in one walk over the ResourcePlans (which asks for the requirements in declaration
+// order, as before). Resources are usually declared in first-use order, and then the walk's
+// order is already the sorted one; otherwise a counting sort follows. Every other resource
+// gets no alias wait. Returns whether any of them has size 0.
+bool gatherTransient(const GraphDesc& desc, const RequirementsFn& requirements, Workspace& ws,
+                     CompiledGraph& graph) {
+    MemoryPlan& memory = graph.memory;
+    const auto resourceCount = static_cast<ResourceId>(desc.resources.size());
+    ResourcePlan* plans = graph.resources.data();
+    const ResourceFacts* facts = ws.facts.data();
+    StageAccess* waits = ws.waits.data();
+    ws.items.resize(resourceCount);
     MemoryItem* items = ws.items.data();
+    uint32_t count = 0;
+    uint32_t lastFirstUse = 0;
+    bool sorted = true;
     bool zeroSized = false;
     for (ResourceId r = 0; r < resourceCount; ++r) {
         ResourcePlan& plan = plans[r];
-        if (!plan.used || !plan.aliasable)
+        if (!plan.used || !plan.aliasable) {
+            waits[r] = StageAccess{};
             continue;
+        }
         MemoryRequirements req = requirements(r, desc.resources[r], plan);
         req.alignment = std::max<VkDeviceSize>(1, req.alignment);
         // Bounded so that offsets, ends and merged spans below stay far from wrapping.
@@ -78,15 +95,21 @@ bool gatherTransient(const GraphDesc& desc, const RequirementsFn& requirements, 
                              ", more than any memory plan can place");
         plan.memorySize = req.size;
         memory.bytesWithoutAliasing = addOrFail(memory.bytesWithoutAliasing, req.size, desc, r);
-        MemoryItem& item = items[next[plan.firstUse]++];
+        MemoryItem& item = items[count++];
         item.size = req.size;
         item.alignment = req.alignment;
         item.typeBits = req.memoryTypeBits;
         item.firstUse = plan.firstUse;
         item.lastUse = plan.lastUse;
         item.resource = r;
+        item.buffer = facts[r].kind == ResourceKind::Buffer;
+        sorted &= plan.firstUse >= lastFirstUse;
+        lastFirstUse = plan.firstUse;
         zeroSized |= req.size == 0;
     }
+    ws.items.resize(count);
+    if (!sorted)
+        sortByFirstUse(ws, static_cast<uint32_t>(graph.passes.size()));
     return zeroSized;
 }
 
@@ -119,10 +142,11 @@ void planMemory(const GraphDesc& desc, const CompileOptions& options, const Requ
     memory.aliasing = options.aliasing;
     memory.bytesWithAliasing = 0;
     memory.bytesWithoutAliasing = 0;
+    const std::size_t resourceCount = desc.resources.size();
+    ws.waits.resize(resourceCount); // every entry is written before it is read
     const bool zeroSized = gatherTransient(desc, requirements, ws, graph);
     std::vector<MemoryItem>& items = ws.items;
     const auto passCount = static_cast<uint32_t>(graph.passes.size());
-    const std::size_t resourceCount = desc.resources.size();
     ResourcePlan* plans = graph.resources.data();
 
     // A new occupant's first barriers wait for everything the previous one did.
@@ -136,7 +160,6 @@ void planMemory(const GraphDesc& desc, const CompileOptions& options, const Requ
     // of the property test: r0 -> r3, r3 touching mip 1 only -> r5). Predecessors are placed
     // first (first-use order), so each closure is complete when its resource is placed.
     const StageAccess* uses = ws.uses.data();
-    ws.waits.resize(resourceCount); // written for each transient resource before it is read
     StageAccess* waits = ws.waits.data();
     ws.aliasState.assign(resourceCount, 0);
     uint8_t* aliasState = ws.aliasState.data();
@@ -153,11 +176,13 @@ void planMemory(const GraphDesc& desc, const CompileOptions& options, const Requ
     uint32_t* releaseHead = ws.releaseHead.data();
     uint32_t released = 0; // the lists of passes before this one have been released
 
-    for (uint32_t k = 0; k < items.size(); ++k) {
-        MemoryItem& item = items[k];
+    MemoryItem* const itemData = items.data();
+    const auto itemCount = static_cast<uint32_t>(items.size());
+    for (uint32_t k = 0; k < itemCount; ++k) {
+        MemoryItem& item = itemData[k];
         for (; released < item.firstUse; ++released)
-            for (uint32_t j = releaseHead[released]; j != kInvalidId; j = items[j].nextRelease)
-                releaseSlot(blocks[items[j].block], items[j].slot);
+            for (uint32_t j = releaseHead[released]; j != kInvalidId; j = itemData[j].nextRelease)
+                releaseSlot(blocks[itemData[j].block], itemData[j].slot);
         const ResourceId r = item.resource;
         // With aliasing each memory type has one block, so the last one used is the one the
         // search would find when the types match (they almost always do).
@@ -172,19 +197,31 @@ void planMemory(const GraphDesc& desc, const CompileOptions& options, const Requ
             slotIndex = takeMergedRun(block, item);
         if (slotIndex == kInvalidId) {
             const VkDeviceSize offset = alignOrFail(block.end, item.alignment, desc, r);
-            block.slots.push_back({offset, item.size});
-            if (block.slots.size() > block.freeMask.size() * 64)
-                block.freeMask.push_back(0);
-            block.end = addOrFail(offset, item.size, desc, r);
-            slotIndex = static_cast<uint32_t>(block.slots.size() - 1);
+            const VkDeviceSize end = addOrFail(offset, item.size, desc, r);
+            slotIndex = appendSlot(block, offset, item.size);
+            block.end = end;
         }
         const VkDeviceSize offset = block.slots[slotIndex].offset;
         ResourcePlan& plan = plans[r];
         // Each slot keeps the ranges inside it. A slot of size 0 can sit at another slot's
         // offset (and a merged run can grow over it), where that split would change which
         // ranges overlap: with any resource of size 0 the block keeps one list for all.
-        occupy(block, zeroSized ? block.allRanges : block.slots[slotIndex].ranges, offset, offset + item.size,
-               r, plan.aliasedAfter);
+        uint32_t& head = zeroSized ? block.allRanges : block.slots[slotIndex].ranges;
+        std::vector<ResourceId>& after = plan.aliasedAfter;
+        StageAccess wait;
+        if (const ResourceId before = handOver(block, head, offset, offset + item.size, r);
+            before != kInvalidId) {
+            after.push_back(before);
+            wait.stages = uses[before].stages | waits[before].stages;
+            wait.writes = uses[before].writes | waits[before].writes;
+        } else {
+            occupy(block, head, offset, offset + item.size, r, after);
+            for (ResourceId earlier : after) {
+                wait.stages |= uses[earlier].stages | waits[earlier].stages;
+                wait.writes |= uses[earlier].writes | waits[earlier].writes;
+            }
+        }
+        waits[r] = wait;
         plan.memoryBlock = blockIndex;
         plan.memoryOffset = offset;
         memory.blocks[blockIndex].residents.push_back(r);
@@ -192,16 +229,9 @@ void planMemory(const GraphDesc& desc, const CompileOptions& options, const Requ
         item.slot = slotIndex;
         item.nextRelease = releaseHead[item.lastUse];
         releaseHead[item.lastUse] = k;
-
-        StageAccess wait;
-        for (ResourceId before : plan.aliasedAfter) {
-            wait.stages |= uses[before].stages | waits[before].stages;
-            wait.writes |= uses[before].writes | waits[before].writes;
-        }
-        waits[r] = wait;
-        if (!plan.aliasedAfter.empty()) {
+        if (item.buffer && !after.empty()) { // images take their wait from `waits` alone
             aliasState[r] = 1;
-            pendingBuffers += ws.facts[r].kind == ResourceKind::Buffer ? 1 : 0;
+            ++pendingBuffers;
         }
     }
     memory.blocks.resize(blockCount);
@@ -215,12 +245,14 @@ void planMemory(const GraphDesc& desc, const CompileOptions& options, const Requ
 
     for (uint32_t i = 0; i < passCount; ++i) {
         PassPlan& p = graph.passes[i];
-        for (ImageBarrier& b : p.barriers.images)
-            if (b.oldLayout == VK_IMAGE_LAYOUT_UNDEFINED && aliasState[b.resource] != 0) {
-                const StageAccess w = waits[b.resource]; // first touch of a mip: the memory changes hands
-                b.srcStage |= w.stages;
-                b.srcAccess |= w.writes;
-            }
+        // The first touch of a mip (from UNDEFINED): the memory changes hands. Without a
+        // branch: the waits of every resource that is no alias successor are empty.
+        for (ImageBarrier& b : p.barriers.images) {
+            const StageAccess w = waits[b.resource];
+            const uint64_t first = uint64_t(0) - uint64_t(b.oldLayout == VK_IMAGE_LAYOUT_UNDEFINED);
+            b.srcStage |= w.stages & first;
+            b.srcAccess |= w.writes & first;
+        }
         for (BufferBarrier& b : p.barriers.buffers)
             if (aliasState[b.resource] != 0 && plans[b.resource].firstUse == i) {
                 const StageAccess w = waits[b.resource];
