@@ -29,8 +29,8 @@ inline void appendMerged(std::vector<ImageBarrier>& out, const ImageBarrier& b) 
     out.push_back(b);
 }
 
-// States, their ranges and the boundary list (imports and history) for a new compile;
-// readProducer all kUnwatched.
+// States and their ranges for a new compile, readProducer all kUnwatched; the boundary
+// list (imports and history) is planLifetimes'.
 void initialBarrierStates(const GraphDesc& desc, Workspace& ws);
 // The final barriers, from the states the walk over the passes left.
 void planFinalBarriers(const GraphDesc& desc, Workspace& ws, CompiledGraph& graph);

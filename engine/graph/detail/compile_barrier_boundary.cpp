@@ -12,11 +12,11 @@ namespace glint::graph::detail {
 using Use = MergedUse;
 
 // Offsets and initial states: every resource starts unknown (UNDEFINED, nothing pending)
-// except the boundary ones, whose declarations say what the frame finds.
+// except the boundary ones (ws.boundary, listed by planLifetimes), whose declarations say
+// what the frame finds.
 void initialBarrierStates(const GraphDesc& desc, Workspace& ws) {
     const std::size_t resourceCount = desc.resources.size();
     ws.stateOffset.resize(resourceCount + 1);
-    ws.boundary.clear();
     uint32_t stateCount = 0;
     uint32_t maxMips = 1;
     const ResourceFacts* facts = ws.facts.data();
@@ -28,8 +28,6 @@ void initialBarrierStates(const GraphDesc& desc, Workspace& ws) {
         const uint32_t states = f.kind == ResourceKind::Texture ? mips[r] : 1;
         stateCount += states;
         maxMips = std::max(maxMips, states);
-        if (f.imported | f.hasHistory | f.isHistory) // rare: no branch per flag
-            ws.boundary.push_back(r);
     }
     ws.stateOffset[resourceCount] = stateCount;
     ws.maxMips = maxMips;

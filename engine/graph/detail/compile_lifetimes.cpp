@@ -2,69 +2,155 @@
 // flags derived from its accesses, and the first and last pass (in execution order).
 // The same walk over the accesses also collects, per resource, the stages and writes of
 // all its uses (ws.uses), which the memory plan's alias waits need: one walk instead of two.
+//
+// The walk reads validate()'s dense access records in declaration order and folds each
+// into a 32-byte LifetimeState of its resource: first use is a minimum, last use a
+// maximum and the rest are ORs, so the order of the walk does not matter and no update
+// depends on a branch. The 100-byte ResourcePlans are then written once, in resource order.
 #include "graph/detail/access_info.h"
 #include "graph/detail/compile_phases.h"
 
+#include <algorithm>
+
 namespace glint::graph::detail {
+namespace {
+
+// What one access adds to its resource's LifetimeState: accessInfo() of every (pass kind,
+// access, resource kind), each clamped to one "out of range" entry that holds the empty
+// answer, so a lookup is an index without a branch. Filled at static initialization, after
+// the constinit table it copies.
+struct LifetimeInfo {
+    VkPipelineStageFlags2 stages = 0;
+    VkAccessFlags2 writes = 0;
+    uint64_t usage = 0; // as LifetimeState::usage
+};
+struct LifetimeTable {
+    static constexpr std::size_t kKinds = kResourceKindCount + 1;
+    static constexpr std::size_t kAccesses = kAccessCount + 1;
+    LifetimeInfo entries[kPassKindCount + 1][kAccesses * kKinds];
+
+    LifetimeTable() {
+        for (std::size_t p = 0; p <= kPassKindCount; ++p)
+            for (std::size_t a = 0; a < kAccesses; ++a)
+                for (std::size_t r = 0; r < kKinds; ++r) {
+                    const AccessInfo& info = accessInfo(static_cast<Access>(a), static_cast<PassKind>(p),
+                                                        static_cast<ResourceKind>(r));
+                    entries[p][a * kKinds + r] = {info.stage, info.access & kWriteAccessBits,
+                                                  info.imageUsage | uint64_t{info.bufferUsage} << 32};
+                }
+    }
+    const LifetimeInfo* row(PassKind pass) const {
+        return entries[std::min(static_cast<std::size_t>(static_cast<unsigned>(pass)), kPassKindCount)];
+    }
+    // Column of (access, resource kind) in a row.
+    static std::size_t column(Access access, std::size_t kind) {
+        return std::min(static_cast<std::size_t>(access), kAccessCount) * kKinds + kind;
+    }
+    static std::size_t kindColumn(ResourceKind kind) {
+        return std::min(static_cast<std::size_t>(static_cast<unsigned>(kind)), kResourceKindCount);
+    }
+};
+const LifetimeTable kLifetimeTable;
+
+// Per pass, its index in graph.passes (kInvalidId: culled). A forward graph runs its kept
+// passes in declaration order (order()), so the index is a running count of the passes
+// cull() kept, and graph.passes need not be read.
+void indexExecution(const GraphDesc& desc, Workspace& ws, const CompiledGraph& graph) {
+    const std::size_t passCount = desc.passes.size();
+    ws.execIndex.resize(passCount);
+    uint32_t* const execIndex = ws.execIndex.data();
+    if (ws.index.forward) {
+        uint32_t next = 0;
+        for (PassId p = 0; p < passCount; ++p) {
+            const uint32_t keep = !graph.culled[p];
+            execIndex[p] = next | (keep - 1); // kInvalidId when culled, without a branch
+            next += keep;
+        }
+        return;
+    }
+    std::fill(execIndex, execIndex + passCount, kInvalidId);
+    for (uint32_t i = 0; i < graph.passes.size(); ++i)
+        execIndex[graph.passes[i].pass] = i;
+}
+
+} // namespace
 
 void planLifetimes(const GraphDesc& desc, Workspace& ws, CompiledGraph& graph) {
     const GraphIndex& index = ws.index;
     const std::size_t resourceCount = desc.resources.size();
+    const std::size_t passCount = desc.passes.size();
+    indexExecution(desc, ws, graph);
+    ws.lifetimes.assign(resourceCount, LifetimeState{});
+    LifetimeState* const life = ws.lifetimes.data();
+    const ResourceFacts* const facts = ws.facts.data();
+    const uint32_t* const execIndex = ws.execIndex.data();
+    const uint32_t* const passBegin = index.passBegin.data();
+    const AccessRecord* const records = index.accesses.data();
+    for (PassId p = 0; p < passCount; ++p) {
+        const uint32_t at = execIndex[p];
+        if (at == kInvalidId)
+            continue;
+        // The declared kind, not the record's byte: a hand-built kind past 255 would wrap there.
+        const LifetimeInfo* const row = kLifetimeTable.row(desc.passes[p].kind);
+        for (const AccessRecord *a = records + passBegin[p], *end = records + passBegin[p + 1]; a != end;
+             ++a) {
+            const ResourceId r = a->resource;
+            // A texture, else a buffer or a hand-built kind (which gets the empty answer).
+            const std::size_t kind =
+                (a->flags & kAccessTexture) ? 0 : LifetimeTable::kindColumn(facts[r].kind);
+            const LifetimeInfo& info = row[LifetimeTable::column(a->access, kind)];
+            LifetimeState& l = life[r];
+            l.firstUse = std::min(l.firstUse, at);
+            l.endUse = std::max(l.endUse, at + 1);
+            l.usage |= info.usage;
+            l.stages |= info.stages;
+            l.writes |= info.writes;
+        }
+    }
+
     graph.resources.resize(resourceCount);
-    ResourcePlan* plans = graph.resources.data();
-    const ResourceFacts* facts = ws.facts.data();
+    ResourcePlan* const plans = graph.resources.data();
+    ws.uses.resize(resourceCount);
+    StageAccess* const uses = ws.uses.data();
+    ws.boundary.clear();
+    const Extent* const extents = index.extents.data();
+    const uint32_t* const mips = index.mips.data();
     for (ResourceId r = 0; r < resourceCount; ++r) {
         // Field by field rather than `plan = ResourcePlan{}`: aliasedAfter keeps its storage,
         // and the memory plan's fields are written here once instead of twice.
         ResourcePlan& plan = plans[r];
         const ResourceFacts& f = facts[r];
-        plan.used = false;
-        plan.imageUsage = 0;
-        plan.bufferUsage = 0;
-        plan.firstUse = kInvalidId;
-        plan.lastUse = kInvalidId;
+        const LifetimeState& l = life[r];
+        plan.used = l.firstUse != kInvalidId;
+        plan.imageUsage = static_cast<VkImageUsageFlags>(l.usage);
+        plan.bufferUsage = static_cast<VkBufferUsageFlags>(l.usage >> 32);
+        plan.firstUse = l.firstUse;
+        plan.lastUse = l.endUse - 1;
         plan.aliasable = !f.imported && !f.hasHistory && !f.isHistory;
         plan.memoryBlock = kInvalidId;
         plan.memoryOffset = 0;
         plan.memorySize = 0;
         plan.aliasedAfter.clear();
+        uses[r] = {l.stages, l.writes};
         if (f.kind == ResourceKind::Texture) {
             const ResourceDecl& res = desc.resources[r];
-            const ResourceDecl& shape = res.historyOf != kInvalidId ? desc.resources[res.historyOf] : res;
-            plan.extent = index.extents[r];
-            plan.mipLevels = index.mips[r];
+            const ResourceDecl& shape = f.isHistory ? desc.resources[res.historyOf] : res;
+            plan.extent = extents[r];
+            plan.mipLevels = mips[r];
             plan.layers = shape.texture.layers;
         } else {
             plan.extent = Extent{};
             plan.mipLevels = 1;
             plan.layers = 1;
         }
-    }
-    ws.uses.assign(resourceCount, StageAccess{});
-    StageAccess* uses = ws.uses.data();
-    const auto passCount = static_cast<uint32_t>(graph.passes.size());
-    for (uint32_t i = 0; i < passCount; ++i) {
-        const PassDecl& pass = desc.passes[graph.passes[i].pass];
-        const PassKind kind = pass.kind;
-        for (const AccessDecl& a : pass.accesses) {
-            const ResourceId r = a.resource;
-            ResourcePlan& plan = plans[r];
-            const AccessInfo& info = accessInfo(a.access, kind, facts[r].kind);
-            // Passes come in execution order: the first access sets firstUse, each one lastUse.
-            if (!plan.used) {
-                plan.used = true;
-                plan.firstUse = i;
-            }
-            plan.lastUse = i;
-            plan.imageUsage |= info.imageUsage;
-            plan.bufferUsage |= info.bufferUsage;
-            uses[r].stages |= info.stage;
-            uses[r].writes |= info.access & kWriteAccessBits;
-        }
+        // The barrier plan's boundary: states from and to outside the frame. Rare, so one
+        // branch for the three flags.
+        if (f.imported | f.hasHistory | f.isHistory)
+            ws.boundary.push_back(r);
     }
     // The two images of a history pair trade roles, so each needs the other's usage too,
     // plus transfer-dst for the clear that gives the first frame a defined history.
-    for (ResourceId r = 0; r < resourceCount; ++r) {
+    for (const ResourceId r : ws.boundary) {
         if (!facts[r].isHistory)
             continue;
         const ResourceId current = desc.resources[r].historyOf;

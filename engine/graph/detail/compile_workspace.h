@@ -246,6 +246,17 @@ struct MemoryItem {
     uint32_t nextRelease = kInvalidId; // the next item of the same lastUse bucket
 };
 
+// Lifetimes-phase state (compile_lifetimes.cpp): one resource's uses so far, 32 bytes, so the
+// random access per access touches half a cache line instead of a 100-byte ResourcePlan,
+// which is written once per resource at the end.
+struct LifetimeState {
+    VkPipelineStageFlags2 stages = 0;
+    VkAccessFlags2 writes = 0;
+    uint64_t usage = 0;             // image usage flags | buffer usage flags << 32: one OR for both
+    uint32_t firstUse = kInvalidId; // the smallest execution index that touches it
+    uint32_t endUse = 0;            // 1 + the largest one (0: unused, so endUse - 1 is kInvalidId)
+};
+
 struct Workspace {
     GraphIndex index;
     std::vector<ResourceFacts> facts;
@@ -291,9 +302,12 @@ struct Workspace {
     std::vector<PassId> readProducer;
     std::vector<std::pair<uint32_t, PassId>> readOverflow;
     std::vector<PendingStore> pendingStores;
-    std::vector<ResourceId> boundary;      // imported or history: states from outside the frame
+    std::vector<ResourceId> boundary;      // imported or history (listed by planLifetimes)
     std::vector<SubresourceUse> imageUses; // sized to the largest pass so far, never shrunk
     std::vector<std::pair<ResourceId, MergedUse>> bufferUses;
+    // lifetimes (compile_lifetimes.cpp)
+    std::vector<uint32_t> execIndex;      // per pass: its index in CompiledGraph::passes; kInvalidId: culled
+    std::vector<LifetimeState> lifetimes; // per resource
     // memory (uses: filled by planLifetimes)
     std::vector<MemoryItem> items;       // transient resources by first use, ties in declaration order
     std::vector<uint32_t> firstUseStart; // counting sort: first item of each first-use pass
