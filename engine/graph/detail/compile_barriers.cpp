@@ -111,13 +111,18 @@ inline const AccessInfo& infoOf(InfoPointers::PassRow row, Access access, Resour
     return *row[static_cast<uint8_t>(access)][r];
 }
 
-// The flat per-state arrays, as raw pointers loaded once per compile: vector members
-// would be reloaded after every store the compiler cannot prove unrelated.
+// The flat per-state arrays and validate()'s records, as raw pointers loaded once per
+// compile: vector members would be reloaded after every store the compiler cannot prove
+// unrelated.
 struct Flat {
     const ResourceFacts* facts;
     const uint32_t* offsets; // first state of each resource
     SyncState* states;
     PassId* readProducer;
+    const AccessRecord* records;
+    const uint32_t* passBegin;
+    const uint32_t* contentBegin; // per version slot, into content
+    const PassId* content;
     uint32_t maxMips; // of any texture: bounds the uses one access adds
 };
 
@@ -177,23 +182,24 @@ inline void markRead(PassId* readProducer, std::vector<std::pair<uint32_t, PassI
     overflow.push_back({state, producer});
 }
 
-// Load op, layout and extent of an attachment; its store op unless it waits for the
-// content marks (then a PendingStore).
-void addAttachment(const AccessDecl& a, const AccessInfo& info, uint32_t passIndex, Workspace& ws,
-                   CompiledGraph& graph) {
+// Load op, layout and extent of an attachment (a texture: validation allows no other); its
+// store op unless it waits for the content marks (then a PendingStore). `decl` is read
+// only for a clear value.
+void addAttachment(const AccessRecord& a, const AccessDecl& decl, const AccessInfo& info, uint32_t passIndex,
+                   const Flat& flat, Workspace& ws, CompiledGraph& graph) {
     PassPlan& passPlan = graph.passes[passIndex];
-    const ResourceFacts& res = ws.facts[a.resource];
+    const ResourceFacts& res = flat.facts[a.resource];
     AttachmentPlan att;
     att.resource = a.resource;
-    att.mip = a.range.baseMip;
+    att.mip = a.mipBegin; // the declared base mip
     att.depth = a.access != Access::ColorAttachment;
     att.layout = info.layout;
     // Per mip: at version > 0 the mip may still hold nothing (only other mips written).
     const bool hasContent =
-        versionContent(ws.index, a.resource, a.version)[att.mip] != kInvalidId || res.initialContent;
-    if (a.clear) {
+        flat.content[flat.contentBegin[a.slot] + att.mip] != kInvalidId || res.initialContent;
+    if (a.flags & kAccessClear) {
         att.load = VK_ATTACHMENT_LOAD_OP_CLEAR;
-        att.clear = *a.clear;
+        att.clear = *decl.clear;
     } else {
         att.load = hasContent ? VK_ATTACHMENT_LOAD_OP_LOAD : VK_ATTACHMENT_LOAD_OP_DONT_CARE;
     }
@@ -205,15 +211,35 @@ void addAttachment(const AccessDecl& a, const AccessInfo& info, uint32_t passInd
         att.store = VK_ATTACHMENT_STORE_OP_STORE;
     } else {
         att.store = VK_ATTACHMENT_STORE_OP_DONT_CARE;
-        const uint32_t state = ws.stateOffset[a.resource] + att.mip;
+        const uint32_t state = flat.offsets[a.resource] + att.mip;
         ws.pendingStores.push_back(
             {passIndex, static_cast<uint32_t>(passPlan.attachments.size()), state, passPlan.pass});
-        if (ws.readProducer[state] == kUnwatched)
-            ws.readProducer[state] = kNothingRead;
+        if (flat.readProducer[state] == kUnwatched)
+            flat.readProducer[state] = kNothingRead;
     }
     const Extent& e = graph.resources[a.resource].extent;
     passPlan.renderExtent = {std::max(1u, e.width >> att.mip), std::max(1u, e.height >> att.mip)};
     passPlan.attachments.push_back(att);
+}
+
+// An access to a resource of a hand-built kind (neither texture nor buffer): the texture
+// path as it was written for AccessDecl, whose mip range the records resolve differently
+// for a non-texture. Only a hand-built GraphDesc gets here.
+void addOtherKindUses(const AccessDecl& a, const AccessInfo& info, PassId p, const Flat& flat, Workspace& ws,
+                      PassUses& uses) {
+    const ResourceId r = a.resource;
+    const uint32_t first = flat.offsets[r];
+    const uint32_t mips = flat.offsets[r + 1] - first;
+    const uint32_t base = mips == 1 && a.range.mipCount != 0 ? 0 : a.range.baseMip;
+    const uint32_t end = mips == 1 && a.range.mipCount != 0 ? 1 : mipEnd(a, mips);
+    for (uint32_t m = base; m < end; ++m)
+        uses.add(first + m, r, info);
+    if (!needsContent(a))
+        return;
+    const PassId* content = versionContent(ws.index, r, a.version);
+    for (uint32_t m = base; m < end; ++m)
+        if (flat.readProducer[first + m] != kUnwatched && content[m] != kInvalidId && content[m] != p)
+            markRead(flat.readProducer, ws.readOverflow, first + m, content[m]);
 }
 
 // One pass: merge its accesses per subresource (one pass, one state change), mark the
@@ -221,55 +247,56 @@ void addAttachment(const AccessDecl& a, const AccessInfo& info, uint32_t passInd
 void planPass(const GraphDesc& desc, uint32_t passIndex, const Flat& flat, Workspace& ws,
               CompiledGraph& graph) {
     const PassId p = graph.passes[passIndex].pass;
+    // The declared kind, not the record's byte: a hand-built kind past 255 would wrap there.
     const PassDecl& pass = desc.passes[p];
     const PassKind passKind = pass.kind;
     const InfoPointers::PassRow infos = kInfoPointers.row(passKind);
-    PassUses uses(ws, pass.accesses.size() * flat.maxMips);
+    const AccessRecord* const first = flat.records + flat.passBegin[p];
+    const AccessRecord* const end = flat.records + flat.passBegin[p + 1];
+    PassUses uses(ws, static_cast<std::size_t>(end - first) * flat.maxMips);
     auto& bufferUses = ws.bufferUses;
     bufferUses.clear();
-    for (const AccessDecl& a : pass.accesses) {
-        const ResourceId r = a.resource;
-        const ResourceKind kind = flat.facts[r].kind;
-        const AccessInfo& info = infoOf(infos, a.access, kind);
-        if (kind == ResourceKind::Buffer) {
+    uint8_t passFlags = 0; // of its texture accesses
+    for (const AccessRecord* a = first; a != end; ++a) {
+        const ResourceId r = a->resource;
+        if (!(a->flags & kAccessTexture)) {
+            const ResourceKind kind = flat.facts[r].kind;
+            const AccessInfo& info = infoOf(infos, a->access, kind);
+            if (kind != ResourceKind::Buffer) {
+                addOtherKindUses(pass.accesses[a - first], info, p, flat, ws, uses);
+                continue;
+            }
             Use& u = findOrAddBuffer(bufferUses, r);
             u.stage |= info.stage;
             u.access |= info.access;
             u.write |= info.write;
             continue;
         }
-        const uint32_t first = flat.offsets[r];
-        const uint32_t mips = flat.offsets[r + 1] - first;
+        const AccessInfo& info = *infos[static_cast<uint8_t>(a->access)][0];
+        passFlags |= a->flags;
+        const uint32_t base = flat.offsets[r];
         // A write is stored only if some reader, of any version, sees it (not only the
         // next version): every read of a watched mip marks whose content it sees. The
         // edges order each mip's producer before its readers, so a mip is watched before
-        // any read that can matter to it.
-        if (mips == 1 && a.range.mipCount != 0) { // most textures: mip 0 (validated), no loops
-            uses.add(first, r, info);
-            if (flat.readProducer[first] != kUnwatched && needsContent(a)) {
-                const PassId producer = versionContent(ws.index, r, a.version)[0];
+        // any read that can matter to it. Few mips are watched, so the watch is tested
+        // first: one rarely taken branch per mip instead of one on the access kind.
+        const bool needs = (a->flags & kAccessNeedsContent) != 0;
+        for (uint32_t m = a->mipBegin; m < a->mipEnd; ++m) {
+            const uint32_t state = base + m;
+            uses.add(state, r, info);
+            if ((flat.readProducer[state] != kUnwatched) & needs) {
+                const PassId producer = flat.content[flat.contentBegin[a->slot] + m];
                 if (producer != kInvalidId && producer != p)
-                    markRead(flat.readProducer, ws.readOverflow, first, producer);
-            }
-        } else {
-            const uint32_t base = a.range.baseMip;
-            const uint32_t end = mipEnd(a, mips);
-            for (uint32_t m = base; m < end; ++m)
-                uses.add(first + m, r, info);
-            if (needsContent(a)) {
-                const PassId* content = versionContent(ws.index, r, a.version);
-                for (uint32_t m = base; m < end; ++m)
-                    if (flat.readProducer[first + m] != kUnwatched && content[m] != kInvalidId &&
-                        content[m] != p)
-                        markRead(flat.readProducer, ws.readOverflow, first + m, content[m]);
+                    markRead(flat.readProducer, ws.readOverflow, state, producer);
             }
         }
     }
     // Attachments: validation allows them in graphics passes only.
-    if (passKind == PassKind::Graphics)
-        for (const AccessDecl& a : pass.accesses)
-            if (isAttachment(a.access))
-                addAttachment(a, infoOf(infos, a.access, flat.facts[a.resource].kind), passIndex, ws, graph);
+    if ((passFlags & kAccessAttachment) && passKind == PassKind::Graphics)
+        for (const AccessRecord* a = first; a != end; ++a)
+            if (a->flags & kAccessAttachment)
+                addAttachment(*a, pass.accesses[a - first], *infos[static_cast<uint8_t>(a->access)][0],
+                              passIndex, flat, ws, graph);
     uses.sort();
     BarrierBatch& barriers = graph.passes[passIndex].barriers;
     // Only a barrier of the same resource can merge with the one before it: most skip
@@ -328,8 +355,10 @@ void planBarriers(const GraphDesc& desc, Workspace& ws, CompiledGraph& graph) {
     initialBarrierStates(desc, ws);
     ws.readOverflow.clear();
     ws.pendingStores.clear();
-    const Flat flat{ws.facts.data(), ws.stateOffset.data(), ws.states.data(), ws.readProducer.data(),
-                    ws.maxMips};
+    const GraphIndex& index = ws.index;
+    const Flat flat{ws.facts.data(),           ws.stateOffset.data(), ws.states.data(),
+                    ws.readProducer.data(),    index.accesses.data(), index.passBegin.data(),
+                    index.contentBegin.data(), index.content.data(),  ws.maxMips};
     const auto passCount = static_cast<uint32_t>(graph.passes.size());
     for (uint32_t i = 0; i < passCount; ++i)
         planPass(desc, i, flat, ws, graph);
