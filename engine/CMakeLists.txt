@@ -33,6 +33,7 @@ add_library(glint_engine
   graph/blackboard.cpp
   graph/detail/compile_barriers.cpp
   graph/detail/compile_barrier_boundary.cpp
+  graph/detail/compile_barrier_single_use.cpp
   graph/detail/compile_cull_order.cpp
   graph/detail/compile_edges.cpp
   graph/detail/compile_lifetimes.cpp

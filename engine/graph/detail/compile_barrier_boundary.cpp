@@ -9,8 +9,6 @@
 
 namespace glint::graph::detail {
 
-using Use = MergedUse;
-
 // Offsets and initial states: every resource starts unknown (UNDEFINED, nothing pending)
 // except the boundary ones (ws.boundary, listed by planLifetimes), whose declarations say
 // what the frame finds.

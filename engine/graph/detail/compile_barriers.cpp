@@ -9,7 +9,8 @@
 // store waits on mark whose content they see, and those store ops are settled after the
 // walk. Resources whose state comes from outside the frame (imports, history) are listed
 // once, so the set-up and the final barriers (compile_barrier_boundary.cpp) never visit
-// the rest.
+// the rest. A pass that names each resource once needs no merging and takes a shorter
+// path (compile_barrier_single_use.cpp).
 #include "graph/detail/access_info.h"
 #include "graph/detail/barrier_state.h"
 #include "graph/detail/compile_phases.h"
@@ -17,114 +18,10 @@
 #include <algorithm>
 
 namespace glint::graph::detail {
-namespace {
 
-using Use = MergedUse;
-
-// Whether `use` needs a barrier; if so, its masks and layouts go into `b`. Updates the
-// state as if the use happened.
-inline bool transition(SyncState& s, const Use& use, ImageBarrier& b) {
-    const bool layoutChange = s.layout != use.layout;
-    b.oldLayout = s.layout;
-    b.newLayout = use.layout;
-    b.dstStage = use.stage;
-    b.dstAccess = use.access;
-    // Chain through earlier barriers (a layout transition may have been the last write).
-    b.srcStage = s.writeStage | s.readStages;
-    b.srcAccess = s.writeAccess;
-    if (!use.write && !layoutChange) {
-        const bool covered =
-            (s.readStages & use.stage) == use.stage && (s.readAccess & use.access) == use.access;
-        const bool pending = s.writeStage != VK_PIPELINE_STAGE_2_NONE || s.writeAccess != VK_ACCESS_2_NONE;
-        s.readStages |= use.stage;
-        s.readAccess |= use.access;
-        return !covered && pending;
-    }
-    s.layout = use.layout;
-    if (use.write) {
-        s.writeStage = use.stage;
-        s.writeAccess = use.access & kWriteAccessBits;
-        s.readStages = VK_PIPELINE_STAGE_2_NONE;
-        s.readAccess = VK_ACCESS_2_NONE;
-    } else {
-        // A layout transition is a write, ordered before this barrier's destination stages
-        // only: a later read in the same layout at another stage must wait for it, so
-        // those stages join the pending write (which chains to the transition).
-        s.writeStage |= use.stage;
-        s.readStages = use.stage;
-        s.readAccess = use.access;
-    }
-    return true;
-}
-
-inline bool bufferTransition(SyncState& s, const Use& use, BufferBarrier& b) {
-    b.dstStage = use.stage;
-    b.dstAccess = use.access;
-    b.srcStage = s.writeStage | s.readStages;
-    b.srcAccess = s.writeAccess;
-    if (!use.write) {
-        const bool covered =
-            (s.readStages & use.stage) == use.stage && (s.readAccess & use.access) == use.access;
-        const bool pending = s.writeStage != VK_PIPELINE_STAGE_2_NONE;
-        s.readStages |= use.stage;
-        s.readAccess |= use.access;
-        return !covered && pending;
-    }
-    const bool hazard = s.writeStage != VK_PIPELINE_STAGE_2_NONE || s.readStages != VK_PIPELINE_STAGE_2_NONE;
-    s.writeStage = use.stage;
-    s.writeAccess = use.access & kWriteAccessBits;
-    s.readStages = VK_PIPELINE_STAGE_2_NONE;
-    s.readAccess = VK_ACCESS_2_NONE;
-    return hazard;
-}
-
-// accessInfo() of every (pass kind, access byte, resource kind), as pointers into its
-// table: an Access is one byte, so only the resource kind needs a range check here, and
-// the pass kind's row is picked once per pass. Filled at static initialization, after
-// the constinit table it points into.
-struct InfoPointers {
-    static constexpr std::size_t kAccessBytes = 256;
-    // [pass kind, or kPassKindCount for one out of range][access][resource kind]
-    const AccessInfo* entries[kPassKindCount + 1][kAccessBytes][kResourceKindCount];
-
-    InfoPointers() {
-        for (std::size_t p = 0; p <= kPassKindCount; ++p)
-            for (std::size_t a = 0; a < kAccessBytes; ++a)
-                for (std::size_t r = 0; r < kResourceKindCount; ++r)
-                    entries[p][a][r] = &accessInfo(static_cast<Access>(a), static_cast<PassKind>(p),
-                                                   static_cast<ResourceKind>(r));
-    }
-    using PassRow = const AccessInfo* const (*)[kResourceKindCount];
-    PassRow row(PassKind pass) const {
-        const auto p = static_cast<std::size_t>(pass);
-        return entries[p < kPassKindCount ? p : kPassKindCount];
-    }
-};
-static_assert(sizeof(Access) == 1);
 const InfoPointers kInfoPointers;
 
-// accessInfo(access, pass kind of `row`, resource).
-inline const AccessInfo& infoOf(InfoPointers::PassRow row, Access access, ResourceKind resource) {
-    const auto r = static_cast<std::size_t>(resource);
-    if (r >= kResourceKindCount)
-        return accessInfo(access, PassKind::Graphics, resource); // the empty answer
-    return *row[static_cast<uint8_t>(access)][r];
-}
-
-// The flat per-state arrays and validate()'s records, as raw pointers loaded once per
-// compile: vector members would be reloaded after every store the compiler cannot prove
-// unrelated.
-struct Flat {
-    const ResourceFacts* facts;
-    const uint32_t* offsets; // first state of each resource
-    SyncState* states;
-    PassId* readProducer;
-    const AccessRecord* records;
-    const uint32_t* passBegin;
-    const uint32_t* contentBegin; // per version slot, into content
-    const PassId* content;
-    uint32_t maxMips; // of any texture: bounds the uses one access adds
-};
+namespace {
 
 // One pass's texture uses, in access order until sorted, in storage sized for the pass
 // up front, so appending is a plain store.
@@ -163,23 +60,6 @@ Use& findOrAddBuffer(std::vector<std::pair<ResourceId, Use>>& uses, ResourceId r
             return u;
     uses.push_back({resource, Use{}});
     return uses.back().second;
-}
-
-// A kept pass reads `producer`'s content of the mip behind `state`.
-inline void markRead(PassId* readProducer, std::vector<std::pair<uint32_t, PassId>>& overflow, uint32_t state,
-                     PassId producer) {
-    PassId& seen = readProducer[state];
-    if (seen == producer)
-        return;
-    if (seen == kNothingRead) {
-        seen = producer;
-        return;
-    }
-    if (seen != kSeveralProducers) {
-        overflow.push_back({state, seen});
-        seen = kSeveralProducers;
-    }
-    overflow.push_back({state, producer});
 }
 
 // Load op, layout and extent of an attachment (a texture: validation allows no other); its
@@ -291,12 +171,8 @@ void planPass(const GraphDesc& desc, uint32_t passIndex, const Flat& flat, Works
             }
         }
     }
-    // Attachments: validation allows them in graphics passes only.
     if ((passFlags & kAccessAttachment) && passKind == PassKind::Graphics)
-        for (const AccessRecord* a = first; a != end; ++a)
-            if (a->flags & kAccessAttachment)
-                addAttachment(*a, pass.accesses[a - first], *infos[static_cast<uint8_t>(a->access)][0],
-                              passIndex, flat, ws, graph);
+        addAttachments(pass, infos, first, end, passIndex, flat, ws, graph);
     uses.sort();
     BarrierBatch& barriers = graph.passes[passIndex].barriers;
     // Only a barrier of the same resource can merge with the one before it: most skip
@@ -351,6 +227,16 @@ void settleStores(Workspace& ws, CompiledGraph& graph) {
 
 } // namespace
 
+// Attachments of a graphics pass, in access order (validation allows them there only).
+void addAttachments(const PassDecl& pass, InfoPointers::PassRow infos, const AccessRecord* first,
+                    const AccessRecord* end, uint32_t passIndex, const Flat& flat, Workspace& ws,
+                    CompiledGraph& graph) {
+    for (const AccessRecord* a = first; a != end; ++a)
+        if (a->flags & kAccessAttachment)
+            addAttachment(*a, pass.accesses[a - first], *infos[static_cast<uint8_t>(a->access)][0], passIndex,
+                          flat, ws, graph);
+}
+
 void planBarriers(const GraphDesc& desc, Workspace& ws, CompiledGraph& graph) {
     initialBarrierStates(desc, ws);
     ws.readOverflow.clear();
@@ -360,8 +246,17 @@ void planBarriers(const GraphDesc& desc, Workspace& ws, CompiledGraph& graph) {
                     ws.readProducer.data(),    index.accesses.data(), index.passBegin.data(),
                     index.contentBegin.data(), index.content.data(),  ws.maxMips};
     const auto passCount = static_cast<uint32_t>(graph.passes.size());
-    for (uint32_t i = 0; i < passCount; ++i)
-        planPass(desc, i, flat, ws, graph);
+    const uint8_t* const singleUse = ws.singleUse.data();
+    for (uint32_t i = 0; i < passCount; ++i) {
+        const PassId p = graph.passes[i].pass;
+        // The declared kind, not the record's byte: a hand-built kind past 255 would wrap there.
+        const PassDecl& pass = desc.passes[p];
+        // order() leaves every pass's barriers empty; the single-use path relies on it.
+        if (singleUse[p] && graph.passes[i].barriers.images.empty())
+            planSingleUsePass(pass, kInfoPointers.row(pass.kind), i, flat, ws, graph);
+        else
+            planPass(desc, i, flat, ws, graph);
+    }
     settleStores(ws, graph);
     planFinalBarriers(desc, ws, graph);
 }

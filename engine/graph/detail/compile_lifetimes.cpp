@@ -7,6 +7,8 @@
 // into a 32-byte LifetimeState of its resource: first use is a minimum, last use a
 // maximum and the rest are ORs, so the order of the walk does not matter and no update
 // depends on a branch. The 100-byte ResourcePlans are then written once, in resource order.
+// On the way it notes the passes that touch each resource once (ws.singleUse), which the
+// barrier plan takes in access order without sorting.
 #include "graph/detail/access_info.h"
 #include "graph/detail/compile_phases.h"
 
@@ -86,10 +88,15 @@ void planLifetimes(const GraphDesc& desc, Workspace& ws, CompiledGraph& graph) {
     const uint32_t* const execIndex = ws.execIndex.data();
     const uint32_t* const passBegin = index.passBegin.data();
     const AccessRecord* const records = index.accesses.data();
+    ws.singleUse.resize(passCount);
+    uint8_t* const singleUse = ws.singleUse.data();
     for (PassId p = 0; p < passCount; ++p) {
         const uint32_t at = execIndex[p];
         if (at == kInvalidId)
             continue;
+        // Whether some resource comes twice in the pass (its last use is this pass already:
+        // only this pass has execution index `at`), or is of a hand-built kind.
+        bool repeats = false;
         // The declared kind, not the record's byte: a hand-built kind past 255 would wrap there.
         const LifetimeInfo* const row = kLifetimeTable.row(desc.passes[p].kind);
         for (const AccessRecord *a = records + passBegin[p], *end = records + passBegin[p + 1]; a != end;
@@ -100,12 +107,14 @@ void planLifetimes(const GraphDesc& desc, Workspace& ws, CompiledGraph& graph) {
                 (a->flags & kAccessTexture) ? 0 : LifetimeTable::kindColumn(facts[r].kind);
             const LifetimeInfo& info = row[LifetimeTable::column(a->access, kind)];
             LifetimeState& l = life[r];
+            repeats |= (l.endUse == at + 1) | (kind > 1);
             l.firstUse = std::min(l.firstUse, at);
             l.endUse = std::max(l.endUse, at + 1);
             l.usage |= info.usage;
             l.stages |= info.stages;
             l.writes |= info.writes;
         }
+        singleUse[p] = !repeats;
     }
 
     graph.resources.resize(resourceCount);

@@ -308,6 +308,9 @@ struct Workspace {
     // lifetimes (compile_lifetimes.cpp)
     std::vector<uint32_t> execIndex;      // per pass: its index in CompiledGraph::passes; kInvalidId: culled
     std::vector<LifetimeState> lifetimes; // per resource
+    // Per kept pass (by PassId): 1 if it names each resource once, every one a texture or a
+    // buffer; the barrier plan then needs no merging of equal subresources.
+    std::vector<uint8_t> singleUse;
     // memory (uses: filled by planLifetimes)
     std::vector<MemoryItem> items;       // transient resources by first use, ties in declaration order
     std::vector<uint32_t> firstUseStart; // counting sort: first item of each first-use pass

@@ -1,0 +1,68 @@
+// Phase 5, the barrier plan's path for a pass that names each resource once (most passes;
+// planLifetimes marks them in ws.singleUse): every subresource has one use, so nothing
+// merges and the states are independent. The uses are applied in access order, without
+// collecting and sorting them as compile_barriers.cpp does, and only the barriers that
+// come out are put in the (resource, mip) order the general path emits: fewer, and mostly
+// in order already. The outputs are the general path's.
+#include "graph/detail/barrier_state.h"
+
+namespace glint::graph::detail {
+
+void planSingleUsePass(const PassDecl& pass, InfoPointers::PassRow infos, uint32_t passIndex,
+                       const Flat& flat, Workspace& ws, CompiledGraph& graph) {
+    const PassId p = graph.passes[passIndex].pass;
+    const AccessRecord* const first = flat.records + flat.passBegin[p];
+    const AccessRecord* const end = flat.records + flat.passBegin[p + 1];
+    BarrierBatch& barriers = graph.passes[passIndex].barriers;
+    std::vector<ImageBarrier>& images = barriers.images;
+    uint8_t passFlags = 0; // of its texture accesses
+    for (const AccessRecord* a = first; a != end; ++a) {
+        const ResourceId r = a->resource;
+        if (!(a->flags & kAccessTexture)) { // a buffer: a single-use pass has no other kind
+            const AccessInfo& info = infoOf(infos, a->access, ResourceKind::Buffer);
+            BufferBarrier b;
+            if (bufferTransition(flat.states[flat.offsets[r]], {info.stage, info.access, {}, info.write},
+                                 b)) {
+                b.resource = r;
+                barriers.buffers.push_back(b);
+            }
+            continue;
+        }
+        const AccessInfo& info = *infos[static_cast<uint8_t>(a->access)][0];
+        passFlags |= a->flags;
+        const uint32_t base = flat.offsets[r];
+        const bool needs = (a->flags & kAccessNeedsContent) != 0;
+        for (uint32_t m = a->mipBegin; m < a->mipEnd; ++m) {
+            const uint32_t state = base + m;
+            if ((flat.readProducer[state] != kUnwatched) & needs) { // as in planPass
+                const PassId producer = flat.content[flat.contentBegin[a->slot] + m];
+                if (producer != kInvalidId && producer != p)
+                    markRead(flat.readProducer, ws.readOverflow, state, producer);
+            }
+            ImageBarrier b;
+            if (transition(flat.states[state], {info.stage, info.access, info.layout, info.write}, b)) {
+                b.resource = r;
+                b.baseMip = m;
+                // The mips of one access come in order: merge as the general path does.
+                if (!images.empty() && images.back().resource == r)
+                    appendMerged(images, b);
+                else
+                    images.push_back(b);
+            }
+        }
+    }
+    if ((passFlags & kAccessAttachment) && pass.kind == PassKind::Graphics)
+        addAttachments(pass, infos, first, end, passIndex, flat, ws, graph);
+    // Insertion sort by (resource, mip): distinct keys, so stable or not is the same.
+    for (std::size_t i = 1; i < images.size(); ++i) {
+        const ImageBarrier b = images[i];
+        std::size_t j = i;
+        for (; j > 0 && (images[j - 1].resource > b.resource ||
+                         (images[j - 1].resource == b.resource && images[j - 1].baseMip > b.baseMip));
+             --j)
+            images[j] = images[j - 1];
+        images[j] = b;
+    }
+}
+
+} // namespace glint::graph::detail
