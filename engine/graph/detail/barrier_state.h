@@ -162,8 +162,8 @@ void addAttachments(const PassDecl& pass, InfoPointers::PassRow infos, const Acc
 void planSingleUsePass(const PassDecl& pass, InfoPointers::PassRow infos, uint32_t passIndex,
                        const Flat& flat, Workspace& ws, CompiledGraph& graph);
 
-// States and their ranges for a new compile, readProducer all kUnwatched; the boundary
-// list (imports and history) is planLifetimes'.
+// States for a new compile, readProducer all kUnwatched; their ranges and the boundary
+// list (imports and history) are planLifetimes'.
 void initialBarrierStates(const GraphDesc& desc, Workspace& ws);
 // The final barriers, from the states the walk over the passes left.
 void planFinalBarriers(const GraphDesc& desc, Workspace& ws, CompiledGraph& graph);

@@ -9,26 +9,11 @@
 
 namespace glint::graph::detail {
 
-// Offsets and initial states: every resource starts unknown (UNDEFINED, nothing pending)
-// except the boundary ones (ws.boundary, listed by planLifetimes), whose declarations say
-// what the frame finds.
+// Initial states: every resource starts unknown (UNDEFINED, nothing pending) except the
+// boundary ones, whose declarations say what the frame finds. planLifetimes laid out the
+// states (ws.stateOffset, ws.maxMips) and listed the boundary resources (ws.boundary).
 void initialBarrierStates(const GraphDesc& desc, Workspace& ws) {
-    const std::size_t resourceCount = desc.resources.size();
-    ws.stateOffset.resize(resourceCount + 1);
-    uint32_t stateCount = 0;
-    uint32_t maxMips = 1;
-    const ResourceFacts* facts = ws.facts.data();
-    const uint32_t* mips = ws.index.mips.data();
-    uint32_t* offsets = ws.stateOffset.data();
-    for (ResourceId r = 0; r < resourceCount; ++r) {
-        const ResourceFacts& f = facts[r];
-        offsets[r] = stateCount;
-        const uint32_t states = f.kind == ResourceKind::Texture ? mips[r] : 1;
-        stateCount += states;
-        maxMips = std::max(maxMips, states);
-    }
-    ws.stateOffset[resourceCount] = stateCount;
-    ws.maxMips = maxMips;
+    const uint32_t stateCount = ws.stateOffset[desc.resources.size()];
     ws.states.assign(stateCount, SyncState{});
     ws.readProducer.assign(stateCount, kUnwatched);
     for (const ResourceId r : ws.boundary) {

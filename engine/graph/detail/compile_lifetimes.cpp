@@ -8,7 +8,8 @@
 // maximum and the rest are ORs, so the order of the walk does not matter and no update
 // depends on a branch. The 100-byte ResourcePlans are then written once, in resource order.
 // On the way it notes the passes that touch each resource once (ws.singleUse), which the
-// barrier plan takes in access order without sorting.
+// barrier plan takes in access order without sorting, and lays out the barrier plan's
+// per-resource lists (its states, the boundary resources): the same loop reads those facts.
 #include "graph/detail/access_info.h"
 #include "graph/detail/compile_phases.h"
 
@@ -124,6 +125,12 @@ void planLifetimes(const GraphDesc& desc, Workspace& ws, CompiledGraph& graph) {
     ws.boundary.clear();
     const Extent* const extents = index.extents.data();
     const uint32_t* const mips = index.mips.data();
+    // The barrier plan's state layout comes out of the same loop: one state per mip of a
+    // texture (plan.mipLevels), one per buffer, resource after resource.
+    ws.stateOffset.resize(resourceCount + 1);
+    uint32_t* const offsets = ws.stateOffset.data();
+    uint32_t stateCount = 0;
+    uint32_t maxMips = 1;
     for (ResourceId r = 0; r < resourceCount; ++r) {
         // Field by field rather than `plan = ResourcePlan{}`: aliasedAfter keeps its storage,
         // and the memory plan's fields are written here once instead of twice.
@@ -135,7 +142,7 @@ void planLifetimes(const GraphDesc& desc, Workspace& ws, CompiledGraph& graph) {
         plan.bufferUsage = static_cast<VkBufferUsageFlags>(l.usage >> 32);
         plan.firstUse = l.firstUse;
         plan.lastUse = l.endUse - 1;
-        plan.aliasable = !f.imported && !f.hasHistory && !f.isHistory;
+        plan.aliasable = !(f.imported | f.hasHistory | f.isHistory);
         plan.memoryBlock = kInvalidId;
         plan.memoryOffset = 0;
         plan.memorySize = 0;
@@ -152,11 +159,16 @@ void planLifetimes(const GraphDesc& desc, Workspace& ws, CompiledGraph& graph) {
             plan.mipLevels = 1;
             plan.layers = 1;
         }
+        offsets[r] = stateCount;
+        stateCount += plan.mipLevels;
+        maxMips = std::max(maxMips, plan.mipLevels);
         // The barrier plan's boundary: states from and to outside the frame. Rare, so one
         // branch for the three flags.
         if (f.imported | f.hasHistory | f.isHistory)
             ws.boundary.push_back(r);
     }
+    offsets[resourceCount] = stateCount;
+    ws.maxMips = maxMips;
     // The two images of a history pair trade roles, so each needs the other's usage too,
     // plus transfer-dst for the clear that gives the first frame a defined history.
     for (const ResourceId r : ws.boundary) {

@@ -293,7 +293,8 @@ struct Workspace {
     std::vector<PassId> work;
     std::vector<uint8_t> kept;
     EdgeLists orderEdges; // only when !index.forward
-    // barriers: one state per buffer, one per mip of a texture, flat (offsets per resource)
+    // barriers: one state per buffer, one per mip of a texture, flat (offsets per resource,
+    // laid out by planLifetimes)
     std::vector<uint32_t> stateOffset;
     std::vector<SyncState> states;
     uint32_t maxMips = 1; // states of the largest resource
