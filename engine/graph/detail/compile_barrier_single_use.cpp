@@ -16,6 +16,10 @@ void planSingleUsePass(const PassDecl& pass, InfoPointers::PassRow infos, uint32
     BarrierBatch& barriers = graph.passes[passIndex].barriers;
     std::vector<ImageBarrier>& images = barriers.images;
     uint8_t passFlags = 0; // of its texture accesses
+    // Whether the barriers come out in (resource, mip) order already (1 + that pair's key
+    // of the last one): then the sort below, whose loops are mispredicted, is skipped.
+    uint64_t lastKey = 0;
+    bool inOrder = true;
     for (const AccessRecord* a = first; a != end; ++a) {
         const ResourceId r = a->resource;
         if (!(a->flags & kAccessTexture)) { // a buffer: a single-use pass has no other kind
@@ -48,11 +52,16 @@ void planSingleUsePass(const PassDecl& pass, InfoPointers::PassRow infos, uint32
                     appendMerged(images, b);
                 else
                     images.push_back(b);
+                const uint64_t key = (uint64_t{r} << 32 | m) + 1;
+                inOrder &= key > lastKey;
+                lastKey = key;
             }
         }
     }
     if ((passFlags & kAccessAttachment) && pass.kind == PassKind::Graphics)
         addAttachments(pass, infos, first, end, passIndex, flat, ws, graph);
+    if (inOrder)
+        return;
     // Insertion sort by (resource, mip): distinct keys, so stable or not is the same.
     for (std::size_t i = 1; i < images.size(); ++i) {
         const ImageBarrier b = images[i];
