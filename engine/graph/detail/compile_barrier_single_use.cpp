@@ -20,6 +20,7 @@ void planSingleUsePass(const PassDecl& pass, InfoPointers::PassRow infos, uint32
     // of the last one): then the sort below, whose loops are mispredicted, is skipped.
     uint64_t lastKey = 0;
     bool inOrder = true;
+    ResourceId lastResource = kInvalidId; // of the last barrier; order() left `images` empty
     for (const AccessRecord* a = first; a != end; ++a) {
         const ResourceId r = a->resource;
         if (!(a->flags & kAccessTexture)) { // a buffer: a single-use pass has no other kind
@@ -48,10 +49,13 @@ void planSingleUsePass(const PassDecl& pass, InfoPointers::PassRow infos, uint32
                 b.resource = r;
                 b.baseMip = m;
                 // The mips of one access come in order: merge as the general path does.
-                if (!images.empty() && images.back().resource == r)
+                // (Tested on a register, not images.empty(): the first barrier of a pass
+                // would make that test a mispredicted branch.)
+                if (r == lastResource)
                     appendMerged(images, b);
                 else
                     images.push_back(b);
+                lastResource = r;
                 const uint64_t key = (uint64_t{r} << 32 | m) + 1;
                 inOrder &= key > lastKey;
                 lastKey = key;
