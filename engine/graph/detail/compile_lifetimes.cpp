@@ -14,6 +14,7 @@
 #include "graph/detail/compile_phases.h"
 
 #include <algorithm>
+#include <utility>
 
 namespace glint::graph::detail {
 namespace {
@@ -83,7 +84,13 @@ void planLifetimes(const GraphDesc& desc, Workspace& ws, CompiledGraph& graph) {
     const std::size_t resourceCount = desc.resources.size();
     const std::size_t passCount = desc.passes.size();
     indexExecution(desc, ws, graph);
-    ws.lifetimes.assign(resourceCount, LifetimeState{});
+    // The per-resource loop below leaves every state as new for the next compile, so the
+    // states are reset here only after a compile that stopped between the two loops.
+    if (!ws.lifetimesClean)
+        ws.lifetimes.assign(resourceCount, LifetimeState{});
+    else
+        ws.lifetimes.resize(resourceCount);
+    ws.lifetimesClean = false;
     LifetimeState* const life = ws.lifetimes.data();
     const ResourceFacts* const facts = ws.facts.data();
     const uint32_t* const execIndex = ws.execIndex.data();
@@ -136,7 +143,7 @@ void planLifetimes(const GraphDesc& desc, Workspace& ws, CompiledGraph& graph) {
         // and the memory plan's fields are written here once instead of twice.
         ResourcePlan& plan = plans[r];
         const ResourceFacts& f = facts[r];
-        const LifetimeState& l = life[r];
+        const LifetimeState l = std::exchange(life[r], LifetimeState{});
         plan.used = l.firstUse != kInvalidId;
         plan.imageUsage = static_cast<VkImageUsageFlags>(l.usage);
         plan.bufferUsage = static_cast<VkBufferUsageFlags>(l.usage >> 32);
@@ -169,6 +176,7 @@ void planLifetimes(const GraphDesc& desc, Workspace& ws, CompiledGraph& graph) {
     }
     offsets[resourceCount] = stateCount;
     ws.maxMips = maxMips;
+    ws.lifetimesClean = true;
     // The two images of a history pair trade roles, so each needs the other's usage too,
     // plus transfer-dst for the clear that gives the first frame a defined history.
     for (const ResourceId r : ws.boundary) {

@@ -309,6 +309,7 @@ struct Workspace {
     // lifetimes (compile_lifetimes.cpp)
     std::vector<uint32_t> execIndex;      // per pass: its index in CompiledGraph::passes; kInvalidId: culled
     std::vector<LifetimeState> lifetimes; // per resource
+    bool lifetimesClean = false;          // every entry as new (a compile completed the lifetimes)
     // Per kept pass (by PassId): 1 if it names each resource once, every one a texture or a
     // buffer; the barrier plan then needs no merging of equal subresources.
     std::vector<uint8_t> singleUse;
