@@ -159,8 +159,8 @@ void addAttachments(const PassDecl& pass, InfoPointers::PassRow infos, const Acc
                     const AccessRecord* end, uint32_t passIndex, const Flat& flat, Workspace& ws,
                     CompiledGraph& graph);
 // A pass that names each resource once (compile_barrier_single_use.cpp).
-void planSingleUsePass(const PassDecl& pass, InfoPointers::PassRow infos, uint32_t passIndex,
-                       const Flat& flat, Workspace& ws, CompiledGraph& graph);
+void planSingleUsePass(const PassDecl& pass, PassKind passKind, uint32_t passIndex, const Flat& flat,
+                       Workspace& ws, CompiledGraph& graph);
 
 // States for a new compile, readProducer all kUnwatched; their ranges and the boundary
 // list (imports and history) are planLifetimes'.

@@ -1,5 +1,5 @@
 // Phase 5, the barrier plan's path for a pass that names each resource once (most passes;
-// planLifetimes marks them in ws.singleUse): every subresource has one use, so nothing
+// planLifetimes marks them in ws.passShape): every subresource has one use, so nothing
 // merges and the states are independent. The uses are applied in access order, without
 // collecting and sorting them as compile_barriers.cpp does, and only the barriers that
 // come out are put in the (resource, mip) order the general path emits: fewer, and mostly
@@ -8,8 +8,9 @@
 
 namespace glint::graph::detail {
 
-void planSingleUsePass(const PassDecl& pass, InfoPointers::PassRow infos, uint32_t passIndex,
-                       const Flat& flat, Workspace& ws, CompiledGraph& graph) {
+void planSingleUsePass(const PassDecl& pass, PassKind passKind, uint32_t passIndex, const Flat& flat,
+                       Workspace& ws, CompiledGraph& graph) {
+    const InfoPointers::PassRow infos = kInfoPointers.row(passKind);
     const PassId p = graph.passes[passIndex].pass;
     const AccessRecord* const first = flat.records + flat.passBegin[p];
     const AccessRecord* const end = flat.records + flat.passBegin[p + 1];
@@ -62,7 +63,7 @@ void planSingleUsePass(const PassDecl& pass, InfoPointers::PassRow infos, uint32
             }
         }
     }
-    if ((passFlags & kAccessAttachment) && pass.kind == PassKind::Graphics)
+    if ((passFlags & kAccessAttachment) && passKind == PassKind::Graphics)
         addAttachments(pass, infos, first, end, passIndex, flat, ws, graph);
     if (inOrder)
         return;

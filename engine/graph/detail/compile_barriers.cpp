@@ -124,12 +124,9 @@ void addOtherKindUses(const AccessDecl& a, const AccessInfo& info, PassId p, con
 
 // One pass: merge its accesses per subresource (one pass, one state change), mark the
 // content it reads, plan its attachments, then emit its barriers.
-void planPass(const GraphDesc& desc, uint32_t passIndex, const Flat& flat, Workspace& ws,
+void planPass(const PassDecl& pass, PassKind passKind, uint32_t passIndex, const Flat& flat, Workspace& ws,
               CompiledGraph& graph) {
     const PassId p = graph.passes[passIndex].pass;
-    // The declared kind, not the record's byte: a hand-built kind past 255 would wrap there.
-    const PassDecl& pass = desc.passes[p];
-    const PassKind passKind = pass.kind;
     const InfoPointers::PassRow infos = kInfoPointers.row(passKind);
     const AccessRecord* const first = flat.records + flat.passBegin[p];
     const AccessRecord* const end = flat.records + flat.passBegin[p + 1];
@@ -246,16 +243,19 @@ void planBarriers(const GraphDesc& desc, Workspace& ws, CompiledGraph& graph) {
                     ws.readProducer.data(),    index.accesses.data(), index.passBegin.data(),
                     index.contentBegin.data(), index.content.data(),  ws.maxMips};
     const auto passCount = static_cast<uint32_t>(graph.passes.size());
-    const uint8_t* const singleUse = ws.singleUse.data();
+    const uint8_t* const passShape = ws.passShape.data();
     for (uint32_t i = 0; i < passCount; ++i) {
         const PassId p = graph.passes[i].pass;
-        // The declared kind, not the record's byte: a hand-built kind past 255 would wrap there.
+        // Its accesses are read only for a clear value or a hand-built resource kind; the
+        // kind comes from planLifetimes' byte (the declared one, clamped).
         const PassDecl& pass = desc.passes[p];
+        const uint8_t shape = passShape[p];
+        const auto kind = static_cast<PassKind>(shape >> 1);
         // order() leaves every pass's barriers empty; the single-use path relies on it.
-        if (singleUse[p] && graph.passes[i].barriers.images.empty())
-            planSingleUsePass(pass, kInfoPointers.row(pass.kind), i, flat, ws, graph);
+        if ((shape & kPassSingleUse) && graph.passes[i].barriers.images.empty())
+            planSingleUsePass(pass, kind, i, flat, ws, graph);
         else
-            planPass(desc, i, flat, ws, graph);
+            planPass(pass, kind, i, flat, ws, graph);
     }
     settleStores(ws, graph);
     planFinalBarriers(desc, ws, graph);

@@ -7,9 +7,9 @@
 // into a 32-byte LifetimeState of its resource: first use is a minimum, last use a
 // maximum and the rest are ORs, so the order of the walk does not matter and no update
 // depends on a branch. The 100-byte ResourcePlans are then written once, in resource order.
-// On the way it notes the passes that touch each resource once (ws.singleUse), which the
-// barrier plan takes in access order without sorting, and lays out the barrier plan's
-// per-resource lists (its states, the boundary resources): the same loop reads those facts.
+// On the way it notes the passes that touch each resource once and their kinds
+// (ws.passShape), which the barrier plan takes in access order without sorting, and lays out the barrier
+// plan's per-resource lists (its states, the boundary resources): the same loop reads those facts.
 #include "graph/detail/access_info.h"
 #include "graph/detail/compile_phases.h"
 
@@ -43,8 +43,9 @@ struct LifetimeTable {
                                                   info.imageUsage | uint64_t{info.bufferUsage} << 32};
                 }
     }
-    const LifetimeInfo* row(PassKind pass) const {
-        return entries[std::min(static_cast<std::size_t>(static_cast<unsigned>(pass)), kPassKindCount)];
+    // Row of a pass kind: one past the enum's for a hand-built value.
+    static unsigned passColumn(PassKind pass) {
+        return std::min(static_cast<unsigned>(pass), static_cast<unsigned>(kPassKindCount));
     }
     // Column of (access, resource kind) in a row.
     static std::size_t column(Access access, std::size_t kind) {
@@ -96,8 +97,8 @@ void planLifetimes(const GraphDesc& desc, Workspace& ws, CompiledGraph& graph) {
     const uint32_t* const execIndex = ws.execIndex.data();
     const uint32_t* const passBegin = index.passBegin.data();
     const AccessRecord* const records = index.accesses.data();
-    ws.singleUse.resize(passCount);
-    uint8_t* const singleUse = ws.singleUse.data();
+    ws.passShape.resize(passCount);
+    uint8_t* const passShape = ws.passShape.data();
     for (PassId p = 0; p < passCount; ++p) {
         const uint32_t at = execIndex[p];
         if (at == kInvalidId)
@@ -106,7 +107,8 @@ void planLifetimes(const GraphDesc& desc, Workspace& ws, CompiledGraph& graph) {
         // only this pass has execution index `at`), or is of a hand-built kind.
         bool repeats = false;
         // The declared kind, not the record's byte: a hand-built kind past 255 would wrap there.
-        const LifetimeInfo* const row = kLifetimeTable.row(desc.passes[p].kind);
+        const unsigned passKind = LifetimeTable::passColumn(desc.passes[p].kind);
+        const LifetimeInfo* const row = kLifetimeTable.entries[passKind];
         for (const AccessRecord *a = records + passBegin[p], *end = records + passBegin[p + 1]; a != end;
              ++a) {
             const ResourceId r = a->resource;
@@ -122,7 +124,7 @@ void planLifetimes(const GraphDesc& desc, Workspace& ws, CompiledGraph& graph) {
             l.stages |= info.stages;
             l.writes |= info.writes;
         }
-        singleUse[p] = !repeats;
+        passShape[p] = static_cast<uint8_t>((repeats ? 0 : kPassSingleUse) | passKind << 1);
     }
 
     graph.resources.resize(resourceCount);

@@ -246,6 +246,8 @@ struct MemoryItem {
     uint32_t nextRelease = kInvalidId; // the next item of the same lastUse bucket
 };
 
+inline constexpr uint8_t kPassSingleUse = 1; // Workspace::passShape
+
 // Lifetimes-phase state (compile_lifetimes.cpp): one resource's uses so far, 32 bytes, so the
 // random access per access touches half a cache line instead of a 100-byte ResourcePlan,
 // which is written once per resource at the end.
@@ -310,9 +312,11 @@ struct Workspace {
     std::vector<uint32_t> execIndex;      // per pass: its index in CompiledGraph::passes; kInvalidId: culled
     std::vector<LifetimeState> lifetimes; // per resource
     bool lifetimesClean = false;          // every entry as new (a compile completed the lifetimes)
-    // Per kept pass (by PassId): 1 if it names each resource once, every one a texture or a
-    // buffer; the barrier plan then needs no merging of equal subresources.
-    std::vector<uint8_t> singleUse;
+    // Per kept pass (by PassId), what the barrier plan needs of it in one byte instead of its
+    // 72-byte PassDecl: kPassSingleUse if it names each resource once, every one a texture or
+    // a buffer (then no merging of equal subresources), and its kind << 1, clamped to
+    // kPassKindCount for a hand-built kind past the enum.
+    std::vector<uint8_t> passShape;
     // memory (uses: filled by planLifetimes)
     std::vector<MemoryItem> items;       // transient resources by first use, ties in declaration order
     std::vector<uint32_t> firstUseStart; // counting sort: first item of each first-use pass
