@@ -9,30 +9,11 @@
 
 namespace glint::graph::detail {
 
-using Use = MergedUse;
-
-// Offsets and initial states: every resource starts unknown (UNDEFINED, nothing pending)
-// except the boundary ones, whose declarations say what the frame finds.
+// Initial states: every resource starts unknown (UNDEFINED, nothing pending) except the
+// boundary ones, whose declarations say what the frame finds. planLifetimes laid out the
+// states (ws.stateOffset, ws.maxMips) and listed the boundary resources (ws.boundary).
 void initialBarrierStates(const GraphDesc& desc, Workspace& ws) {
-    const std::size_t resourceCount = desc.resources.size();
-    ws.stateOffset.resize(resourceCount + 1);
-    ws.boundary.clear();
-    uint32_t stateCount = 0;
-    uint32_t maxMips = 1;
-    const ResourceFacts* facts = ws.facts.data();
-    const uint32_t* mips = ws.index.mips.data();
-    uint32_t* offsets = ws.stateOffset.data();
-    for (ResourceId r = 0; r < resourceCount; ++r) {
-        const ResourceFacts& f = facts[r];
-        offsets[r] = stateCount;
-        const uint32_t states = f.kind == ResourceKind::Texture ? mips[r] : 1;
-        stateCount += states;
-        maxMips = std::max(maxMips, states);
-        if (f.imported | f.hasHistory | f.isHistory) // rare: no branch per flag
-            ws.boundary.push_back(r);
-    }
-    ws.stateOffset[resourceCount] = stateCount;
-    ws.maxMips = maxMips;
+    const uint32_t stateCount = ws.stateOffset[desc.resources.size()];
     ws.states.assign(stateCount, SyncState{});
     ws.readProducer.assign(stateCount, kUnwatched);
     for (const ResourceId r : ws.boundary) {

@@ -266,6 +266,19 @@ struct MemoryItem {
     bool buffer = false;
 };
 
+inline constexpr uint8_t kPassSingleUse = 1; // Workspace::passShape
+
+// Lifetimes-phase state (compile_lifetimes.cpp): one resource's uses so far, 32 bytes, so the
+// random access per access touches half a cache line instead of a 100-byte ResourcePlan,
+// which is written once per resource at the end.
+struct LifetimeState {
+    VkPipelineStageFlags2 stages = 0;
+    VkAccessFlags2 writes = 0;
+    uint64_t usage = 0;             // image usage flags | buffer usage flags << 32: one OR for both
+    uint32_t firstUse = kInvalidId; // the smallest execution index that touches it
+    uint32_t endUse = 0;            // 1 + the largest one (0: unused, so endUse - 1 is kInvalidId)
+};
+
 struct Workspace {
     GraphIndex index;
     std::vector<ResourceFacts> facts;
@@ -331,7 +344,8 @@ struct Workspace {
     std::vector<PassId> work;
     std::vector<uint8_t> kept;
     EdgeLists orderEdges; // only when !index.forward
-    // barriers: one state per buffer, one per mip of a texture, flat (offsets per resource)
+    // barriers: one state per buffer, one per mip of a texture, flat (offsets per resource,
+    // laid out by planLifetimes)
     std::vector<uint32_t> stateOffset;
     std::vector<SyncState> states;
     uint32_t maxMips = 1; // states of the largest resource
@@ -340,9 +354,18 @@ struct Workspace {
     std::vector<PassId> readProducer;
     std::vector<std::pair<uint32_t, PassId>> readOverflow;
     std::vector<PendingStore> pendingStores;
-    std::vector<ResourceId> boundary;      // imported or history: states from outside the frame
+    std::vector<ResourceId> boundary;      // imported or history (listed by planLifetimes)
     std::vector<SubresourceUse> imageUses; // sized to the largest pass so far, never shrunk
     std::vector<std::pair<ResourceId, MergedUse>> bufferUses;
+    // lifetimes (compile_lifetimes.cpp)
+    std::vector<uint32_t> execIndex;      // per pass: its index in CompiledGraph::passes; kInvalidId: culled
+    std::vector<LifetimeState> lifetimes; // per resource
+    bool lifetimesClean = false;          // every entry as new (a compile completed the lifetimes)
+    // Per kept pass (by PassId), what the barrier plan needs of it in one byte instead of its
+    // 72-byte PassDecl: kPassSingleUse if it names each resource once, every one a texture or
+    // a buffer (then no merging of equal subresources), and its kind << 1, clamped to
+    // kPassKindCount for a hand-built kind past the enum.
+    std::vector<uint8_t> passShape;
     // memory (uses: filled by planLifetimes)
     std::vector<MemoryItem> items;       // transient resources by first use, ties in declaration order
     std::vector<MemoryItem> sortedItems; // the counting sort's output, swapped with items
