@@ -54,6 +54,7 @@ add_library(glint_engine
   graph/pass_callables.cpp
   graph/render_graph.cpp
   graph/render_graph_import.cpp
+  graph/render_graph_resources.cpp
   graph/detail/vk_names.cpp
   io/flip.cpp
   io/float_image.cpp

@@ -30,14 +30,26 @@ PassCallables& PassCallables::operator=(const PassCallables& other) {
     return *this;
 }
 
+PassCallables::PassCallables(PassCallables&& other) noexcept
+    : entries_(std::move(other.entries_)), destroyFrom_(other.destroyFrom_),
+      blocks_(std::move(other.blocks_)), block_(other.block_), used_(other.used_) {
+    // The moved-from object destroys nothing (its destructor runs truncate(0)).
+    other.entries_.clear();
+    other.destroyFrom_ = 0;
+    other.blocks_.clear();
+    other.block_ = other.used_ = 0;
+}
+
 PassCallables& PassCallables::operator=(PassCallables&& other) noexcept {
     if (this != &other) {
         truncate(0);
         entries_ = std::move(other.entries_);
+        destroyFrom_ = other.destroyFrom_;
         blocks_ = std::move(other.blocks_);
         block_ = other.block_;
         used_ = other.used_;
         other.entries_.clear();
+        other.destroyFrom_ = 0;
         other.blocks_.clear();
         other.block_ = other.used_ = 0;
     }
@@ -48,15 +60,21 @@ void PassCallables::copyFrom(const PassCallables& other) {
     // Entry i of the copy is a copy of entry i: the passes' entry numbers stay valid.
     entries_.reserve(other.entries_.size());
     for (const Entry& e : other.entries_)
-        e.clone(e.object, *this);
+        e.ops->clone(e.object, *this);
 }
 
 void PassCallables::truncate(std::size_t count) noexcept {
-    while (entries_.size() > count) {
+    while (destroyFrom_ > count) {
+        // Back to front, as before; trivially destructible entries have no destroy.
+        entries_.resize(destroyFrom_);
         const Entry& e = entries_.back();
-        e.destroy(e.object);
+        if (e.ops->destroy)
+            e.ops->destroy(e.object);
         entries_.pop_back();
+        --destroyFrom_;
     }
+    if (entries_.size() > count)
+        entries_.resize(count);
 }
 
 void PassCallables::clear() noexcept {

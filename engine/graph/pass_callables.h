@@ -26,7 +26,7 @@ public:
     PassCallables() = default;
     PassCallables(const PassCallables& other);
     PassCallables& operator=(const PassCallables& other);
-    PassCallables(PassCallables&&) noexcept = default;
+    PassCallables(PassCallables&& other) noexcept;
     PassCallables& operator=(PassCallables&&) noexcept;
     ~PassCallables() { truncate(0); }
 
@@ -39,11 +39,13 @@ public:
                 return kNone;
         void* memory = allocate(sizeof(D), alignof(D));
         ::new (memory) D(std::forward<F>(f));
-        entries_.push_back({memory, &Ops<D>::invoke, &Ops<D>::destroy, &Ops<D>::clone});
+        entries_.push_back({memory, &Ops<D>::table});
+        if constexpr (!std::is_trivially_destructible_v<D>)
+            destroyFrom_ = entries_.size();
         return static_cast<uint32_t>(entries_.size() - 1);
     }
     void invoke(uint32_t entry, PassContext& ctx) const {
-        entries_[entry].invoke(entries_[entry].object, ctx);
+        entries_[entry].ops->invoke(entries_[entry].object, ctx);
     }
     std::size_t size() const { return entries_.size(); }
     // Destroys the entries from `count` on (a rolled-back setup); their bytes stay used
@@ -53,16 +55,22 @@ public:
     void clear() noexcept;
 
 private:
+    // One table per callable type: an entry is 16 bytes (a frame writes one per pass).
+    struct OpsTable {
+        void (*invoke)(void*, PassContext&);
+        void (*destroy)(void*) noexcept; // null: trivially destructible, nothing to run
+        void (*clone)(const void*, PassCallables&);
+    };
     struct Entry {
         void* object;
-        void (*invoke)(void*, PassContext&);
-        void (*destroy)(void*) noexcept;
-        void (*clone)(const void*, PassCallables&);
+        const OpsTable* ops;
     };
     template <class D> struct Ops {
         static void invoke(void* o, PassContext& ctx) { (*static_cast<D*>(o))(ctx); }
         static void destroy(void* o) noexcept { static_cast<D*>(o)->~D(); }
         static void clone(const void* o, PassCallables& into) { into.add(*static_cast<const D*>(o)); }
+        static constexpr OpsTable table{&invoke, std::is_trivially_destructible_v<D> ? nullptr : &destroy,
+                                        &clone};
     };
     struct Block {
         std::unique_ptr<std::byte[]> bytes;
@@ -85,6 +93,9 @@ private:
     void copyFrom(const PassCallables& other);
 
     std::vector<Entry> entries_;
+    // Entries from this one on have nothing to destroy: a frame of lambdas that capture
+    // references and pointers (trivially destructible) is truncated without a call per pass.
+    std::size_t destroyFrom_ = 0;
     std::vector<Block> blocks_;
     std::size_t block_ = 0; // the block being filled
     std::size_t used_ = 0;  // bytes used in it

@@ -6,9 +6,9 @@
 #include "graph/compiler.h"
 #include "graph/detail/access_info.h"
 #include "graph/detail/declaration_checks.h"
+#include "graph/detail/declared_names.h"
 
 #include <algorithm>
-#include <cstring>
 #include <limits>
 
 namespace glint::graph {
@@ -36,50 +36,6 @@ bool validAccess(Access access, ResourceKind kind) {
     return a < kAccessCount && (masks.bits[static_cast<std::size_t>(kind)] >> a & 1u) != 0;
 }
 
-template <class T> T load(const char* p) {
-    T v;
-    std::memcpy(&v, p, sizeof(T));
-    return v;
-}
-
-// a[0, n) == b[0, n) for names: up to 16 bytes with two overlapping loads per side, no
-// memcmp call.
-inline bool sameBytes(const char* a, const char* b, std::size_t n) {
-    if (n >= 8) {
-        if (n > 16)
-            return std::memcmp(a, b, n) == 0;
-        return load<uint64_t>(a) == load<uint64_t>(b) &&
-               load<uint64_t>(a + n - 8) == load<uint64_t>(b + n - 8);
-    }
-    if (n >= 4)
-        return load<uint32_t>(a) == load<uint32_t>(b) &&
-               load<uint32_t>(a + n - 4) == load<uint32_t>(b + n - 4);
-    return n == 0 || (a[0] == b[0] && a[n / 2] == b[n / 2] && a[n - 1] == b[n - 1]);
-}
-
-// A reused declaration usually had the same name last frame: then it is left as it is.
-inline void assignName(std::string& to, std::string_view name) {
-    if (to.size() == name.size() && sameBytes(to.data(), name.data(), name.size()))
-        return;
-    to.assign(name.data(), name.size());
-}
-
-// Every field but the name back to ResourceDecl's defaults (the name is assigned apart).
-void resetAllButName(ResourceDecl& d) {
-    static_assert(sizeof(ResourceDecl) == 176, "a new ResourceDecl field must be reset here too");
-    d.kind = ResourceKind::Texture;
-    d.texture = {};
-    d.buffer = {};
-    d.imported = false;
-    d.importedState = {};
-    d.importedExtent = {};
-    d.importedMips = 1;
-    d.importedImageUsage = 0;
-    d.historyOf = kInvalidId;
-    d.hasHistory = false;
-    d.historyLayout = VK_IMAGE_LAYOUT_READ_ONLY_OPTIMAL;
-}
-
 } // namespace
 
 std::string PassBuilder::passLabel() const {
@@ -87,18 +43,17 @@ std::string PassBuilder::passLabel() const {
 }
 
 // Buffer accesses: as PassBuilder::declareTexture, with the access kind checked too.
-inline uint32_t PassBuilder::declare(ResourceKind kind, ResourceId id, uint32_t version, Access access,
-                                     SubresourceRange range, const std::optional<ClearValue>& clear) {
+inline uint32_t PassBuilder::declareBuffer(ResourceId id, uint32_t version, Access access) {
     const RenderGraph& g = graph_;
     if (id < g.resourceCount_) [[likely]] {
         const RenderGraph::ResourceState s = g.states_[id];
-        if (s.kind == static_cast<uint8_t>(kind) && version < s.latest + 1 && validAccess(access, kind) &&
-            (kind == ResourceKind::Buffer || (s.hasMip && fitsAnyTexture(range)))) [[likely]] {
-            accesses_->push_back({id, version, access, range, clear});
+        if ((s.usable & RenderGraph::ResourceState::kBuffer) && version < s.latest + 1 &&
+            validAccess(access, ResourceKind::Buffer)) [[likely]] {
+            append(id, version, access, {});
             return isWrite(access) ? version + 1 : version;
         }
     }
-    return declareChecked(kind, id, version, access, range, clear);
+    return declareChecked(ResourceKind::Buffer, id, version, access, {}, {});
 }
 
 uint32_t PassBuilder::declareChecked(ResourceKind kind, ResourceId id, uint32_t version, Access access,
@@ -147,13 +102,13 @@ BufferHandle PassBuilder::read(BufferHandle b, Access access) {
     if (isWrite(access))
         throw GraphError("render graph: " + passLabel() + " reads a buffer with the write access " +
                          accessName(access));
-    return {b.id, declare(ResourceKind::Buffer, b.id, b.version, access, {}, {})};
+    return {b.id, declareBuffer(b.id, b.version, access)};
 }
 BufferHandle PassBuilder::write(BufferHandle b, Access access) {
     if (!isWrite(access))
         throw GraphError("render graph: " + passLabel() + " writes a buffer with the read access " +
                          accessName(access));
-    return {b.id, declare(ResourceKind::Buffer, b.id, b.version, access, {}, {})};
+    return {b.id, declareBuffer(b.id, b.version, access)};
 }
 
 RenderGraph::RenderGraph(Extent outputExtent) {
@@ -192,38 +147,6 @@ void RenderGraph::setSparesAside() const {
     desc_.passes.resize(passCount_);
 }
 
-void RenderGraph::tooManyResources(std::string_view name) {
-    throw GraphError("render graph: too many resources (at '" + std::string(name) + "')");
-}
-
-ResourceDecl& RenderGraph::appendResource() {
-    checkedTexture_.push_back(0);
-    if (spareResources_.empty())
-        return desc_.resources.emplace_back();
-    ResourceDecl& d = desc_.resources.emplace_back(std::move(spareResources_.back()));
-    spareResources_.pop_back();
-    return d;
-}
-
-// Inline in each kind of declaration, so that the defaults a caller overwrites at once are
-// never stored.
-[[gnu::always_inline]] inline ResourceDecl& RenderGraph::addResource(std::string_view name,
-                                                                     ResourceKind kind) {
-    if (resourceCount_ >= kInvalidId) [[unlikely]]
-        tooManyResources(name);
-    ResourceDecl& d = desc_.resources.begin() + resourceCount_ < desc_.resources.end()
-                          ? desc_.resources[resourceCount_]
-                          : appendResource();
-    assignName(d.name, name);
-    resetAllButName(d);
-    checkedTexture_[resourceCount_] = 0;
-    d.kind = kind;
-    states_.push_back({0, static_cast<uint8_t>(kind), true});
-    imports_.push_back({});
-    ++resourceCount_;
-    return d;
-}
-
 void RenderGraph::rollback(const Mark& mark) {
     for (std::size_t i = versionUndo_.size(); i > mark.undo; --i) {
         const auto [id, old] = versionUndo_[i - 1];
@@ -234,125 +157,12 @@ void RenderGraph::rollback(const Mark& mark) {
     // The dropped declarations stay in place as spares.
     resourceCount_ = mark.resources;
     states_.resize(mark.resources);
-    imports_.resize(mark.resources);
+    if (imports_.size() > mark.resources)
+        imports_.resize(mark.resources);
     passCount_ = mark.passes;
     execute_.resize(mark.passes);
     callables_.truncate(mark.callables);
     desc_.outputs.resize(mark.outputs);
-}
-
-bool RenderGraph::plainlyValid(const TextureDesc& desc) const {
-    const auto format = static_cast<uint32_t>(desc.format);
-    if (format >= 256 || (knownFormats_[format / 64] >> (format % 64) & 1u) == 0)
-        return false;
-    // One mip or the whole chain fits every extent; other counts are checked in full.
-    if (desc.layers - 1 >= kMaxDeclaredTextureLayers || (desc.mipLevels != 1 && desc.mipLevels != kAllMips))
-        return false;
-    const TextureSize& s = desc.size;
-    if (s.mode == TextureSize::Mode::Absolute)
-        return s.width - 1 < kMaxDeclaredTextureDimension && s.height - 1 < kMaxDeclaredTextureDimension;
-    if (s.mode != TextureSize::Mode::OutputRelative)
-        return false;
-    // What checkScale accepts: finite and positive (NaN fails every compare), at most the
-    // maximum dimension once applied to the output.
-    auto scaleOk = [](float scale, uint32_t output) {
-        return scale > 0.0f && scale <= std::numeric_limits<float>::max() &&
-               static_cast<double>(output) * static_cast<double>(scale) <= kMaxDeclaredTextureDimension;
-    };
-    return scaleOk(s.scaleX, desc_.outputExtent.width) && scaleOk(s.scaleY, desc_.outputExtent.height);
-}
-
-// `desc` equal to the one last frame's declaration in the same place had (the usual case:
-// frame code declares the same textures in the same order), which passed the checks against
-// the same output extent, passes them again: a 32-byte compare instead of the checks.
-inline bool RenderGraph::checkedBefore(const TextureDesc& desc) const {
-    static_assert(sizeof(TextureDesc) == 32, "compared as four words: no padding");
-    const std::size_t i = resourceCount_;
-    if (!(desc_.resources.begin() + i < desc_.resources.end()) || !checkedTexture_[i])
-        return false;
-    const auto* a = reinterpret_cast<const char*>(&desc_.resources[i].texture);
-    const auto* b = reinterpret_cast<const char*>(&desc);
-    return ((load<uint64_t>(a) ^ load<uint64_t>(b)) | (load<uint64_t>(a + 8) ^ load<uint64_t>(b + 8)) |
-            (load<uint64_t>(a + 16) ^ load<uint64_t>(b + 16)) |
-            (load<uint64_t>(a + 24) ^ load<uint64_t>(b + 24))) == 0;
-}
-
-inline void RenderGraph::checkTexture(std::string_view name, const TextureDesc& desc) {
-    if (checkedBefore(desc) || plainlyValid(desc))
-        return;
-    checkTextureDecl(name, desc, desc_.outputExtent);
-    // It passed, so its format is one formatInfo knows.
-    const auto format = static_cast<uint32_t>(desc.format);
-    if (format < 256)
-        knownFormats_[format / 64] |= uint64_t(1) << (format % 64);
-}
-
-TextureHandle RenderGraph::createTexture(std::string_view name, const TextureDesc& desc) {
-    checkTexture(name, desc);
-    addResource(name, ResourceKind::Texture).texture = desc;
-    checkedTexture_[lastResource()] = 1;
-    // Everything else has a mip: checkTextureDecl rejects 0 mips unless the output is empty.
-    states_.back().hasMip = desc.mipLevels != 0;
-    return {lastResource(), 0};
-}
-
-BufferHandle RenderGraph::createBuffer(std::string_view name, const BufferDesc& desc) {
-    checkBufferDecl(name, desc);
-    addResource(name, ResourceKind::Buffer).buffer = desc;
-    return {lastResource(), 0};
-}
-
-TextureHandle RenderGraph::importTexture(std::string_view name, VkFormat format, Extent extent, uint32_t mips,
-                                         const ImportedState& state) {
-    checkImportedTextureShape(name, format, extent, mips, 1);
-    ResourceDecl& d = addResource(name, ResourceKind::Texture);
-    d.texture.format = format;
-    d.texture.size = TextureSize::absolute(extent.width, extent.height);
-    d.texture.mipLevels = mips;
-    d.imported = true;
-    d.importedState = state;
-    d.importedExtent = extent;
-    d.importedMips = mips;
-    return {lastResource(), 0};
-}
-
-TextureHandle RenderGraph::importTexture(std::string_view name, gpu::Image& image,
-                                         const ImportedState& state) {
-    const gpu::ImageDesc& i = image.desc();
-    checkImportedTextureShape(name, i.format, {i.width, i.height}, i.mipLevels, i.arrayLayers);
-    const TextureHandle handle = importTexture(name, i.format, {i.width, i.height}, i.mipLevels, state);
-    desc_.resources[handle.id].texture.layers = i.arrayLayers;
-    desc_.resources[handle.id].importedImageUsage = i.usage;
-    imports_[handle.id].image = &image;
-    return handle;
-}
-
-BufferHandle RenderGraph::importBuffer(std::string_view name, gpu::Buffer& buffer,
-                                       const ImportedState& state) {
-    checkBufferDecl(name, {buffer.size()});
-    ResourceDecl& d = addResource(name, ResourceKind::Buffer);
-    d.buffer.size = buffer.size();
-    d.imported = true;
-    d.importedState = state;
-    const ResourceId id = lastResource();
-    imports_[id].buffer = &buffer;
-    return {id, 0};
-}
-
-HistoryTexture RenderGraph::createHistoryTexture(std::string_view name, const TextureDesc& desc,
-                                                 VkImageLayout historyLayout) {
-    checkTexture(name, desc);
-    ResourceDecl& current = addResource(name, ResourceKind::Texture);
-    current.texture = desc;
-    current.hasHistory = true;
-    current.historyLayout = historyLayout;
-    const ResourceId currentId = lastResource();
-    ResourceDecl& previous = addResource(name, ResourceKind::Texture);
-    previous.name.append("@previous");
-    previous.texture = desc;
-    previous.historyOf = currentId;
-    states_[currentId].hasMip = states_.back().hasMip = desc.mipLevels != 0;
-    return {{currentId, 0}, {lastResource(), 0}};
 }
 
 PassDecl& RenderGraph::appendPass() const {
@@ -385,6 +195,8 @@ void RenderGraph::stageInPlaceBuilder() const {
 }
 
 void RenderGraph::beginSetupSlow(PassBuilder& builder) {
+    builder.mark_ = {resourceCount_, passCount_, desc_.outputs.size(), versionUndo_.size(),
+                     callables_.size()};
     if (setupDepth_ == 0) {
         builder.accesses_ = &nextPass().accesses;
         builder.inPlace_ = true;
@@ -406,10 +218,14 @@ void RenderGraph::endSetup(PassBuilder& builder, bool failed) {
         return;
     }
     if (passCount_ >= kInvalidId)
-        throw GraphError("render graph: too many passes (at '" + std::string(builder.name_) + "')");
+        tooManyPasses(builder.name_);
 }
 
-PassId RenderGraph::commitPass(const PassBuilder& builder, uint32_t executeEntry) {
+void RenderGraph::tooManyPasses(std::string_view name) {
+    throw GraphError("render graph: too many passes (at '" + std::string(name) + "')");
+}
+
+PassId RenderGraph::commitPassSlow(const PassBuilder& builder, uint32_t executeEntry) {
     // A nested pass's versions are undone with its outer pass if that one's setup throws.
     const bool nested = setupDepth_ > 0;
     for (const AccessDecl& a : *builder.accesses_) {
@@ -429,7 +245,7 @@ PassId RenderGraph::commitPass(const PassBuilder& builder, uint32_t executeEntry
     if (!builder.inPlace_)
         p.accesses.assign(builder.accesses_->begin(),
                           builder.accesses_->end()); // within last frame's capacity
-    assignName(p.name, builder.name_);
+    detail::assignName(p.name, builder.name_);
     p.kind = builder.kind_;
     p.sideEffect = builder.sideEffect_;
     execute_.push_back(executeEntry);

@@ -3,9 +3,11 @@
 // step declares accesses (through PassBuilder) and whose execute step records commands
 // (through PassContext). Writing a resource returns a new versioned handle; the graph
 // derives order, barriers, layouts, usage flags and memory from these declarations.
+#include "graph/detail/declared_names.h"
 #include "graph/graph_desc.h"
 #include "graph/pass_callables.h"
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -78,8 +80,9 @@ private:
     // The fast test of every texture access; the rest goes to declareChecked.
     uint32_t declareTexture(ResourceId id, uint32_t version, Access access, SubresourceRange range,
                             const std::optional<ClearValue>& clear = std::nullopt);
-    uint32_t declare(ResourceKind kind, ResourceId id, uint32_t version, Access access,
-                     SubresourceRange range, const std::optional<ClearValue>& clear);
+    uint32_t declareBuffer(ResourceId id, uint32_t version, Access access);
+    // Appends one access in place (no 44-byte temporary to copy): the fast paths' store.
+    void append(ResourceId id, uint32_t version, Access access, SubresourceRange range);
     // declare() with every check and its message (the fast path's fallback).
     uint32_t declareChecked(ResourceKind kind, ResourceId id, uint32_t version, Access access,
                             SubresourceRange range, const std::optional<ClearValue>& clear);
@@ -92,8 +95,9 @@ private:
     PassKind kind_;
     bool sideEffect_ = false;
     bool inPlace_ = false; // accesses_ is the next free pass declaration's list
-    std::vector<AccessDecl>* accesses_ = nullptr;
-    Mark mark_{};
+    // Both set by RenderGraph::beginSetup (no defaults to store first, once per pass).
+    std::vector<AccessDecl>* accesses_;
+    Mark mark_;
 };
 
 // What a pass may be given as its execute step: any callable taking PassContext& (stored
@@ -166,7 +170,7 @@ public:
             endSetup(builder, true);
             throw;
         }
-        endSetup(builder, false);
+        finishSetup(builder);
         uint32_t entry = PassCallables::kNone;
         try {
             entry = callables_.add(std::forward<Execute>(execute));
@@ -190,8 +194,12 @@ public:
         return desc_;
     }
     PassExecute executeFn(PassId pass) const { return {&callables_, execute_[pass]}; }
-    gpu::Image* importedImage(ResourceId id) const { return imports_[id].image; }
-    gpu::Buffer* importedBuffer(ResourceId id) const { return imports_[id].buffer; }
+    gpu::Image* importedImage(ResourceId id) const {
+        return id < imports_.size() ? imports_[id].image : nullptr;
+    }
+    gpu::Buffer* importedBuffer(ResourceId id) const {
+        return id < imports_.size() ? imports_[id].buffer : nullptr;
+    }
 
     // The newest version of a resource that any committed write produced.
     uint32_t latestVersion(ResourceId id) const { return states_[id].latest; }
@@ -202,24 +210,36 @@ private:
     // What PassBuilder checks of a resource on every access, 8 bytes instead of the
     // 176-byte ResourceDecl.
     struct ResourceState {
+        // `usable`: what the fast access paths accept without looking further, one bit test.
+        // kTextureWithMip: a texture with at least one mip, so that mip 0 and "all mips" are
+        // valid ranges (not so only for a relative texture declared with 0 mips while the
+        // output extent is empty, the one case the declaration checks leave to the compiler).
+        static constexpr uint8_t kTextureWithMip = 1, kBuffer = 2;
         uint32_t latest = 0; // latestVersion()
-        uint8_t kind = 0;    // ResourceKind
-        // A texture with at least one mip, so that mip 0 and "all mips" are valid ranges.
-        // False only for a relative texture declared with 0 mips while the output extent is
-        // empty (the one case the declaration checks leave to the compiler).
-        bool hasMip = true;
+        uint8_t usable = 0;
     };
+    static ResourceState textureState(uint32_t mipLevels) {
+        return {0, mipLevels != 0 ? ResourceState::kTextureWithMip : uint8_t(0)};
+    }
     struct ImportedObjects {
         gpu::Image* image = nullptr;
         gpu::Buffer* buffer = nullptr;
     };
+    ImportedObjects& importedObjects(ResourceId id); // grows imports_ up to `id`
     void beginSetup(PassBuilder& builder);
     void beginSetupSlow(PassBuilder& builder); // a new declaration, or a nested setup
     void endSetup(PassBuilder& builder, bool failed);
+    void finishSetup(PassBuilder& builder); // endSetup(builder, false), inline
+    [[noreturn]] static void tooManyPasses(std::string_view name);
+    // Inline for an outermost pass declared in place; the others take commitPassSlow.
     PassId commitPass(const PassBuilder& builder, uint32_t executeEntry);
+    PassId commitPassSlow(const PassBuilder& builder, uint32_t executeEntry);
     // A new resource named `name` with every other field at its default, in a declaration
     // reused from an earlier frame if there is one.
     ResourceDecl& addResource(std::string_view name, ResourceKind kind);
+    // createTexture for everything but a description equal to the one this place had last
+    // frame, checked against the same output extent.
+    TextureHandle createTextureSlow(std::string_view name, const TextureDesc& desc);
     ResourceDecl& appendResource(); // past the reused ones: a spare or a new one
     [[noreturn]] static void tooManyResources(std::string_view name);
     ResourceId lastResource() const { return static_cast<ResourceId>(resourceCount_ - 1); }
@@ -269,14 +289,85 @@ private:
     // Per declaration in desc_.resources (reused or not): its `texture` passed
     // checkTextureDecl against the current output extent (createTexture's).
     mutable std::vector<uint8_t> checkedTexture_;
-    std::vector<ImportedObjects> imports_; // per resource
+    // Per resource up to the last import (only imports have objects): other declarations
+    // do not touch it.
+    std::vector<ImportedObjects> imports_;
     // Non-owning wrappers of ExternalImage/ExternalBuffer imports; shared so that a graph
     // stays copyable and the wrappers outlive the executor's use of this graph.
     std::vector<std::shared_ptr<gpu::Image>> externalImages_;
     std::vector<std::shared_ptr<gpu::Buffer>> externalBuffers_;
 };
 
-// Mip ranges that fit every texture with at least one mip (ResourceState::hasMip).
+namespace detail {
+// Per Access value (any byte: a buffer access with an unknown value is stored, and the
+// compiler rejects it), whether it writes: one load instead of isWrite's compares.
+inline constexpr std::array<uint8_t, 256> kAccessWrites = [] {
+    std::array<uint8_t, 256> w{};
+    for (std::size_t a = 0; a < w.size(); ++a)
+        w[a] = isWrite(static_cast<Access>(a)) ? 1 : 0;
+    return w;
+}();
+} // namespace detail
+
+// `desc` equal to the one last frame's declaration in the same place had (the usual case:
+// frame code declares the same textures in the same order), which passed the checks against
+// the same output extent, passes them again: a 32-byte compare instead of the checks.
+inline bool RenderGraph::checkedBefore(const TextureDesc& desc) const {
+    static_assert(sizeof(TextureDesc) == 32, "compared as four words: no padding");
+    const std::size_t i = resourceCount_;
+    if (!(desc_.resources.begin() + i < desc_.resources.end()) || !checkedTexture_[i])
+        return false;
+    const auto* a = reinterpret_cast<const char*>(&desc_.resources[i].texture);
+    const auto* b = reinterpret_cast<const char*>(&desc);
+    using detail::loadBytes;
+    return ((loadBytes<uint64_t>(a) ^ loadBytes<uint64_t>(b)) |
+            (loadBytes<uint64_t>(a + 8) ^ loadBytes<uint64_t>(b + 8)) |
+            (loadBytes<uint64_t>(a + 16) ^ loadBytes<uint64_t>(b + 16)) |
+            (loadBytes<uint64_t>(a + 24) ^ loadBytes<uint64_t>(b + 24))) == 0;
+}
+
+// Frame code declares the same textures in the same order every frame, so the place a
+// texture lands in usually holds last frame's declaration of it. checkedTexture_ set there
+// means createTexture made that declaration (every field but the name and the description
+// at its default, see addResource) and its description passed the checks against this
+// output extent: with an equal description only the name is left to assign. Inline, that
+// skips the call, the checks, resetting the other 14 fields, and the declaration's last
+// cache lines.
+inline TextureHandle RenderGraph::createTexture(std::string_view name, const TextureDesc& desc) {
+    const std::size_t i = resourceCount_;
+    if (i < kInvalidId && checkedBefore(desc)) [[likely]] {
+        detail::assignName(desc_.resources[i].name, name);
+        states_.push_back(textureState(desc.mipLevels));
+        ++resourceCount_;
+        return {static_cast<ResourceId>(i), 0};
+    }
+    return createTextureSlow(name, desc);
+}
+
+// An outermost pass whose accesses went straight into its declaration (no nested pass, no
+// desc() during its setup): every frame's usual pass, inline in addPass.
+inline PassId RenderGraph::commitPass(const PassBuilder& builder, uint32_t executeEntry) {
+    if (setupDepth_ != 0 || !builder.inPlace_) [[unlikely]]
+        return commitPassSlow(builder, executeEntry);
+    // Every access raises its resource's latest version to what it makes (a read makes 0):
+    // a max per access instead of a test that mispredicts between reads and writes.
+    ResourceState* states = states_.data();
+    for (const AccessDecl& a : *builder.accesses_) {
+        uint32_t& latest = states[a.resource].latest;
+        const uint32_t made = (a.version + 1) & (0u - detail::kAccessWrites[static_cast<uint8_t>(a.access)]);
+        latest = latest < made ? made : latest;
+    }
+    versionUndo_.clear(); // nested passes committed during this setup are final now
+    static_assert(sizeof(PassDecl) == 72, "a new PassDecl field must be set here too");
+    PassDecl& p = desc_.passes[passCount_]; // builder.accesses_ is its list
+    detail::assignName(p.name, builder.name_);
+    p.kind = builder.kind_;
+    p.sideEffect = builder.sideEffect_;
+    execute_.push_back(executeEntry);
+    return static_cast<PassId>(passCount_++);
+}
+
+// Mip ranges that fit every texture with at least one mip (ResourceState::kTextureWithMip).
 inline bool fitsAnyTexture(SubresourceRange range) {
     return range.baseMip == 0 && (range.mipCount == 1 || range.mipCount == kAllMips);
 }
@@ -286,15 +377,29 @@ inline bool fitsAnyTexture(SubresourceRange range) {
 // texture has) passes a few compares on 8 bytes of state, inline in the caller's setup;
 // anything else takes declareChecked, which makes every check in order, with its message.
 // Every texture access kind is valid for a texture (validFor).
+inline void PassBuilder::append(ResourceId id, uint32_t version, Access access, SubresourceRange range) {
+    // emplace_back() stores zeros and the defaults straight into the list; the fields
+    // overwrite them there. push_back({...}) built the whole declaration on the stack and
+    // copied it (about 20 instructions more per access).
+    AccessDecl& a = accesses_->emplace_back();
+    a.resource = id;
+    a.version = version;
+    a.access = access;
+    a.range = range;
+}
+
 inline uint32_t PassBuilder::declareTexture(ResourceId id, uint32_t version, Access access,
                                             SubresourceRange range, const std::optional<ClearValue>& clear) {
     if (id < graph_.resourceCount_) [[likely]] {
         const RenderGraph::ResourceState s = graph_.states_[id];
-        // version < latest + 1: a committed version (latest + 1 wraps only at UINT32_MAX,
-        // which declareChecked handles).
-        if (s.kind == static_cast<uint8_t>(ResourceKind::Texture) && s.hasMip && version < s.latest + 1 &&
-            fitsAnyTexture(range)) [[likely]] {
-            accesses_->push_back({id, version, access, range, clear});
+        // A committed version. A write needs version < latest + 1, which wraps only at
+        // UINT32_MAX (declareChecked handles that); for a read version <= latest is the same.
+        const bool committed = isWrite(access) ? version < s.latest + 1 : version <= s.latest;
+        if ((s.usable & RenderGraph::ResourceState::kTextureWithMip) && committed && fitsAnyTexture(range))
+            [[likely]] {
+            append(id, version, access, range);
+            if (clear)
+                accesses_->back().clear = *clear;
             return isWrite(access) ? version + 1 : version;
         }
     }
@@ -332,9 +437,10 @@ inline TextureHandle PassBuilder::copyDestination(TextureHandle t) {
 }
 // The usual case inline: an outermost pass reusing last frame's declaration in place.
 inline void RenderGraph::beginSetup(PassBuilder& builder) {
-    builder.mark_ = {resourceCount_, passCount_, desc_.outputs.size(), versionUndo_.size(),
-                     callables_.size()};
     if (setupDepth_ == 0 && desc_.passes.begin() + passCount_ < desc_.passes.end()) [[likely]] {
+        // No undo entries outside a setup: an outermost commit clears them, a rollback
+        // truncates them to what they were when its setup began.
+        builder.mark_ = {resourceCount_, passCount_, desc_.outputs.size(), 0, callables_.size()};
         builder.accesses_ = &desc_.passes[passCount_].accesses;
         builder.inPlace_ = true;
         builder.accesses_->clear();
@@ -343,6 +449,13 @@ inline void RenderGraph::beginSetup(PassBuilder& builder) {
         return;
     }
     beginSetupSlow(builder);
+}
+
+inline void RenderGraph::finishSetup(PassBuilder& builder) {
+    activeBuilders_.pop_back();
+    --setupDepth_;
+    if (passCount_ >= kInvalidId) [[unlikely]]
+        tooManyPasses(builder.name_);
 }
 
 inline void PassBuilder::sideEffect() {
