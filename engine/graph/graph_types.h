@@ -36,8 +36,8 @@ enum class Access : uint8_t {
     IndirectRead, // buffer
 };
 
-// Inline: the compiler asks for every access of every frame (constexpr: RenderGraph tabulates it).
-constexpr bool isWrite(Access a) {
+// Inline: the compiler asks for every access of every frame.
+inline bool isWrite(Access a) {
     return a == Access::StorageWrite || a == Access::StorageReadWrite || a == Access::ColorAttachment ||
            a == Access::DepthAttachment || a == Access::TransferDst;
 }

@@ -50,7 +50,10 @@ inline uint32_t PassBuilder::declareBuffer(ResourceId id, uint32_t version, Acce
         if ((s.usable & RenderGraph::ResourceState::kBuffer) && version < s.latest + 1 &&
             validAccess(access, ResourceKind::Buffer)) [[likely]] {
             append(id, version, access, {});
-            return isWrite(access) ? version + 1 : version;
+            if (!isWrite(access))
+                return version;
+            staged(id, version);
+            return version + 1;
         }
     }
     return declareChecked(ResourceKind::Buffer, id, version, access, {}, {});
@@ -87,6 +90,7 @@ uint32_t PassBuilder::declareChecked(ResourceKind kind, ResourceId id, uint32_t 
         return version;
     if (version == std::numeric_limits<uint32_t>::max())
         fail(where() + ": too many versions");
+    staged(id, version);
     return version + 1;
 }
 
@@ -128,6 +132,7 @@ void RenderGraph::reset(Extent outputExtent) {
     desc_.outputExtent = outputExtent;
     states_.clear();
     versionUndo_.clear();
+    stagedWrites_.clear();
     execute_.clear();
     callables_.clear();
     imports_.clear();
@@ -148,6 +153,7 @@ void RenderGraph::setSparesAside() const {
 }
 
 void RenderGraph::rollback(const Mark& mark) {
+    unstageWrites(); // an outermost setup's own (a nested setup never has any)
     for (std::size_t i = versionUndo_.size(); i > mark.undo; --i) {
         const auto [id, old] = versionUndo_[i - 1];
         if (id < mark.resources)
@@ -201,8 +207,10 @@ void RenderGraph::beginSetupSlow(PassBuilder& builder) {
         builder.accesses_ = &nextPass().accesses;
         builder.inPlace_ = true;
     } else {
-        // A nested pass is committed first, into the declaration the outer one was using.
+        // A nested pass is committed first, into the declaration the outer one was using,
+        // and sees only committed versions.
         stageInPlaceBuilder();
+        unstageWrites();
         builder.accesses_ = &stagingList(setupDepth_);
     }
     builder.accesses_->clear();
@@ -225,6 +233,20 @@ void RenderGraph::tooManyPasses(std::string_view name) {
     throw GraphError("render graph: too many passes (at '" + std::string(name) + "')");
 }
 
+void RenderGraph::unstageWrites() {
+    for (std::size_t i = stagedWrites_.size(); i-- > 0;)
+        states_[stagedWrites_[i].first].latest = stagedWrites_[i].second;
+    stagedWrites_.clear();
+}
+
+uint32_t RenderGraph::committedLatest(ResourceId id) const {
+    // The first record of `id` holds what it was before the running setup wrote it.
+    for (const auto& [staged, committed] : stagedWrites_)
+        if (staged == id)
+            return committed;
+    return states_[id].latest;
+}
+
 PassId RenderGraph::commitPassSlow(const PassBuilder& builder, uint32_t executeEntry) {
     // A nested pass's versions are undone with its outer pass if that one's setup throws.
     const bool nested = setupDepth_ > 0;
@@ -238,8 +260,10 @@ PassId RenderGraph::commitPassSlow(const PassBuilder& builder, uint32_t executeE
             latest = a.version + 1;
         }
     }
-    if (!nested)
+    if (!nested) {
         versionUndo_.clear();
+        stagedWrites_.clear(); // the loop raised them again (a desc() ended its in-place declaring)
+    }
     static_assert(sizeof(PassDecl) == 72, "a new PassDecl field must be set here too");
     PassDecl& p = nextPass();
     if (!builder.inPlace_)

@@ -7,7 +7,6 @@
 #include "graph/graph_desc.h"
 #include "graph/pass_callables.h"
 
-#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -83,6 +82,8 @@ private:
     uint32_t declareBuffer(ResourceId id, uint32_t version, Access access);
     // Appends one access in place (no 44-byte temporary to copy): the fast paths' store.
     void append(ResourceId id, uint32_t version, Access access, SubresourceRange range);
+    // After appending a write of `version`: an in-place builder raises the version now.
+    void staged(ResourceId id, uint32_t version);
     // declare() with every check and its message (the fast path's fallback).
     uint32_t declareChecked(ResourceKind kind, ResourceId id, uint32_t version, Access access,
                             SubresourceRange range, const std::optional<ClearValue>& clear);
@@ -202,7 +203,9 @@ public:
     }
 
     // The newest version of a resource that any committed write produced.
-    uint32_t latestVersion(ResourceId id) const { return states_[id].latest; }
+    uint32_t latestVersion(ResourceId id) const {
+        return stagedWrites_.empty() ? states_[id].latest : committedLatest(id);
+    }
 
 private:
     friend class PassBuilder;
@@ -215,7 +218,9 @@ private:
         // valid ranges (not so only for a relative texture declared with 0 mips while the
         // output extent is empty, the one case the declaration checks leave to the compiler).
         static constexpr uint8_t kTextureWithMip = 1, kBuffer = 2;
-        uint32_t latest = 0; // latestVersion()
+        // latestVersion(), or during an outermost in-place setup the version that setup's
+        // own writes made (stagedWrites_ holds what it was).
+        uint32_t latest = 0;
         uint8_t usable = 0;
     };
     static ResourceState textureState(uint32_t mipLevels) {
@@ -226,6 +231,10 @@ private:
         gpu::Buffer* buffer = nullptr;
     };
     ImportedObjects& importedObjects(ResourceId id); // grows imports_ up to `id`
+    // A write of the outermost in-place setup making version `made` of `id` (stagedWrites_).
+    void stageWrite(ResourceId id, uint32_t made);
+    void unstageWrites();
+    uint32_t committedLatest(ResourceId id) const;
     void beginSetup(PassBuilder& builder);
     void beginSetupSlow(PassBuilder& builder); // a new declaration, or a nested setup
     void endSetup(PassBuilder& builder, bool failed);
@@ -277,7 +286,12 @@ private:
     // A list, so that a deeper setup's new entry leaves the outer ones where they are.
     mutable std::list<std::vector<AccessDecl>> staging_;
     std::vector<std::pair<ResourceId, uint32_t>> versionUndo_; // (id, old latest) while in setup
-    std::vector<uint32_t> execute_;                            // per pass: its entry in callables_
+    // (id, committed latest) of each version the running outermost in-place setup raised as
+    // it declared its writes, so that its commit needs no pass over its accesses. Undone by
+    // a rollback, and before a nested setup starts (which must not see them); latestVersion()
+    // answers the committed value meanwhile.
+    std::vector<std::pair<ResourceId, uint32_t>> stagedWrites_;
+    std::vector<uint32_t> execute_; // per pass: its entry in callables_
     PassCallables callables_;
     // Declarations of earlier frames that desc() set aside, whose names and access lists
     // keep their capacity for a later, larger frame.
@@ -298,16 +312,18 @@ private:
     std::vector<std::shared_ptr<gpu::Buffer>> externalBuffers_;
 };
 
-namespace detail {
-// Per Access value (any byte: a buffer access with an unknown value is stored, and the
-// compiler rejects it), whether it writes: one load instead of isWrite's compares.
-inline constexpr std::array<uint8_t, 256> kAccessWrites = [] {
-    std::array<uint8_t, 256> w{};
-    for (std::size_t a = 0; a < w.size(); ++a)
-        w[a] = isWrite(static_cast<Access>(a)) ? 1 : 0;
-    return w;
-}();
-} // namespace detail
+[[gnu::always_inline]] inline void RenderGraph::stageWrite(ResourceId id, uint32_t made) {
+    uint32_t& latest = states_[id].latest;
+    if (made > latest) {
+        stagedWrites_.emplace_back(id, latest);
+        latest = made;
+    }
+}
+
+[[gnu::always_inline]] inline void PassBuilder::staged(ResourceId id, uint32_t version) {
+    if (inPlace_)
+        graph_.stageWrite(id, version + 1);
+}
 
 // `desc` equal to the one last frame's declaration in the same place had (the usual case:
 // frame code declares the same textures in the same order), which passed the checks against
@@ -345,18 +361,13 @@ inline TextureHandle RenderGraph::createTexture(std::string_view name, const Tex
 }
 
 // An outermost pass whose accesses went straight into its declaration (no nested pass, no
-// desc() during its setup): every frame's usual pass, inline in addPass.
+// desc() during its setup): every frame's usual pass, inline in addPass. Its accesses are
+// not walked again.
 inline PassId RenderGraph::commitPass(const PassBuilder& builder, uint32_t executeEntry) {
     if (setupDepth_ != 0 || !builder.inPlace_) [[unlikely]]
         return commitPassSlow(builder, executeEntry);
-    // Every access raises its resource's latest version to what it makes (a read makes 0):
-    // a max per access instead of a test that mispredicts between reads and writes.
-    ResourceState* states = states_.data();
-    for (const AccessDecl& a : *builder.accesses_) {
-        uint32_t& latest = states[a.resource].latest;
-        const uint32_t made = (a.version + 1) & (0u - detail::kAccessWrites[static_cast<uint8_t>(a.access)]);
-        latest = latest < made ? made : latest;
-    }
+    // Its writes raised their versions as they were declared (stageWrite): they are final.
+    stagedWrites_.clear();
     versionUndo_.clear(); // nested passes committed during this setup are final now
     static_assert(sizeof(PassDecl) == 72, "a new PassDecl field must be set here too");
     PassDecl& p = desc_.passes[passCount_]; // builder.accesses_ is its list
@@ -377,7 +388,8 @@ inline bool fitsAnyTexture(SubresourceRange range) {
 // texture has) passes a few compares on 8 bytes of state, inline in the caller's setup;
 // anything else takes declareChecked, which makes every check in order, with its message.
 // Every texture access kind is valid for a texture (validFor).
-inline void PassBuilder::append(ResourceId id, uint32_t version, Access access, SubresourceRange range) {
+[[gnu::always_inline]] inline void PassBuilder::append(ResourceId id, uint32_t version, Access access,
+                                                       SubresourceRange range) {
     // emplace_back() stores zeros and the defaults straight into the list; the fields
     // overwrite them there. push_back({...}) built the whole declaration on the stack and
     // copied it (about 20 instructions more per access).
@@ -388,19 +400,24 @@ inline void PassBuilder::append(ResourceId id, uint32_t version, Access access, 
     a.range = range;
 }
 
-inline uint32_t PassBuilder::declareTexture(ResourceId id, uint32_t version, Access access,
-                                            SubresourceRange range, const std::optional<ClearValue>& clear) {
+[[gnu::always_inline]] inline uint32_t PassBuilder::declareTexture(ResourceId id, uint32_t version,
+                                                                   Access access, SubresourceRange range,
+                                                                   const std::optional<ClearValue>& clear) {
     if (id < graph_.resourceCount_) [[likely]] {
         const RenderGraph::ResourceState s = graph_.states_[id];
-        // A committed version. A write needs version < latest + 1, which wraps only at
-        // UINT32_MAX (declareChecked handles that); for a read version <= latest is the same.
-        const bool committed = isWrite(access) ? version < s.latest + 1 : version <= s.latest;
-        if ((s.usable & RenderGraph::ResourceState::kTextureWithMip) && committed && fitsAnyTexture(range))
+        // A version already made (committed, or by this pass's own staged writes). A write
+        // needs version < latest + 1, which wraps only at UINT32_MAX (declareChecked handles
+        // that); for a read version <= latest is the same.
+        const bool made = isWrite(access) ? version < s.latest + 1 : version <= s.latest;
+        if ((s.usable & RenderGraph::ResourceState::kTextureWithMip) && made && fitsAnyTexture(range))
             [[likely]] {
             append(id, version, access, range);
             if (clear)
                 accesses_->back().clear = *clear;
-            return isWrite(access) ? version + 1 : version;
+            if (!isWrite(access))
+                return version;
+            staged(id, version);
+            return version + 1;
         }
     }
     return declareChecked(ResourceKind::Texture, id, version, access, range, clear);

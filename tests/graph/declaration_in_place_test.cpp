@@ -212,5 +212,70 @@ TEST(DeclarationInPlace, ATextureWithoutMipsFailsItsMipRangeCheck) {
     }
 }
 
+// A pass declared in place raises a version as it declares the write (its commit does not
+// walk its accesses again), but until it is committed latestVersion() answers the committed
+// version, a nested pass cannot use the new one, and a failed setup takes it back: what a
+// graph that raised versions only at commit did. Frame 0 appends its passes, frame 1 reuses them.
+TEST(DeclarationInPlace, AWriteCountsOnlyForItsOwnPassUntilItIsCommitted) {
+    RenderGraph g({64, 36});
+    for (int frame = 0; frame < 2; ++frame) {
+        g.reset({64, 36});
+        auto t = g.createTexture("t", rgba8());
+        auto buffer = g.createBuffer("b", {256});
+        std::string nestedError;
+        g.addPass(
+            "outer", PassKind::Compute,
+            [&](PassBuilder& b) {
+                const TextureHandle written = b.writeStorage(t);
+                EXPECT_EQ(written.version, 1u);
+                EXPECT_EQ(g.latestVersion(t.id), 0u);
+                b.sample(written); // its own new version
+                buffer = b.write(buffer, Access::StorageWrite);
+                EXPECT_EQ(g.latestVersion(buffer.id), 0u);
+                nestedError = declarationError([&] {
+                    g.addPass(
+                        "nested", PassKind::Compute, [&](PassBuilder& n) { n.sample(written); }, noop);
+                });
+                EXPECT_EQ(g.latestVersion(t.id), 0u);
+                t = b.readWriteStorage(written);
+            },
+            noop);
+        EXPECT_NE(nestedError.find("pass 'nested'"), std::string::npos) << nestedError;
+        EXPECT_NE(nestedError.find("handle version 1 was never produced (latest is 0)"), std::string::npos)
+            << nestedError;
+        EXPECT_EQ(t.version, 2u);
+        EXPECT_EQ(g.latestVersion(t.id), 2u);
+        EXPECT_EQ(g.latestVersion(buffer.id), 1u);
+
+        EXPECT_THROW(g.addPass(
+                         "fails", PassKind::Compute,
+                         [&](PassBuilder& b) {
+                             (void)b.writeStorage(t);
+                             (void)b.write(buffer, Access::StorageWrite);
+                             EXPECT_EQ(g.latestVersion(t.id), 2u);
+                             throw std::runtime_error("user setup failed");
+                         },
+                         noop),
+                     std::runtime_error);
+        EXPECT_EQ(g.latestVersion(t.id), 2u);
+        EXPECT_EQ(g.latestVersion(buffer.id), 1u);
+
+        // desc() in the middle of a setup ends its declaring in place; its writes still count.
+        g.addPass(
+            "next", PassKind::Compute,
+            [&](PassBuilder& b) {
+                t = b.writeStorage(t);
+                (void)g.desc();
+                EXPECT_EQ(g.latestVersion(t.id), 2u);
+                t = b.readWriteStorage(t);
+            },
+            noop);
+        EXPECT_EQ(t.version, 4u);
+        EXPECT_EQ(g.latestVersion(t.id), 4u);
+        ASSERT_EQ(g.desc().passes.size(), 2u);
+        EXPECT_EQ(g.desc().passes[1].accesses.size(), 2u);
+    }
+}
+
 } // namespace
 } // namespace glint::testing
