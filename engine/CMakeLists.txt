@@ -86,7 +86,7 @@ glint_public_headers(glint_engine BASE_DIR ${CMAKE_CURRENT_SOURCE_DIR} HEADERS
   gpu/pipeline.h gpu/readback.h gpu/shader_library.h gpu/shader_reflection.h gpu/validation_log.h
   graph/blackboard.h graph/compiled_graph.h graph/compiler.h graph/executor.h graph/frame_slot.h graph/graph_desc.h
   graph/graph_export.h graph/graph_types.h graph/pass_bindings.h graph/pass_callables.h graph/pass_context.h
-  graph/render_graph.h
+  graph/declared_names.h graph/render_graph.h graph/render_graph_inline.h
   io/hdr_image.h io/image_convert.h io/png.h
   scene/builtin_scenes.h scene/frame_uniforms.h scene/gltf_loader.h scene/mesh_builders.h scene/scene.h
   scene/scene_gpu.h)

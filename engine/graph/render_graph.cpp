@@ -6,7 +6,7 @@
 #include "graph/compiler.h"
 #include "graph/detail/access_info.h"
 #include "graph/detail/declaration_checks.h"
-#include "graph/detail/declared_names.h"
+#include "graph/declared_names.h"
 
 #include <algorithm>
 #include <limits>

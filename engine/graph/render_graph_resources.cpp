@@ -6,7 +6,7 @@
 #include "gpu/image.h"
 #include "graph/compiler.h"
 #include "graph/detail/declaration_checks.h"
-#include "graph/detail/declared_names.h"
+#include "graph/declared_names.h"
 #include "graph/render_graph.h"
 
 #include <limits>
