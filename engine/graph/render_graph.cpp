@@ -4,9 +4,9 @@
 #include "gpu/buffer.h"
 #include "gpu/image.h"
 #include "graph/compiler.h"
+#include "graph/declared_names.h"
 #include "graph/detail/access_info.h"
 #include "graph/detail/declaration_checks.h"
-#include "graph/declared_names.h"
 
 #include <algorithm>
 #include <limits>

@@ -5,8 +5,8 @@
 #include "gpu/buffer.h"
 #include "gpu/image.h"
 #include "graph/compiler.h"
-#include "graph/detail/declaration_checks.h"
 #include "graph/declared_names.h"
+#include "graph/detail/declaration_checks.h"
 #include "graph/render_graph.h"
 
 #include <limits>
