@@ -63,8 +63,9 @@ inline PassId RenderGraph::commitPass(const PassBuilder& builder, uint32_t execu
     if (setupDepth_ != 0 || !builder.inPlace_) [[unlikely]]
         return commitPassSlow(builder, executeEntry);
     // Its writes raised their versions as they were declared (stageWrite): they are final.
+    // versionUndo_ is empty: only a nested pass's commit adds to it, and a nested pass ends
+    // declaring in place (commitPassSlow clears it then).
     stagedWrites_.clear();
-    versionUndo_.clear(); // nested passes committed during this setup are final now
     static_assert(sizeof(PassDecl) == 72, "a new PassDecl field must be set here too");
     PassDecl& p = desc_.passes[passCount_]; // builder.accesses_ is its list
     detail::assignName(p.name, builder.name_);
