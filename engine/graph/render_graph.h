@@ -3,6 +3,7 @@
 // step declares accesses (through PassBuilder) and whose execute step records commands
 // (through PassContext). Writing a resource returns a new versioned handle; the graph
 // derives order, barriers, layouts, usage flags and memory from these declarations.
+#include "graph/declared_names.h"
 #include "graph/graph_desc.h"
 #include "graph/pass_callables.h"
 
@@ -78,8 +79,11 @@ private:
     // The fast test of every texture access; the rest goes to declareChecked.
     uint32_t declareTexture(ResourceId id, uint32_t version, Access access, SubresourceRange range,
                             const std::optional<ClearValue>& clear = std::nullopt);
-    uint32_t declare(ResourceKind kind, ResourceId id, uint32_t version, Access access,
-                     SubresourceRange range, const std::optional<ClearValue>& clear);
+    uint32_t declareBuffer(ResourceId id, uint32_t version, Access access);
+    // Appends one access in place (no 44-byte temporary to copy): the fast paths' store.
+    void append(ResourceId id, uint32_t version, Access access, SubresourceRange range);
+    // After appending a write of `version`: an in-place builder raises the version now.
+    void staged(ResourceId id, uint32_t version);
     // declare() with every check and its message (the fast path's fallback).
     uint32_t declareChecked(ResourceKind kind, ResourceId id, uint32_t version, Access access,
                             SubresourceRange range, const std::optional<ClearValue>& clear);
@@ -92,8 +96,9 @@ private:
     PassKind kind_;
     bool sideEffect_ = false;
     bool inPlace_ = false; // accesses_ is the next free pass declaration's list
-    std::vector<AccessDecl>* accesses_ = nullptr;
-    Mark mark_{};
+    // Both set by RenderGraph::beginSetup (no defaults to store first, once per pass).
+    std::vector<AccessDecl>* accesses_;
+    Mark mark_;
 };
 
 // What a pass may be given as its execute step: any callable taking PassContext& (stored
@@ -166,7 +171,7 @@ public:
             endSetup(builder, true);
             throw;
         }
-        endSetup(builder, false);
+        finishSetup(builder);
         uint32_t entry = PassCallables::kNone;
         try {
             entry = callables_.add(std::forward<Execute>(execute));
@@ -190,11 +195,17 @@ public:
         return desc_;
     }
     PassExecute executeFn(PassId pass) const { return {&callables_, execute_[pass]}; }
-    gpu::Image* importedImage(ResourceId id) const { return imports_[id].image; }
-    gpu::Buffer* importedBuffer(ResourceId id) const { return imports_[id].buffer; }
+    gpu::Image* importedImage(ResourceId id) const {
+        return id < imports_.size() ? imports_[id].image : nullptr;
+    }
+    gpu::Buffer* importedBuffer(ResourceId id) const {
+        return id < imports_.size() ? imports_[id].buffer : nullptr;
+    }
 
     // The newest version of a resource that any committed write produced.
-    uint32_t latestVersion(ResourceId id) const { return states_[id].latest; }
+    uint32_t latestVersion(ResourceId id) const {
+        return stagedWrites_.empty() ? states_[id].latest : committedLatest(id);
+    }
 
 private:
     friend class PassBuilder;
@@ -202,24 +213,42 @@ private:
     // What PassBuilder checks of a resource on every access, 8 bytes instead of the
     // 176-byte ResourceDecl.
     struct ResourceState {
-        uint32_t latest = 0; // latestVersion()
-        uint8_t kind = 0;    // ResourceKind
-        // A texture with at least one mip, so that mip 0 and "all mips" are valid ranges.
-        // False only for a relative texture declared with 0 mips while the output extent is
-        // empty (the one case the declaration checks leave to the compiler).
-        bool hasMip = true;
+        // `usable`: what the fast access paths accept without looking further, one bit test.
+        // kTextureWithMip: a texture with at least one mip, so that mip 0 and "all mips" are
+        // valid ranges (not so only for a relative texture declared with 0 mips while the
+        // output extent is empty, the one case the declaration checks leave to the compiler).
+        static constexpr uint8_t kTextureWithMip = 1, kBuffer = 2;
+        // latestVersion(), or during an outermost in-place setup the version that setup's
+        // own writes made (stagedWrites_ holds what it was).
+        uint32_t latest = 0;
+        uint8_t usable = 0;
     };
+    static ResourceState textureState(uint32_t mipLevels) {
+        return {0, mipLevels != 0 ? ResourceState::kTextureWithMip : uint8_t(0)};
+    }
     struct ImportedObjects {
         gpu::Image* image = nullptr;
         gpu::Buffer* buffer = nullptr;
     };
+    ImportedObjects& importedObjects(ResourceId id); // grows imports_ up to `id`
+    // A write of the outermost in-place setup making version `made` of `id` (stagedWrites_).
+    void stageWrite(ResourceId id, uint32_t made);
+    void unstageWrites();
+    uint32_t committedLatest(ResourceId id) const;
     void beginSetup(PassBuilder& builder);
     void beginSetupSlow(PassBuilder& builder); // a new declaration, or a nested setup
     void endSetup(PassBuilder& builder, bool failed);
+    void finishSetup(PassBuilder& builder); // endSetup(builder, false), inline
+    [[noreturn]] static void tooManyPasses(std::string_view name);
+    // Inline for an outermost pass declared in place; the others take commitPassSlow.
     PassId commitPass(const PassBuilder& builder, uint32_t executeEntry);
+    PassId commitPassSlow(const PassBuilder& builder, uint32_t executeEntry);
     // A new resource named `name` with every other field at its default, in a declaration
     // reused from an earlier frame if there is one.
     ResourceDecl& addResource(std::string_view name, ResourceKind kind);
+    // createTexture for everything but a description equal to the one this place had last
+    // frame, checked against the same output extent.
+    TextureHandle createTextureSlow(std::string_view name, const TextureDesc& desc);
     ResourceDecl& appendResource(); // past the reused ones: a spare or a new one
     [[noreturn]] static void tooManyResources(std::string_view name);
     ResourceId lastResource() const { return static_cast<ResourceId>(resourceCount_ - 1); }
@@ -257,7 +286,12 @@ private:
     // A list, so that a deeper setup's new entry leaves the outer ones where they are.
     mutable std::list<std::vector<AccessDecl>> staging_;
     std::vector<std::pair<ResourceId, uint32_t>> versionUndo_; // (id, old latest) while in setup
-    std::vector<uint32_t> execute_;                            // per pass: its entry in callables_
+    // (id, committed latest) of each version the running outermost in-place setup raised as
+    // it declared its writes, so that its commit needs no pass over its accesses. Undone by
+    // a rollback, and before a nested setup starts (which must not see them); latestVersion()
+    // answers the committed value meanwhile.
+    std::vector<std::pair<ResourceId, uint32_t>> stagedWrites_;
+    std::vector<uint32_t> execute_; // per pass: its entry in callables_
     PassCallables callables_;
     // Declarations of earlier frames that desc() set aside, whose names and access lists
     // keep their capacity for a later, larger frame.
@@ -269,84 +303,16 @@ private:
     // Per declaration in desc_.resources (reused or not): its `texture` passed
     // checkTextureDecl against the current output extent (createTexture's).
     mutable std::vector<uint8_t> checkedTexture_;
-    std::vector<ImportedObjects> imports_; // per resource
+    // Per resource up to the last import (only imports have objects): other declarations
+    // do not touch it.
+    std::vector<ImportedObjects> imports_;
     // Non-owning wrappers of ExternalImage/ExternalBuffer imports; shared so that a graph
     // stays copyable and the wrappers outlive the executor's use of this graph.
     std::vector<std::shared_ptr<gpu::Image>> externalImages_;
     std::vector<std::shared_ptr<gpu::Buffer>> externalBuffers_;
 };
 
-// Mip ranges that fit every texture with at least one mip (ResourceState::hasMip).
-inline bool fitsAnyTexture(SubresourceRange range) {
-    return range.baseMip == 0 && (range.mipCount == 1 || range.mipCount == kAllMips);
-}
-
-// Every handle is checked against this graph when it is declared. The usual texture access
-// (a handle of this graph, a texture, a version already committed, a mip range every
-// texture has) passes a few compares on 8 bytes of state, inline in the caller's setup;
-// anything else takes declareChecked, which makes every check in order, with its message.
-// Every texture access kind is valid for a texture (validFor).
-inline uint32_t PassBuilder::declareTexture(ResourceId id, uint32_t version, Access access,
-                                            SubresourceRange range, const std::optional<ClearValue>& clear) {
-    if (id < graph_.resourceCount_) [[likely]] {
-        const RenderGraph::ResourceState s = graph_.states_[id];
-        // version < latest + 1: a committed version (latest + 1 wraps only at UINT32_MAX,
-        // which declareChecked handles).
-        if (s.kind == static_cast<uint8_t>(ResourceKind::Texture) && s.hasMip && version < s.latest + 1 &&
-            fitsAnyTexture(range)) [[likely]] {
-            accesses_->push_back({id, version, access, range, clear});
-            return isWrite(access) ? version + 1 : version;
-        }
-    }
-    return declareChecked(ResourceKind::Texture, id, version, access, range, clear);
-}
-
-inline TextureHandle PassBuilder::sample(TextureHandle t, SubresourceRange r) {
-    return {t.id, declareTexture(t.id, t.version, Access::SampledRead, r)};
-}
-inline TextureHandle PassBuilder::readStorage(TextureHandle t, SubresourceRange r) {
-    return {t.id, declareTexture(t.id, t.version, Access::StorageRead, r)};
-}
-inline TextureHandle PassBuilder::writeStorage(TextureHandle t, SubresourceRange r) {
-    return {t.id, declareTexture(t.id, t.version, Access::StorageWrite, r)};
-}
-inline TextureHandle PassBuilder::readWriteStorage(TextureHandle t, SubresourceRange r) {
-    return {t.id, declareTexture(t.id, t.version, Access::StorageReadWrite, r)};
-}
-inline TextureHandle PassBuilder::colorAttachment(TextureHandle t, std::optional<ClearValue> clear,
-                                                  uint32_t mip) {
-    return {t.id,
-            declareTexture(t.id, t.version, Access::ColorAttachment, SubresourceRange::mip(mip), clear)};
-}
-inline TextureHandle PassBuilder::depthAttachment(TextureHandle t, std::optional<ClearValue> clear) {
-    return {t.id, declareTexture(t.id, t.version, Access::DepthAttachment, SubresourceRange::mip(0), clear)};
-}
-inline TextureHandle PassBuilder::depthReadOnly(TextureHandle t) {
-    return {t.id, declareTexture(t.id, t.version, Access::DepthRead, SubresourceRange::mip(0))};
-}
-inline TextureHandle PassBuilder::copySource(TextureHandle t) {
-    return {t.id, declareTexture(t.id, t.version, Access::TransferSrc, {})};
-}
-inline TextureHandle PassBuilder::copyDestination(TextureHandle t) {
-    return {t.id, declareTexture(t.id, t.version, Access::TransferDst, {})};
-}
-// The usual case inline: an outermost pass reusing last frame's declaration in place.
-inline void RenderGraph::beginSetup(PassBuilder& builder) {
-    builder.mark_ = {resourceCount_, passCount_, desc_.outputs.size(), versionUndo_.size(),
-                     callables_.size()};
-    if (setupDepth_ == 0 && desc_.passes.begin() + passCount_ < desc_.passes.end()) [[likely]] {
-        builder.accesses_ = &desc_.passes[passCount_].accesses;
-        builder.inPlace_ = true;
-        builder.accesses_->clear();
-        ++setupDepth_;
-        activeBuilders_.push_back(&builder);
-        return;
-    }
-    beginSetupSlow(builder);
-}
-
-inline void PassBuilder::sideEffect() {
-    sideEffect_ = true;
-}
-
 } // namespace glint::graph
+
+// The fast paths of declaring, inline in the frame code that declares.
+#include "graph/render_graph_inline.h"
