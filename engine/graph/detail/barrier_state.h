@@ -154,6 +154,21 @@ inline void markRead(PassId* readProducer, std::vector<std::pair<uint32_t, PassI
     overflow.push_back({state, producer});
 }
 
+// Access `a` of kept pass p names mip m (state `state`): if that mip is watched and the
+// access needs its content, p reads the content's producer. A write is stored only if
+// some reader, of any version, sees it (not only the next version). The edges order each
+// mip's producer before its readers, so a mip is watched before any read that can matter
+// to it. Few mips are watched, so the watch is tested first: one rarely taken branch per
+// mip instead of one on the access kind.
+inline void markContentRead(const Flat& flat, std::vector<std::pair<uint32_t, PassId>>& overflow,
+                            const AccessRecord& a, uint32_t state, uint32_t m, PassId p, bool needsContent) {
+    if ((flat.readProducer[state] != kUnwatched) & needsContent) {
+        const PassId producer = flat.content[flat.contentBegin[a.slot] + m];
+        if (producer != kInvalidId && producer != p)
+            markRead(flat.readProducer, overflow, state, producer);
+    }
+}
+
 // Attachments of a graphics pass, in access order (compile_barriers.cpp).
 void addAttachments(const PassDecl& pass, InfoPointers::PassRow infos, const AccessRecord* first,
                     const AccessRecord* end, uint32_t passIndex, const Flat& flat, Workspace& ws,

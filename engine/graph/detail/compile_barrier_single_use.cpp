@@ -40,11 +40,7 @@ void planSingleUsePass(const PassDecl& pass, PassKind passKind, uint32_t passInd
         const bool needs = (a->flags & kAccessNeedsContent) != 0;
         for (uint32_t m = a->mipBegin; m < a->mipEnd; ++m) {
             const uint32_t state = base + m;
-            if ((flat.readProducer[state] != kUnwatched) & needs) { // as in planPass
-                const PassId producer = flat.content[flat.contentBegin[a->slot] + m];
-                if (producer != kInvalidId && producer != p)
-                    markRead(flat.readProducer, ws.readOverflow, state, producer);
-            }
+            markContentRead(flat, ws.readOverflow, *a, state, m, p, needs);
             ImageBarrier b;
             if (transition(flat.states[state], {info.stage, info.access, info.layout, info.write}, b)) {
                 b.resource = r;

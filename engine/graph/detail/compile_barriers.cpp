@@ -152,20 +152,12 @@ void planPass(const PassDecl& pass, PassKind passKind, uint32_t passIndex, const
         const AccessInfo& info = *infos[static_cast<uint8_t>(a->access)][0];
         passFlags |= a->flags;
         const uint32_t base = flat.offsets[r];
-        // A write is stored only if some reader, of any version, sees it (not only the
-        // next version): every read of a watched mip marks whose content it sees. The
-        // edges order each mip's producer before its readers, so a mip is watched before
-        // any read that can matter to it. Few mips are watched, so the watch is tested
-        // first: one rarely taken branch per mip instead of one on the access kind.
+        // Every read of a watched mip marks whose content it sees (markContentRead).
         const bool needs = (a->flags & kAccessNeedsContent) != 0;
         for (uint32_t m = a->mipBegin; m < a->mipEnd; ++m) {
             const uint32_t state = base + m;
             uses.add(state, r, info);
-            if ((flat.readProducer[state] != kUnwatched) & needs) {
-                const PassId producer = flat.content[flat.contentBegin[a->slot] + m];
-                if (producer != kInvalidId && producer != p)
-                    markRead(flat.readProducer, ws.readOverflow, state, producer);
-            }
+            markContentRead(flat, ws.readOverflow, *a, state, m, p, needs);
         }
     }
     if ((passFlags & kAccessAttachment) && passKind == PassKind::Graphics)
