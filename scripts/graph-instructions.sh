@@ -6,7 +6,9 @@
 #   scripts/graph-instructions.sh [passes=1000] [bench=build/release/tools/glint-graph-bench]
 # SIM=1 also simulates branch prediction and the caches (slower, about 10x) and prints
 # mispredicted conditional branches and L1 data misses per phase: instruction counts miss
-# what makes a 10,000-pass frame slower per pass than a 1000-pass one.
+# what makes a 10,000-pass frame slower per pass than a 1000-pass one. With SIM=1, the
+# simulated last-level cache is the core's L2 (L2=size,ways,line; 1 MB, 16-way: Zen 4/5),
+# so "L2 misses" counts the reads and writes that leave the core's private caches.
 set -euo pipefail
 passes=${1:-1000}
 bench=${2:-build/release/tools/glint-graph-bench}
@@ -17,7 +19,7 @@ trap 'rm -rf "$tmp"' EXIT
 sim=${SIM:-0}
 flags=() show=Ir
 if [ "$sim" = 1 ]; then
-  flags=(--branch-sim=yes --cache-sim=yes) show=Ir,Bcm,D1mr,D1mw
+  flags=(--branch-sim=yes --cache-sim=yes --LL="${L2:-1048576,16,64}") show=Ir,Bcm,D1mr,D1mw,DLmr,DLmw
 fi
 for n in $low $high; do
   valgrind --tool=callgrind "${flags[@]}" --callgrind-out-file="$tmp/cg.$n" "$bench" --profile-frames "$n" \
@@ -62,13 +64,13 @@ def amount(d):
     return f"{d/1e6:9.3f} M" if d >= 1e5 else f"{d/1e3:9.1f} k"
 span = f"callgrind, frames {sys.argv[1].rsplit('.',1)[1]} to {sys.argv[2].rsplit('.',1)[1]}"
 print(f"per frame, {passes} passes ({span}):")
-print(f"  {'':38s} {'instructions':>11s}" + (f" {'mispredicted':>13s} {'L1 misses':>11s}" if sim else ""))
+print(f"  {'':38s} {'instructions':>11s}" + (f" {'mispredicted':>13s} {'L1 misses':>11s} {'L2 misses':>11s}" if sim else ""))
 for label, fn in rows:
     h, l = high.get(fn), low.get(fn)
-    n = len(h) if h else (4 if sim else 1)
+    n = len(h) if h else (6 if sim else 1)
     d = [(a - b) / frames for a, b in zip(h or [0] * n, l or [0] * n)]
     line = f"  {label:38s} {amount(d[0])}"
     if sim:
-        line += f"  {amount(d[1])}  {amount(d[2] + d[3])}"
+        line += f"  {amount(d[1])}  {amount(d[2] + d[3])}  {amount(d[4] + d[5])}"
     print(line)
 PY
