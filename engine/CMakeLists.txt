@@ -32,6 +32,7 @@ add_library(glint_engine
   graph/detail/access_info.cpp
   graph/blackboard.cpp
   graph/detail/compile_barriers.cpp
+  graph/detail/compile_barrier_alias.cpp
   graph/detail/compile_barrier_boundary.cpp
   graph/detail/compile_barrier_single_use.cpp
   graph/detail/compile_cull_order.cpp

@@ -83,10 +83,12 @@ void GraphCompiler::compile(const GraphDesc& desc, const CompileOptions& options
     clock.lap(times_.order);
     detail::planLifetimes(desc, ws, out);
     clock.lap(times_.lifetimes);
-    detail::planBarriers(desc, ws, out);
-    clock.lap(times_.barriers);
+    // Memory before barriers: the barriers that hand memory from one resident to the next
+    // carry the memory plan's waits as they are made (compile_barrier_alias.cpp).
     detail::planMemory(desc, options, requirements, ws, out);
     clock.lap(times_.memory);
+    detail::planBarriers(desc, ws, out);
+    clock.lap(times_.barriers);
 }
 
 CompiledGraph compileGraph(const GraphDesc& desc, const CompileOptions& options,

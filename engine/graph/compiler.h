@@ -3,8 +3,9 @@
 // calls. Its phases live in graph/detail/ (internal, never installed) and run in this order:
 //   validate (compile_validate.cpp; its declaration and content checks in
 //   compile_declarations.cpp and compile_content.cpp) -> cull and order (both in
-//   compile_cull_order.cpp) -> lifetimes (compile_lifetimes.cpp) -> barrier plan
-//   (compile_barriers.cpp) -> memory plan (compile_memory.cpp)
+//   compile_cull_order.cpp) -> lifetimes (compile_lifetimes.cpp) -> memory plan
+//   (compile_memory.cpp) -> barrier plan (compile_barriers.cpp, with the memory plan's
+//   alias waits: compile_barrier_alias.cpp)
 #include "core/error.h"
 #include "graph/compiled_graph.h"
 #include "graph/graph_desc.h"

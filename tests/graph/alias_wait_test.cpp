@@ -165,3 +165,52 @@ TEST(AliasWait, EveryWaitedResidentOverlapsAndEndedBefore) {
             }
     }
 }
+
+TEST(AliasWait, ABufferTakingOverMemoryGetsABarrierWithTheWait) {
+    // A buffer has no layout to move out of UNDEFINED: the first use of a buffer that takes
+    // over another's memory needs no barrier of its own, so the plan adds one that waits
+    // for the earlier resident (what it did: a compute write and read).
+    RenderGraph g{{16, 16}};
+    auto first = g.createBuffer("first", {256});
+    auto second = g.createBuffer("second", {256});
+    auto token = g.createTexture("token", rgba8());
+    g.addPass(
+        "fill", PassKind::Compute, [&](PassBuilder& p) { first = p.write(first, Access::StorageWrite); },
+        noop);
+    g.addPass(
+        "use", PassKind::Compute,
+        [&](PassBuilder& p) {
+            p.read(first, Access::StorageRead);
+            token = p.writeStorage(token);
+        },
+        noop);
+    g.addPass(
+        "refill", PassKind::Compute,
+        [&](PassBuilder& p) {
+            p.sample(token);
+            second = p.write(second, Access::StorageWrite);
+        },
+        noop);
+    g.addPass(
+        "useAgain", PassKind::Compute,
+        [&](PassBuilder& p) {
+            p.read(second, Access::StorageRead);
+            p.sideEffect();
+        },
+        noop);
+    const CompiledGraph plan = compileGraph(g.desc(), {}, Sizes{{{"first", 256}, {"second", 256}}});
+    EXPECT_EQ(plan.resources[second.id].aliasedAfter, (std::vector<ResourceId>{first.id}));
+    const PassPlan& refill = plan.passes[plan.orderOf(2)];
+    ASSERT_EQ(refill.barriers.buffers.size(), 1u);
+    const BufferBarrier& b = refill.barriers.buffers[0];
+    EXPECT_EQ(b.resource, second.id);
+    EXPECT_EQ(b.srcStage, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT);
+    EXPECT_EQ(b.srcAccess, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+    EXPECT_EQ(b.dstStage, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT);
+    EXPECT_EQ(b.dstAccess, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+    // Without aliasing nothing is waited for, and the fresh buffer needs no barrier.
+    CompileOptions separate;
+    separate.aliasing = false;
+    const CompiledGraph own = compileGraph(g.desc(), separate, Sizes{{{"first", 256}, {"second", 256}}});
+    EXPECT_TRUE(own.passes[own.orderOf(2)].barriers.buffers.empty());
+}

@@ -134,8 +134,19 @@ struct Flat {
     const uint32_t* passBegin;
     const uint32_t* contentBegin; // per version slot, into content
     const PassId* content;
-    uint32_t maxMips; // of any texture: bounds the uses one access adds
+    const StageAccess* waits; // per resource: the memory plan's alias wait (empty for most)
+    uint32_t maxMips;         // of any texture: bounds the uses one access adds
 };
+
+// A barrier that takes a mip from UNDEFINED is where its memory changes hands: it also
+// waits for the memory's earlier residents (`w`, the memory plan's wait of the barrier's
+// resource, empty unless an alias successor). Without a branch. Applied to a barrier once
+// merging is settled (mips merge only when equal before the wait).
+inline void addAliasWait(ImageBarrier& b, const StageAccess& w) {
+    const uint64_t first = uint64_t(0) - uint64_t(b.oldLayout == VK_IMAGE_LAYOUT_UNDEFINED);
+    b.srcStage |= w.stages & first;
+    b.srcAccess |= w.writes & first;
+}
 
 // A kept pass reads `producer`'s content of the mip behind `state`.
 inline void markRead(PassId* readProducer, std::vector<std::pair<uint32_t, PassId>>& overflow, uint32_t state,
@@ -176,6 +187,12 @@ void addAttachments(const PassDecl& pass, InfoPointers::PassRow infos, const Acc
 // A pass that names each resource once (compile_barrier_single_use.cpp).
 void planSingleUsePass(const PassDecl& pass, PassKind passKind, uint32_t passIndex, const Flat& flat,
                        Workspace& ws, CompiledGraph& graph);
+
+// After pass `passIndex`'s barriers are planned: the memory plan's alias waits into its
+// buffer barriers, and a barrier of its own for each alias-successor buffer first used
+// there that has none (compile_barrier_alias.cpp). `next` walks ws.aliasedBuffers.
+void addBufferAliasWaits(const GraphDesc& desc, uint32_t passIndex, Workspace& ws, CompiledGraph& graph,
+                         std::size_t& next);
 
 // States for a new compile, readProducer all kUnwatched; their ranges and the boundary
 // list (imports and history) are planLifetimes'.

@@ -38,6 +38,10 @@ void planSingleUsePass(const PassDecl& pass, PassKind passKind, uint32_t passInd
         passFlags |= a->flags;
         const uint32_t base = flat.offsets[r];
         const bool needs = (a->flags & kAccessNeedsContent) != 0;
+        // One mip: its barrier merges with none (no other access names the resource), so
+        // the alias wait goes in at once. Several: once their merging is done, below.
+        const bool oneMip = a->mipEnd - a->mipBegin == 1;
+        const std::size_t accessBarriers = images.size();
         for (uint32_t m = a->mipBegin; m < a->mipEnd; ++m) {
             const uint32_t state = base + m;
             markContentRead(flat, ws.readOverflow, *a, state, m, p, needs);
@@ -45,6 +49,8 @@ void planSingleUsePass(const PassDecl& pass, PassKind passKind, uint32_t passInd
             if (transition(flat.states[state], {info.stage, info.access, info.layout, info.write}, b)) {
                 b.resource = r;
                 b.baseMip = m;
+                if (oneMip)
+                    addAliasWait(b, flat.waits[r]);
                 // The mips of one access come in order: merge as the general path does.
                 // (Tested on a register, not images.empty(): the first barrier of a pass
                 // would make that test a mispredicted branch.)
@@ -58,6 +64,9 @@ void planSingleUsePass(const PassDecl& pass, PassKind passKind, uint32_t passInd
                 lastKey = key;
             }
         }
+        if (!oneMip)
+            for (std::size_t k = accessBarriers; k < images.size(); ++k)
+                addAliasWait(images[k], flat.waits[r]);
     }
     if ((passFlags & kAccessAttachment) && passKind == PassKind::Graphics)
         addAttachments(pass, infos, first, end, passIndex, flat, ws, graph);

@@ -198,6 +198,8 @@ void planPass(const PassDecl& pass, PassKind passKind, uint32_t passIndex, const
             barriers.buffers.push_back(b);
         }
     }
+    for (ImageBarrier& b : barriers.images) // merged: the waits go in now
+        addAliasWait(b, flat.waits[b.resource]);
 }
 
 void settleStores(Workspace& ws, CompiledGraph& graph) {
@@ -231,11 +233,14 @@ void planBarriers(const GraphDesc& desc, Workspace& ws, CompiledGraph& graph) {
     ws.readOverflow.clear();
     ws.pendingStores.clear();
     const GraphIndex& index = ws.index;
-    const Flat flat{ws.facts.data(),           ws.stateOffset.data(), ws.states.data(),
-                    ws.readProducer.data(),    index.accesses.data(), index.passBegin.data(),
-                    index.contentBegin.data(), index.content.data(),  ws.maxMips};
+    const Flat flat{ws.facts.data(),           ws.stateOffset.data(),
+                    ws.states.data(),          ws.readProducer.data(),
+                    index.accesses.data(),     index.passBegin.data(),
+                    index.contentBegin.data(), index.content.data(),
+                    ws.waits.data(),           ws.maxMips};
     const auto passCount = static_cast<uint32_t>(graph.passes.size());
     const uint8_t* const passShape = ws.passShape.data();
+    std::size_t nextAliasedBuffer = 0;
     for (uint32_t i = 0; i < passCount; ++i) {
         const PassId p = graph.passes[i].pass;
         // Its accesses are read only for a clear value or a hand-built resource kind; the
@@ -248,6 +253,8 @@ void planBarriers(const GraphDesc& desc, Workspace& ws, CompiledGraph& graph) {
             planSingleUsePass(pass, kind, i, flat, ws, graph);
         else
             planPass(pass, kind, i, flat, ws, graph);
+        if (!ws.aliasedBuffers.empty()) // a buffer memory plan's waits (most frames: none)
+            addBufferAliasWaits(desc, i, ws, graph, nextAliasedBuffer);
     }
     settleStores(ws, graph);
     planFinalBarriers(desc, ws, graph);

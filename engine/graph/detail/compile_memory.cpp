@@ -10,15 +10,17 @@
 // the slot's last occupant does not cover all of it, and bytes beyond it were last used by
 // older residents. Each block keeps, for every byte range ever occupied, the resource that
 // used it last; a new resident waits, in its first barriers, for every one of them that its
-// range overlaps, and then becomes the last user of its range.
+// range overlaps, and then becomes the last user of its range. The plan runs before the
+// barrier plan, which adds those waits (Workspace::waits) to the barriers it makes
+// (compile_barrier_alias.cpp): no second walk over every pass's barriers.
 //
 // Costs (issue 13): one walk over the ResourcePlans gathers the resources (in first-use
 // order already when they are declared in it; else a counting sort), released through one
 // list per last-use pass instead of a heap, and read from one small MemoryItem each instead
 // of the 88-byte ResourcePlan; the stages and writes of every resource come from
 // planLifetimes' walk over the accesses. At 10,000 passes branch mispredictions cost as
-// much as instructions, so the hot tests (the free-slot search, a slot's hand-over, the
-// alias waits in the barriers) are bitwise where their outcome is unpredictable.
+// much as instructions, so the hot tests (the free-slot search, a slot's hand-over) are
+// bitwise where their outcome is unpredictable.
 #include "graph/detail/access_info.h"
 #include "graph/detail/compile_phases.h"
 #include "graph/detail/declaration_checks.h"
@@ -168,9 +170,9 @@ void planMemory(const GraphDesc& desc, const CompileOptions& options, const Requ
     std::vector<BlockState>& blocks = ws.blocks;
     uint32_t blockCount = 0;
     uint32_t lastBlock = 0;
-    // Alias successors that are buffers and have no barrier at their first use carrying the
-    // wait yet: each gets one of its own below.
-    uint32_t pendingBuffers = 0;
+    // Alias successors that are buffers, in first-use order: the barrier plan gives each
+    // its wait (compile_barrier_alias.cpp).
+    ws.aliasedBuffers.clear();
     // Occupied slots by the pass after which they become free: one list per pass index.
     ws.releaseHead.assign(passCount, kInvalidId);
     uint32_t* releaseHead = ws.releaseHead.data();
@@ -231,7 +233,7 @@ void planMemory(const GraphDesc& desc, const CompileOptions& options, const Requ
         releaseHead[item.lastUse] = k;
         if (item.buffer && !after.empty()) { // images take their wait from `waits` alone
             aliasState[r] = 1;
-            ++pendingBuffers;
+            ws.aliasedBuffers.push_back(r);
         }
     }
     memory.blocks.resize(blockCount);
@@ -241,47 +243,6 @@ void planMemory(const GraphDesc& desc, const CompileOptions& options, const Requ
         if (blocks[b].end > std::numeric_limits<VkDeviceSize>::max() - memory.bytesWithAliasing)
             (void)checkedAdd(memory.bytesWithAliasing, blocks[b].end, "memory plan"); // throws
         memory.bytesWithAliasing += blocks[b].end;
-    }
-
-    for (uint32_t i = 0; i < passCount; ++i) {
-        PassPlan& p = graph.passes[i];
-        // The first touch of a mip (from UNDEFINED): the memory changes hands. Without a
-        // branch: the waits of every resource that is no alias successor are empty.
-        for (ImageBarrier& b : p.barriers.images) {
-            const StageAccess w = waits[b.resource];
-            const uint64_t first = uint64_t(0) - uint64_t(b.oldLayout == VK_IMAGE_LAYOUT_UNDEFINED);
-            b.srcStage |= w.stages & first;
-            b.srcAccess |= w.writes & first;
-        }
-        for (BufferBarrier& b : p.barriers.buffers)
-            if (aliasState[b.resource] != 0 && plans[b.resource].firstUse == i) {
-                const StageAccess w = waits[b.resource];
-                b.srcStage |= w.stages;
-                b.srcAccess |= w.writes;
-                pendingBuffers -= aliasState[b.resource] == 1 ? 1 : 0;
-                aliasState[b.resource] = 2;
-            }
-    }
-    for (uint32_t k = 0; pendingBuffers != 0 && k < items.size(); ++k) {
-        const MemoryItem& item = items[k];
-        const ResourceId r = item.resource;
-        if (aliasState[r] != 1 || ws.facts[r].kind != ResourceKind::Buffer)
-            continue;
-        PassPlan& first = graph.passes[item.firstUse];
-        const PassDecl& pass = desc.passes[first.pass];
-        BufferBarrier b;
-        b.resource = r;
-        const StageAccess w = waits[r];
-        b.srcStage = w.stages;
-        b.srcAccess = w.writes;
-        for (const AccessDecl& a : pass.accesses)
-            if (a.resource == r) {
-                const AccessInfo& info = accessInfo(a.access, pass.kind, ResourceKind::Buffer);
-                b.dstStage |= info.stage;
-                b.dstAccess |= info.access;
-            }
-        first.barriers.buffers.push_back(b);
-        --pendingBuffers;
     }
 }
 

@@ -62,9 +62,11 @@ void survivorEdges(const GraphDesc& desc, Workspace& ws, const std::vector<bool>
 // Edge count of a dependency graph (tests bound the compiler's work with it).
 std::size_t edgeCount(const EdgeLists& edges);
 void planLifetimes(const GraphDesc& desc, Workspace& ws, CompiledGraph& graph);
-void planBarriers(const GraphDesc& desc, Workspace& ws, CompiledGraph& graph);
+// The memory plan; leaves the alias waits (ws.waits, ws.aliasState, ws.aliasedBuffers) for
+// planBarriers, which runs after it.
 void planMemory(const GraphDesc& desc, const CompileOptions& options, const RequirementsFn& requirements,
                 Workspace& ws, CompiledGraph& graph);
+void planBarriers(const GraphDesc& desc, Workspace& ws, CompiledGraph& graph);
 
 std::string passLabel(const GraphDesc& desc, PassId pass);
 std::string resourceLabel(const GraphDesc& desc, ResourceId resource);

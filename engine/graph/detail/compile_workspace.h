@@ -377,6 +377,7 @@ struct Workspace {
     // Per buffer: 0 not an alias successor, 1 waits for earlier residents, 2 and a buffer
     // barrier at its first use already carries the wait (textures: always 0).
     std::vector<uint8_t> aliasState;
+    std::vector<ResourceId> aliasedBuffers; // the buffers of aliasState 1, in first-use order
 };
 
 } // namespace glint::graph::detail
