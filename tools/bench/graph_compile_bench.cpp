@@ -232,12 +232,77 @@ void BM_SetupAndCompileRotating(benchmark::State& state) {
     describe(state, frames[0]->graph, passes);
 }
 
+// What the rotating benchmark's extra cost is made of, at one frame repeated: before each
+// compile (outside the timing), either the caches are flushed (32 MB written, more than
+// the L3) or the branch predictor's history is scrambled (a million unpredictable branches
+// over a 4 KB table, which leaves the caches as they were but the compile's branch
+// history gone). Compare with BM_Compile (both warm) and BM_SetupAndCompileRotating.
+enum class Disturbance { Caches, BranchHistory };
+
+void disturb(Disturbance what) {
+    static std::vector<uint64_t> big(32u << 17); // 32 MB
+    static std::vector<uint8_t> coins(4u << 10); // 4 KB: a sixteenth of the L1
+    static uint64_t sink = 0;
+    if (what == Disturbance::Caches) {
+        for (std::size_t i = 0; i < big.size(); i += 8)
+            big[i] += i;
+        sink += big[big.size() / 2];
+        return;
+    }
+    if (coins[0] == 0) {
+        uint64_t x = 88172645463325252ull;
+        for (uint8_t& c : coins) {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            c = static_cast<uint8_t>(x | 1); // never 0, so filled once
+        }
+    }
+    uint64_t acc = 0;
+    for (uint32_t round = 0; round < 256; ++round)
+        for (std::size_t i = 0; i < coins.size(); ++i) {
+            const uint8_t c = coins[i];
+            if (c & (1u << (round % 8))) // taken half the time, at random
+                acc += c;
+            else
+                acc ^= i;
+            benchmark::DoNotOptimize(acc);
+        }
+    sink += acc;
+    benchmark::DoNotOptimize(sink);
+}
+
+void compileDisturbed(benchmark::State& state, Disturbance what) {
+    const auto passes = static_cast<uint32_t>(state.range(0));
+    const graph::RenderGraph g = bench::syntheticGraph(passes, 4, 42);
+    graph::GraphCompiler compiler;
+    graph::CompiledGraph plan;
+    compiler.compile(g.desc(), {}, bench::syntheticRequirements, plan);
+    for (auto _ : state) {
+        state.PauseTiming();
+        disturb(what);
+        state.ResumeTiming();
+        compiler.compile(g.desc(), {}, bench::syntheticRequirements, plan);
+        benchmark::DoNotOptimize(plan);
+    }
+    describe(state, g, passes);
+}
+
+void BM_CompileAfterCacheFlush(benchmark::State& state) {
+    compileDisturbed(state, Disturbance::Caches);
+}
+void BM_CompileAfterBranchScramble(benchmark::State& state) {
+    compileDisturbed(state, Disturbance::BranchHistory);
+}
+
 } // namespace
 
 BENCHMARK(BM_Compile)->Arg(10)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Setup)->Arg(10)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SetupAndCompile)->Arg(10)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SetupAndCompileRotating)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_CompileAfterCacheFlush)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_CompileAfterBranchScramble)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_FreshCompile)->Arg(10)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PlanReuse)->Arg(10)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PlanSave)->Arg(10)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
