@@ -55,23 +55,6 @@ template <class Added> inline void keepInputs(const ContentView& v, PassId p, ui
     }
 }
 
-// The walk of a forward graph, from the last pass back, without data-dependent branches:
-// a 10,000-pass graph is too long for the branch predictor to learn which passes are kept
-// and which accesses need content, and a wrong guess costs more than the work it skips.
-// A culled pass, or an access that needs no content, ORs 0 into its producers.
-void keepInputsForward(const ContentView& v, PassId passCount, uint8_t* kept) {
-    for (PassId p = passCount; p-- > 0;) {
-        const uint8_t keptNow = keptEntry(kept, p);
-        for (const AccessRecord *a = v.records + v.passBegin[p], *end = v.records + v.passBegin[p + 1];
-             a != end; ++a) {
-            const auto need = static_cast<uint8_t>(keptNow & (a->flags / kAccessNeedsContent) & 1);
-            const PassId* mipContent = v.content + v.contentBegin[a->slot];
-            for (uint32_t m = a->mipBegin; m < a->mipEnd; ++m)
-                keptEntry(kept, mipContent[m]) |= need;
-        }
-    }
-}
-
 } // namespace
 
 void cull(const GraphDesc& desc, Workspace& ws, std::vector<bool>& culled) {
@@ -91,9 +74,11 @@ void cull(const GraphDesc& desc, Workspace& ws, std::vector<bool>& culled) {
     if (index.forward) {
         // Every producer a pass reads was declared before it (GraphIndex::forward), so one
         // walk from the last pass back reaches them all, without a worklist.
+        // planLifetimes' walk of the accesses comes along (traceForward).
         keepOutputProducers(desc, index, keptPass, [](PassId) {});
-        keepInputsForward(view, static_cast<PassId>(passCount), keptPass);
+        traceForward(desc, ws, keptPass);
     } else {
+        ws.lifetimesTraced = false;
         auto push = [&](PassId p) { work.push_back(p); };
         for (PassId p = 0; p < passCount; ++p)
             if (keptEntry(keptPass, p))

@@ -57,44 +57,48 @@ struct LifetimeTable {
 };
 const LifetimeTable kLifetimeTable;
 
-// Per pass, its index in graph.passes (kInvalidId: culled). A forward graph runs its kept
-// passes in declaration order (order()), so the index is a running count of the passes
-// cull() kept, and graph.passes need not be read.
-void indexExecution(const GraphDesc& desc, Workspace& ws, const CompiledGraph& graph) {
-    const std::size_t passCount = desc.passes.size();
-    ws.execIndex.resize(passCount);
-    uint32_t* const execIndex = ws.execIndex.data();
-    if (ws.index.forward) {
-        uint32_t next = 0;
-        for (PassId p = 0; p < passCount; ++p) {
-            const uint32_t keep = !graph.culled[p];
-            execIndex[p] = next | (keep - 1); // kInvalidId when culled, without a branch
-            next += keep;
-        }
-        return;
-    }
-    std::fill(execIndex, execIndex + passCount, kInvalidId);
-    for (uint32_t i = 0; i < graph.passes.size(); ++i)
-        execIndex[graph.passes[i].pass] = i;
-}
-
-} // namespace
-
-void planLifetimes(const GraphDesc& desc, Workspace& ws, CompiledGraph& graph) {
-    const GraphIndex& index = ws.index;
-    const std::size_t resourceCount = desc.resources.size();
-    const std::size_t passCount = desc.passes.size();
-    indexExecution(desc, ws, graph);
-    // The per-resource loop below leaves every state as new for the next compile, so the
-    // states are reset here only after a compile that stopped between the two loops.
+// Leaves ws.lifetimes with one state per resource, every one as new. The per-resource loop
+// of planLifetimes leaves them so for the next compile; only a compile that stopped between
+// the walk and that loop needs them reset.
+void prepareStates(Workspace& ws, std::size_t resourceCount) {
     if (!ws.lifetimesClean)
         ws.lifetimes.assign(resourceCount, LifetimeState{});
     else
         ws.lifetimes.resize(resourceCount);
     ws.lifetimesClean = false;
+}
+
+// Per pass p, at execIndex[p + 1], its index in graph.passes (kInvalidId: culled). A forward
+// graph runs its kept passes in declaration order (order()), so the index is a running
+// count of the passes cull() kept (its bytes), and graph.passes need not be read.
+void indexExecution(const GraphDesc& desc, Workspace& ws, const CompiledGraph& graph) {
+    const std::size_t passCount = desc.passes.size();
+    ws.execIndex.resize(passCount + 1);
+    uint32_t* const execIndex = ws.execIndex.data();
+    execIndex[0] = kInvalidId;
+    if (ws.index.forward) {
+        const uint8_t* const kept = ws.kept.data() + 1;
+        uint32_t next = 0;
+        for (PassId p = 0; p < passCount; ++p) {
+            const uint32_t keep = kept[p];
+            execIndex[p + 1] = next | (keep - 1); // kInvalidId when culled, without a branch
+            next += keep;
+        }
+        return;
+    }
+    std::fill(execIndex + 1, execIndex + passCount + 1, kInvalidId);
+    for (uint32_t i = 0; i < graph.passes.size(); ++i)
+        execIndex[graph.passes[i].pass + 1] = i;
+}
+
+// planLifetimes' walk of a graph that is not forward: its kept passes, by execution index.
+void traceKept(const GraphDesc& desc, Workspace& ws) {
+    const GraphIndex& index = ws.index;
+    const std::size_t passCount = desc.passes.size();
+    prepareStates(ws, desc.resources.size());
     LifetimeState* const life = ws.lifetimes.data();
     const ResourceFacts* const facts = ws.facts.data();
-    const uint32_t* const execIndex = ws.execIndex.data();
+    const uint32_t* const execIndex = ws.execIndex.data() + 1;
     const uint32_t* const passBegin = index.passBegin.data();
     const AccessRecord* const records = index.accesses.data();
     ws.passShape.resize(passCount);
@@ -126,7 +130,90 @@ void planLifetimes(const GraphDesc& desc, Workspace& ws, CompiledGraph& graph) {
         }
         passShape[p] = static_cast<uint8_t>((repeats ? 0 : kPassSingleUse) | passKind << 1);
     }
+}
 
+// The ResourcePlans from the states (see planLifetimes); kPassIds: the states hold pass ids
+// (traceForward), mapped to execution indices here, once per resource instead of per access.
+template <bool kPassIds> void writePlans(const GraphDesc& desc, Workspace& ws, CompiledGraph& graph);
+
+} // namespace
+
+void traceForward(const GraphDesc& desc, Workspace& ws, uint8_t* kept) {
+    const GraphIndex& index = ws.index;
+    const std::size_t passCount = desc.passes.size();
+    prepareStates(ws, desc.resources.size());
+    ws.lifetimesTraced = true;
+    LifetimeState* const life = ws.lifetimes.data();
+    const ResourceFacts* const facts = ws.facts.data();
+    const uint32_t* const passBegin = index.passBegin.data();
+    const AccessRecord* const records = index.accesses.data();
+    const uint32_t* const contentBegin = index.contentBegin.data();
+    const PassId* const content = index.content.data();
+    ws.passShape.resize(passCount);
+    uint8_t* const passShape = ws.passShape.data();
+    // From the last pass back, without data-dependent branches: a 10,000-pass graph is too
+    // long for the branch predictor to learn which passes are kept and which accesses need
+    // content, and a wrong guess costs more than the work it skips. Every pass that reads a
+    // pass's output comes after it (GraphIndex::forward), so whether pass p is kept is known
+    // when the walk reaches it; a culled pass ORs 0 into its producers and adds nothing to the
+    // lifetimes (its masks are 0). One walk over the records instead of two: at 10,000 passes
+    // they do not stay in the core's caches from cull() to planLifetimes().
+    for (PassId p = static_cast<PassId>(passCount); p-- > 0;) {
+        const uint32_t keptNow = kept[p + 1];
+        const uint32_t keep = 0u - keptNow;
+        const uint32_t first = p | ~keep;    // kInvalidId for a culled pass: no minimum
+        const uint32_t end = (p + 1) & keep; // 0 for a culled pass: no maximum
+        // The declared kind, not the record's byte: a hand-built kind past 255 would wrap there.
+        const unsigned passKind = LifetimeTable::passColumn(desc.passes[p].kind);
+        // A culled pass reads the row of no pass kind, whose answers are all empty.
+        const unsigned rowKind = kPassKindCount + ((passKind - kPassKindCount) & keep);
+        const LifetimeInfo* const row = kLifetimeTable.entries[rowKind];
+        // Whether some resource comes twice in the pass (its first use is this pass already:
+        // the walk saw only later passes before), or is of a hand-built kind.
+        bool repeats = false;
+        for (const AccessRecord *a = records + passBegin[p], *stop = records + passBegin[p + 1]; a != stop;
+             ++a) {
+            const ResourceId r = a->resource;
+            const std::size_t kind =
+                (a->flags & kAccessTexture) ? 0 : LifetimeTable::kindColumn(facts[r].kind);
+            const LifetimeInfo& info = row[LifetimeTable::column(a->access, kind)];
+            LifetimeState& l = life[r];
+            repeats |= (l.firstUse == p) | (kind > 1);
+            l.firstUse = std::min(l.firstUse, first);
+            l.endUse = std::max(l.endUse, end);
+            l.usage |= info.usage;
+            l.stages |= info.stages;
+            l.writes |= info.writes;
+            // Everything a kept pass needs stays, per mip: a clear of another mip does not hide
+            // its producer. kInvalidId (initial content) lands on the spare byte kept[0].
+            const auto need = static_cast<uint8_t>(keptNow & (a->flags / kAccessNeedsContent) & 1);
+            const PassId* const mipContent = content + contentBegin[a->slot];
+            for (uint32_t m = a->mipBegin; m < a->mipEnd; ++m)
+                kept[static_cast<uint32_t>(mipContent[m] + 1u)] |= need;
+        }
+        passShape[p] = static_cast<uint8_t>((repeats ? 0 : kPassSingleUse) | passKind << 1);
+    }
+}
+
+void planLifetimes(const GraphDesc& desc, Workspace& ws, CompiledGraph& graph) {
+    indexExecution(desc, ws, graph);
+    if (ws.lifetimesTraced && ws.index.forward) {
+        writePlans<true>(desc, ws, graph);
+        return;
+    }
+    traceKept(desc, ws);
+    writePlans<false>(desc, ws, graph);
+}
+
+namespace {
+
+template <bool kPassIds> void writePlans(const GraphDesc& desc, Workspace& ws, CompiledGraph& graph) {
+    ws.lifetimesTraced = false;
+    const std::size_t resourceCount = desc.resources.size();
+    LifetimeState* const life = ws.lifetimes.data();
+    const ResourceFacts* const facts = ws.facts.data();
+    const GraphIndex& index = ws.index;
+    const uint32_t* const execIndex = ws.execIndex.data();
     graph.resources.resize(resourceCount);
     ResourcePlan* const plans = graph.resources.data();
     ws.uses.resize(resourceCount);
@@ -146,11 +233,18 @@ void planLifetimes(const GraphDesc& desc, Workspace& ws, CompiledGraph& graph) {
         ResourcePlan& plan = plans[r];
         const ResourceFacts& f = facts[r];
         const LifetimeState l = std::exchange(life[r], LifetimeState{});
-        plan.used = l.firstUse != kInvalidId;
         plan.imageUsage = static_cast<VkImageUsageFlags>(l.usage);
         plan.bufferUsage = static_cast<VkBufferUsageFlags>(l.usage >> 32);
-        plan.firstUse = l.firstUse;
-        plan.lastUse = l.endUse - 1;
+        if constexpr (kPassIds) {
+            // execIndex[0] is kInvalidId: an unused resource (kInvalidId + 1 wraps to 0, and
+            // endUse 0) maps to it.
+            plan.firstUse = execIndex[static_cast<uint32_t>(l.firstUse + 1u)];
+            plan.lastUse = execIndex[l.endUse];
+        } else {
+            plan.firstUse = l.firstUse;
+            plan.lastUse = l.endUse - 1;
+        }
+        plan.used = plan.firstUse != kInvalidId;
         plan.aliasable = !(f.imported | f.hasHistory | f.isHistory);
         plan.memoryBlock = kInvalidId;
         plan.memoryOffset = 0;
@@ -190,5 +284,7 @@ void planLifetimes(const GraphDesc& desc, Workspace& ws, CompiledGraph& graph) {
         plans[r].imageUsage = plans[current].imageUsage = both;
     }
 }
+
+} // namespace
 
 } // namespace glint::graph::detail

@@ -61,6 +61,10 @@ void order(const GraphDesc& desc, Workspace& ws, const std::vector<bool>& culled
 void survivorEdges(const GraphDesc& desc, Workspace& ws, const std::vector<bool>& culled);
 // Edge count of a dependency graph (tests bound the compiler's work with it).
 std::size_t edgeCount(const EdgeLists& edges);
+// cull()'s walk of a forward graph, from the last pass back, with planLifetimes' walk of the
+// accesses fused in (compile_lifetimes.cpp): `kept` as in cull(), one byte per pass at
+// kept[1 + p]; sets ws.lifetimesTraced.
+void traceForward(const GraphDesc& desc, Workspace& ws, uint8_t* kept);
 void planLifetimes(const GraphDesc& desc, Workspace& ws, CompiledGraph& graph);
 // The memory plan; leaves the alias waits (ws.waits, ws.aliasState, ws.aliasedBuffers) for
 // planBarriers, which runs after it.

@@ -274,9 +274,11 @@ inline constexpr uint8_t kPassSingleUse = 1; // Workspace::passShape
 struct LifetimeState {
     VkPipelineStageFlags2 stages = 0;
     VkAccessFlags2 writes = 0;
-    uint64_t usage = 0;             // image usage flags | buffer usage flags << 32: one OR for both
-    uint32_t firstUse = kInvalidId; // the smallest execution index that touches it
-    uint32_t endUse = 0;            // 1 + the largest one (0: unused, so endUse - 1 is kInvalidId)
+    uint64_t usage = 0; // image usage flags | buffer usage flags << 32: one OR for both
+    // The smallest execution index that touches it, or the smallest pass id when
+    // Workspace::lifetimesTraced (a forward graph runs its kept passes in id order).
+    uint32_t firstUse = kInvalidId;
+    uint32_t endUse = 0; // 1 + the largest one (0: unused, so endUse - 1 is kInvalidId)
 };
 
 struct Workspace {
@@ -358,9 +360,15 @@ struct Workspace {
     std::vector<SubresourceUse> imageUses; // sized to the largest pass so far, never shrunk
     std::vector<std::pair<ResourceId, MergedUse>> bufferUses;
     // lifetimes (compile_lifetimes.cpp)
-    std::vector<uint32_t> execIndex;      // per pass: its index in CompiledGraph::passes; kInvalidId: culled
+    // Per pass p at execIndex[p + 1]: its index in CompiledGraph::passes (kInvalidId: culled);
+    // execIndex[0] is kInvalidId, so a LifetimeState that holds pass ids maps to execution
+    // indices without a test for "unused".
+    std::vector<uint32_t> execIndex;
     std::vector<LifetimeState> lifetimes; // per resource
     bool lifetimesClean = false;          // every entry as new (a compile completed the lifetimes)
+    // cull() walked the accesses of a forward graph and filled `lifetimes` and passShape on
+    // the way (traceForward): the states hold pass ids, not execution indices.
+    bool lifetimesTraced = false;
     // Per kept pass (by PassId), what the barrier plan needs of it in one byte instead of its
     // 72-byte PassDecl: kPassSingleUse if it names each resource once, every one a texture or
     // a buffer (then no merging of equal subresources), and its kind << 1, clamped to
