@@ -91,22 +91,32 @@ void cull(const GraphDesc& desc, Workspace& ws, std::vector<bool>& culled) {
         }
     }
     culled.resize(passCount);
-    for (PassId p = 0; p < passCount; ++p)
-        culled[p] = !keptEntry(keptPass, p);
+    uint32_t keptCount = 0;
+    for (PassId p = 0; p < passCount; ++p) {
+        const uint8_t keep = keptEntry(keptPass, p);
+        culled[p] = !keep;
+        keptCount += keep;
+    }
+    ws.keptCount = keptCount;
 }
 
 namespace {
 
-// The next entry of graph.passes for pass p, emptied in place (its vectors keep their storage).
+// A PassPlan as new, in place (its vectors keep their storage): the barrier plan fills it.
+inline void emptyPlan(PassPlan& plan) {
+    plan.barriers.images.clear();
+    plan.barriers.buffers.clear();
+    plan.attachments.clear();
+    plan.renderExtent = {};
+}
+
+// The next entry of graph.passes for pass p, emptied in place.
 inline void appendPlan(CompiledGraph& graph, std::size_t& count, PassId p) {
     if (count == graph.passes.size())
         graph.passes.emplace_back();
     PassPlan& plan = graph.passes[count++];
     plan.pass = p;
-    plan.barriers.images.clear();
-    plan.barriers.buffers.clear();
-    plan.attachments.clear();
-    plan.renderExtent = {};
+    emptyPlan(plan);
 }
 
 } // namespace
@@ -118,10 +128,22 @@ void order(const GraphDesc& desc, Workspace& ws, const std::vector<bool>& culled
         // Every edge goes to a later-declared pass, and so does every edge between survivors
         // (each stands for a chain of such edges): Kahn's algorithm below, which runs the
         // earliest declared ready pass first, would take them in declaration order.
-        for (PassId p = 0; p < desc.passes.size(); ++p)
-            if (!culled[p])
-                appendPlan(graph, count, p);
-        graph.passes.resize(count);
+        // Without a branch on the pass: which passes cull() kept follows no pattern that a
+        // branch predictor learns over thousands of passes. A culled pass empties the spare
+        // entry past the kept ones, which goes again at the end.
+        const uint32_t kept = ws.keptCount;
+        graph.passes.resize(kept + 1);
+        PassPlan* const plans = graph.passes.data();
+        const uint8_t* const keptPass = ws.kept.data() + 1;
+        uint32_t next = 0;
+        for (PassId p = 0; p < desc.passes.size(); ++p) {
+            const uint32_t keep = keptPass[p];
+            PassPlan& plan = plans[next + ((kept - next) & (keep - 1))]; // plans[kept] if culled
+            plan.pass = p;
+            emptyPlan(plan);
+            next += keep;
+        }
+        graph.passes.resize(kept);
         return;
     }
     // The edges now that culling is known: a reader's write-after-read edge goes to the

@@ -344,8 +344,9 @@ struct Workspace {
     std::vector<PassId> nextWriter;   // per slot: the producer of the next version that has one
     std::vector<PassId> nextSurvivor; // the same among the passes that survive culling
     std::vector<PassId> work;
-    std::vector<uint8_t> kept;
-    EdgeLists orderEdges; // only when !index.forward
+    std::vector<uint8_t> kept; // cull: one byte per pass at kept[1 + p], kept[0] spare
+    uint32_t keptCount = 0;    // cull: the passes it kept, for order()
+    EdgeLists orderEdges;      // only when !index.forward
     // barriers: one state per buffer, one per mip of a texture, flat (offsets per resource,
     // laid out by planLifetimes)
     std::vector<uint32_t> stateOffset;
