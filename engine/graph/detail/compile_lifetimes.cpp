@@ -221,6 +221,8 @@ template <bool kPassIds> void writePlans(const GraphDesc& desc, Workspace& ws, C
     ws.boundary.clear();
     const Extent* const extents = index.extents.data();
     const uint32_t* const mips = index.mips.data();
+    const Workspace::ResourceKey* const keys = ws.resourceKeys.data();
+    const uint32_t epoch = ws.keyEpoch;
     // The barrier plan's state layout comes out of the same loop: one state per mip of a
     // texture (plan.mipLevels), one per buffer, resource after resource.
     ws.stateOffset.resize(resourceCount + 1);
@@ -252,11 +254,17 @@ template <bool kPassIds> void writePlans(const GraphDesc& desc, Workspace& ws, C
         plan.aliasedAfter.clear();
         uses[r] = {l.stages, l.writes};
         if (f.kind == ResourceKind::Texture) {
-            const ResourceDecl& res = desc.resources[r];
-            const ResourceDecl& shape = f.isHistory ? desc.resources[res.historyOf] : res;
             plan.extent = extents[r];
             plan.mipLevels = mips[r];
-            plan.layers = shape.texture.layers;
+            // A plain transient texture whose declaration equals its key (indexResources)
+            // has the key's layers: 36 bytes in a dense array instead of a 168-byte
+            // ResourceDecl, a cache line per resource at 10,000 passes.
+            if (keys[r].epoch == epoch) {
+                plan.layers = keys[r].texture.layers;
+            } else {
+                const ResourceDecl& res = desc.resources[r];
+                plan.layers = (f.isHistory ? desc.resources[res.historyOf] : res).texture.layers;
+            }
         } else {
             plan.extent = Extent{};
             plan.mipLevels = 1;
