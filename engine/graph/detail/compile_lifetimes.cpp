@@ -188,8 +188,12 @@ void traceForward(const GraphDesc& desc, Workspace& ws, uint8_t* kept) {
             // its producer. kInvalidId (initial content) lands on the spare byte kept[0].
             const auto need = static_cast<uint8_t>(keptNow & (a->flags / kAccessNeedsContent) & 1);
             const PassId* const mipContent = content + contentBegin[a->slot];
-            for (uint32_t m = a->mipBegin; m < a->mipEnd; ++m)
-                kept[static_cast<uint32_t>(mipContent[m] + 1u)] |= need;
+            const uint32_t mipBegin = a->mipBegin;
+            if (a->mipEnd == mipBegin + 1) // most accesses name one mip: no loop to set up
+                kept[static_cast<uint32_t>(mipContent[mipBegin] + 1u)] |= need;
+            else
+                for (uint32_t m = mipBegin; m < a->mipEnd; ++m)
+                    kept[static_cast<uint32_t>(mipContent[m] + 1u)] |= need;
         }
         passShape[p] = static_cast<uint8_t>((repeats ? 0 : kPassSingleUse) | passKind << 1);
     }
