@@ -91,10 +91,16 @@ void cull(const GraphDesc& desc, Workspace& ws, std::vector<bool>& culled) {
         }
     }
     culled.resize(passCount);
+    // The same loop numbers a forward graph's kept passes in declaration order, which is
+    // their execution order (order()): planLifetimes and order() read it (Workspace::execIndex).
+    ws.execIndex.resize(passCount + 1);
+    uint32_t* const execIndex = ws.execIndex.data() + 1;
+    execIndex[-1] = kInvalidId;
     uint32_t keptCount = 0;
     for (PassId p = 0; p < passCount; ++p) {
-        const uint8_t keep = keptEntry(keptPass, p);
+        const uint32_t keep = keptEntry(keptPass, p);
         culled[p] = !keep;
+        execIndex[p] = keptCount | (keep - 1); // kInvalidId when culled, without a branch
         keptCount += keep;
     }
     ws.keptCount = keptCount;
@@ -134,14 +140,11 @@ void order(const GraphDesc& desc, Workspace& ws, const std::vector<bool>& culled
         const uint32_t kept = ws.keptCount;
         graph.passes.resize(kept + 1);
         PassPlan* const plans = graph.passes.data();
-        const uint8_t* const keptPass = ws.kept.data() + 1;
-        uint32_t next = 0;
+        const uint32_t* const execIndex = ws.execIndex.data() + 1;
         for (PassId p = 0; p < desc.passes.size(); ++p) {
-            const uint32_t keep = keptPass[p];
-            PassPlan& plan = plans[next + ((kept - next) & (keep - 1))]; // plans[kept] if culled
+            PassPlan& plan = plans[std::min(execIndex[p], kept)]; // kInvalidId (culled): plans[kept]
             plan.pass = p;
             emptyPlan(plan);
-            next += keep;
         }
         graph.passes.resize(kept);
         return;

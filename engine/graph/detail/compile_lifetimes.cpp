@@ -68,24 +68,13 @@ void prepareStates(Workspace& ws, std::size_t resourceCount) {
     ws.lifetimesClean = false;
 }
 
-// Per pass p, at execIndex[p + 1], its index in graph.passes (kInvalidId: culled). A forward
-// graph runs its kept passes in declaration order (order()), so the index is a running
-// count of the passes cull() kept (its bytes), and graph.passes need not be read.
+// Per pass p, at execIndex[p + 1], its index in graph.passes (kInvalidId: culled), for a
+// graph that is not forward (cull() numbers a forward graph's passes itself).
 void indexExecution(const GraphDesc& desc, Workspace& ws, const CompiledGraph& graph) {
     const std::size_t passCount = desc.passes.size();
     ws.execIndex.resize(passCount + 1);
     uint32_t* const execIndex = ws.execIndex.data();
     execIndex[0] = kInvalidId;
-    if (ws.index.forward) {
-        const uint8_t* const kept = ws.kept.data() + 1;
-        uint32_t next = 0;
-        for (PassId p = 0; p < passCount; ++p) {
-            const uint32_t keep = kept[p];
-            execIndex[p + 1] = next | (keep - 1); // kInvalidId when culled, without a branch
-            next += keep;
-        }
-        return;
-    }
     std::fill(execIndex + 1, execIndex + passCount + 1, kInvalidId);
     for (uint32_t i = 0; i < graph.passes.size(); ++i)
         execIndex[graph.passes[i].pass + 1] = i;
@@ -200,11 +189,11 @@ void traceForward(const GraphDesc& desc, Workspace& ws, uint8_t* kept) {
 }
 
 void planLifetimes(const GraphDesc& desc, Workspace& ws, CompiledGraph& graph) {
-    indexExecution(desc, ws, graph);
     if (ws.lifetimesTraced && ws.index.forward) {
         writePlans<true>(desc, ws, graph);
         return;
     }
+    indexExecution(desc, ws, graph);
     traceKept(desc, ws);
     writePlans<false>(desc, ws, graph);
 }

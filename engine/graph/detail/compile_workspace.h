@@ -363,7 +363,8 @@ struct Workspace {
     // lifetimes (compile_lifetimes.cpp)
     // Per pass p at execIndex[p + 1]: its index in CompiledGraph::passes (kInvalidId: culled);
     // execIndex[0] is kInvalidId, so a LifetimeState that holds pass ids maps to execution
-    // indices without a test for "unused".
+    // indices without a test for "unused". cull() fills it for a forward graph (order()
+    // reads it too), planLifetimes otherwise.
     std::vector<uint32_t> execIndex;
     std::vector<LifetimeState> lifetimes; // per resource
     bool lifetimesClean = false;          // every entry as new (a compile completed the lifetimes)
