@@ -3,10 +3,12 @@
 // The same walk over the accesses also collects, per resource, the stages and writes of
 // all its uses (ws.uses), which the memory plan's alias waits need: one walk instead of two.
 //
-// The walk reads validate()'s dense access records in declaration order and folds each
-// into a 32-byte LifetimeState of its resource: first use is a minimum, last use a
-// maximum and the rest are ORs, so the order of the walk does not matter and no update
-// depends on a branch. The 100-byte ResourcePlans are then written once, in resource order.
+// The walk reads validate()'s dense access records and folds each into a 32-byte
+// LifetimeState of its resource: first use is a minimum, last use a maximum and the rest
+// are ORs, so the order of the walk does not matter and no update depends on a branch. For
+// a forward graph it is cull()'s walk from the last pass back (traceForward), by pass id;
+// otherwise its own over the kept passes, by execution index. The ResourcePlans are then
+// written once, in resource order (writePlans).
 // On the way it notes the passes that touch each resource once and their kinds
 // (ws.passShape), which the barrier plan takes in access order without sorting, and lays out the barrier
 // plan's per-resource lists (its states, the boundary resources): the same loop reads those facts.
@@ -145,8 +147,8 @@ void traceForward(const GraphDesc& desc, Workspace& ws, uint8_t* kept) {
     // content, and a wrong guess costs more than the work it skips. Every pass that reads a
     // pass's output comes after it (GraphIndex::forward), so whether pass p is kept is known
     // when the walk reaches it; a culled pass ORs 0 into its producers and adds nothing to the
-    // lifetimes (its masks are 0). One walk over the records instead of two: at 10,000 passes
-    // they do not stay in the core's caches from cull() to planLifetimes().
+    // lifetimes (no first or last use, the empty row). One walk over the records instead of two: at 10,000
+    // passes they do not stay in the core's caches from cull() to planLifetimes().
     for (PassId p = static_cast<PassId>(passCount); p-- > 0;) {
         const uint32_t keptNow = kept[p + 1];
         const uint32_t keep = 0u - keptNow;
