@@ -134,9 +134,10 @@ void order(const GraphDesc& desc, Workspace& ws, const std::vector<bool>& culled
         // Every edge goes to a later-declared pass, and so does every edge between survivors
         // (each stands for a chain of such edges): Kahn's algorithm below, which runs the
         // earliest declared ready pass first, would take them in declaration order.
-        // Without a branch on the pass: which passes cull() kept follows no pattern that a
-        // branch predictor learns over thousands of passes. A culled pass empties the spare
-        // entry past the kept ones, which goes again at the end.
+        // Without a branch on whether cull() kept the pass (and without the vector<bool>): a
+        // culled pass empties the spare entry past the kept ones, which goes again at the end.
+        // The mispredicts left here are clear()'s test of a non-empty `attachments` (the
+        // graphics passes): std::vector has no clear without that branch.
         const uint32_t kept = ws.keptCount;
         graph.passes.resize(kept + 1);
         PassPlan* const plans = graph.passes.data();
