@@ -91,8 +91,8 @@ GraphDesc outOfOrderFrame() {
 TEST(LifetimesReuse, MixedFramesCompileAsFresh) {
     std::vector<GraphDesc> frames = {forwardFrame(1), outOfOrderFrame(), forwardFrame(1), forwardFrame(3),
                                      forwardFrame(3), outOfOrderFrame(), forwardFrame(2), forwardFrame(1)};
-    // Layers changed in place on an import (never a plain texture: its layers come from the
-    // declaration), and a frame where the kept pass set changes (nothing reads "b" any more).
+    // Layers changed in place on an import (not plain: it has no key, its layers come from
+    // the declaration), and a frame where the kept passes change (nothing reads "b" any more).
     GraphDesc imported = forwardFrame(1);
     for (ResourceDecl& r : imported.resources)
         if (r.name == "out")
