@@ -55,23 +55,6 @@ template <class Added> inline void keepInputs(const ContentView& v, PassId p, ui
     }
 }
 
-// The walk of a forward graph, from the last pass back, without data-dependent branches:
-// a 10,000-pass graph is too long for the branch predictor to learn which passes are kept
-// and which accesses need content, and a wrong guess costs more than the work it skips.
-// A culled pass, or an access that needs no content, ORs 0 into its producers.
-void keepInputsForward(const ContentView& v, PassId passCount, uint8_t* kept) {
-    for (PassId p = passCount; p-- > 0;) {
-        const uint8_t keptNow = keptEntry(kept, p);
-        for (const AccessRecord *a = v.records + v.passBegin[p], *end = v.records + v.passBegin[p + 1];
-             a != end; ++a) {
-            const auto need = static_cast<uint8_t>(keptNow & (a->flags / kAccessNeedsContent) & 1);
-            const PassId* mipContent = v.content + v.contentBegin[a->slot];
-            for (uint32_t m = a->mipBegin; m < a->mipEnd; ++m)
-                keptEntry(kept, mipContent[m]) |= need;
-        }
-    }
-}
-
 } // namespace
 
 void cull(const GraphDesc& desc, Workspace& ws, std::vector<bool>& culled) {
@@ -91,9 +74,11 @@ void cull(const GraphDesc& desc, Workspace& ws, std::vector<bool>& culled) {
     if (index.forward) {
         // Every producer a pass reads was declared before it (GraphIndex::forward), so one
         // walk from the last pass back reaches them all, without a worklist.
+        // planLifetimes' walk of the accesses comes along (traceForward).
         keepOutputProducers(desc, index, keptPass, [](PassId) {});
-        keepInputsForward(view, static_cast<PassId>(passCount), keptPass);
+        traceForward(desc, ws, keptPass);
     } else {
+        ws.lifetimesTraced = false;
         auto push = [&](PassId p) { work.push_back(p); };
         for (PassId p = 0; p < passCount; ++p)
             if (keptEntry(keptPass, p))
@@ -106,22 +91,38 @@ void cull(const GraphDesc& desc, Workspace& ws, std::vector<bool>& culled) {
         }
     }
     culled.resize(passCount);
-    for (PassId p = 0; p < passCount; ++p)
-        culled[p] = !keptEntry(keptPass, p);
+    // The same loop numbers a forward graph's kept passes in declaration order, which is
+    // their execution order (order()): planLifetimes and order() read it (Workspace::execIndex).
+    ws.execIndex.resize(passCount + 1);
+    uint32_t* const execIndex = ws.execIndex.data() + 1;
+    execIndex[-1] = kInvalidId;
+    uint32_t keptCount = 0;
+    for (PassId p = 0; p < passCount; ++p) {
+        const uint32_t keep = keptEntry(keptPass, p);
+        culled[p] = !keep;
+        execIndex[p] = keptCount | (keep - 1); // kInvalidId when culled, without a branch
+        keptCount += keep;
+    }
+    ws.keptCount = keptCount;
 }
 
 namespace {
 
-// The next entry of graph.passes for pass p, emptied in place (its vectors keep their storage).
+// A PassPlan as new, in place (its vectors keep their storage): the barrier plan fills it.
+inline void emptyPlan(PassPlan& plan) {
+    plan.barriers.images.clear();
+    plan.barriers.buffers.clear();
+    plan.attachments.clear();
+    plan.renderExtent = {};
+}
+
+// The next entry of graph.passes for pass p, emptied in place.
 inline void appendPlan(CompiledGraph& graph, std::size_t& count, PassId p) {
     if (count == graph.passes.size())
         graph.passes.emplace_back();
     PassPlan& plan = graph.passes[count++];
     plan.pass = p;
-    plan.barriers.images.clear();
-    plan.barriers.buffers.clear();
-    plan.attachments.clear();
-    plan.renderExtent = {};
+    emptyPlan(plan);
 }
 
 } // namespace
@@ -133,10 +134,20 @@ void order(const GraphDesc& desc, Workspace& ws, const std::vector<bool>& culled
         // Every edge goes to a later-declared pass, and so does every edge between survivors
         // (each stands for a chain of such edges): Kahn's algorithm below, which runs the
         // earliest declared ready pass first, would take them in declaration order.
-        for (PassId p = 0; p < desc.passes.size(); ++p)
-            if (!culled[p])
-                appendPlan(graph, count, p);
-        graph.passes.resize(count);
+        // Without a branch on whether cull() kept the pass (and without the vector<bool>): a
+        // culled pass empties the spare entry past the kept ones, which goes again at the end.
+        // The mispredicts left here are clear()'s test of a non-empty `attachments` (the
+        // graphics passes): std::vector has no clear without that branch.
+        const uint32_t kept = ws.keptCount;
+        graph.passes.resize(kept + 1);
+        PassPlan* const plans = graph.passes.data();
+        const uint32_t* const execIndex = ws.execIndex.data() + 1;
+        for (PassId p = 0; p < desc.passes.size(); ++p) {
+            PassPlan& plan = plans[std::min(execIndex[p], kept)]; // kInvalidId (culled): plans[kept]
+            plan.pass = p;
+            emptyPlan(plan);
+        }
+        graph.passes.resize(kept);
         return;
     }
     // The edges now that culling is known: a reader's write-after-read edge goes to the
