@@ -259,8 +259,10 @@ TEST(GraphProperty, OrderEdgesFromValidateEqualAFreshBuildWithCulling) {
             for (PassId from = 0; from < expected.rows(); ++from)
                 for (const PassId* to = expected.rowBegin(from); to != expected.rowEnd(from); ++to)
                     ASSERT_LT(from, *to) << "seed " << seed;
-            for (std::size_t i = 1; i < c.passes.size(); ++i)
-                ASSERT_LT(c.passes[i - 1].pass, c.passes[i].pass) << "seed " << seed;
+            const std::vector<PassId>& executed = ws.executionOrder; // planBarriers copies it
+            ASSERT_EQ(executed.size(), c.passes.size()) << "seed " << seed;
+            for (std::size_t i = 1; i < executed.size(); ++i)
+                ASSERT_LT(executed[i - 1], executed[i]) << "seed " << seed;
         }
         withCulling += std::count(c.culled.begin(), c.culled.end(), true) > 0;
     }

@@ -241,15 +241,23 @@ void planBarriers(const GraphDesc& desc, Workspace& ws, CompiledGraph& graph) {
     const auto passCount = static_cast<uint32_t>(graph.passes.size());
     const uint8_t* const passShape = ws.passShape.data();
     std::size_t nextAliasedBuffer = 0;
+    const PassId* const executionOrder = ws.executionOrder.data();
     for (uint32_t i = 0; i < passCount; ++i) {
-        const PassId p = graph.passes[i].pass;
+        // The pass's plan, emptied in place (its vectors keep their storage): order() left
+        // only the pass ids, so each PassPlan is written once, here.
+        PassPlan& plan = graph.passes[i];
+        const PassId p = executionOrder[i];
+        plan.pass = p;
+        plan.barriers.images.clear();
+        plan.barriers.buffers.clear();
+        plan.attachments.clear();
+        plan.renderExtent = {};
         // Its accesses are read only for a clear value or a hand-built resource kind; the
         // kind comes from planLifetimes' byte (the declared one, clamped).
         const PassDecl& pass = desc.passes[p];
         const uint8_t shape = passShape[p];
         const auto kind = static_cast<PassKind>(shape >> 1);
-        // order() leaves every pass's barriers empty; the single-use path relies on it.
-        if ((shape & kPassSingleUse) && graph.passes[i].barriers.images.empty())
+        if (shape & kPassSingleUse) // it relies on the empty plan above
             planSingleUsePass(pass, kind, i, flat, ws, graph);
         else
             planPass(pass, kind, i, flat, ws, graph);

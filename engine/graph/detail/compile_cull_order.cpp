@@ -106,47 +106,21 @@ void cull(const GraphDesc& desc, Workspace& ws, std::vector<bool>& culled) {
     ws.keptCount = keptCount;
 }
 
-namespace {
-
-// A PassPlan as new, in place (its vectors keep their storage): the barrier plan fills it.
-inline void emptyPlan(PassPlan& plan) {
-    plan.barriers.images.clear();
-    plan.barriers.buffers.clear();
-    plan.attachments.clear();
-    plan.renderExtent = {};
-}
-
-// The next entry of graph.passes for pass p, emptied in place.
-inline void appendPlan(CompiledGraph& graph, std::size_t& count, PassId p) {
-    if (count == graph.passes.size())
-        graph.passes.emplace_back();
-    PassPlan& plan = graph.passes[count++];
-    plan.pass = p;
-    emptyPlan(plan);
-}
-
-} // namespace
-
 void order(const GraphDesc& desc, Workspace& ws, const std::vector<bool>& culled, CompiledGraph& graph) {
-    std::size_t count = 0;
     ws.orderEdges.clear();
     if (ws.index.forward) {
         // Every edge goes to a later-declared pass, and so does every edge between survivors
         // (each stands for a chain of such edges): Kahn's algorithm below, which runs the
         // earliest declared ready pass first, would take them in declaration order.
         // Without a branch on whether cull() kept the pass (and without the vector<bool>): a
-        // culled pass empties the spare entry past the kept ones, which goes again at the end.
-        // The mispredicts left here are clear()'s test of a non-empty `attachments` (the
-        // graphics passes): std::vector has no clear without that branch.
+        // culled pass writes the spare entry past the kept ones, which goes again at the end.
         const uint32_t kept = ws.keptCount;
-        graph.passes.resize(kept + 1);
-        PassPlan* const plans = graph.passes.data();
+        ws.executionOrder.resize(std::size_t(kept) + 1);
+        PassId* const ids = ws.executionOrder.data();
         const uint32_t* const execIndex = ws.execIndex.data() + 1;
-        for (PassId p = 0; p < desc.passes.size(); ++p) {
-            PassPlan& plan = plans[std::min(execIndex[p], kept)]; // kInvalidId (culled): plans[kept]
-            plan.pass = p;
-            emptyPlan(plan);
-        }
+        for (PassId p = 0; p < desc.passes.size(); ++p)
+            ids[std::min(execIndex[p], kept)] = p; // kInvalidId (culled): the spare ids[kept]
+        ws.executionOrder.resize(kept);
         graph.passes.resize(kept);
         return;
     }
@@ -164,6 +138,8 @@ void order(const GraphDesc& desc, Workspace& ws, const std::vector<bool>& culled
     // ready set is a min-heap in reused storage.
     std::vector<PassId>& ready = ws.ready;
     ready.clear();
+    std::vector<PassId>& executed = ws.executionOrder;
+    executed.clear();
     for (PassId p = 0; p < desc.passes.size(); ++p)
         if (!culled[p] && indegree[p] == 0)
             ready.push_back(p); // ascending: already a min-heap
@@ -171,14 +147,14 @@ void order(const GraphDesc& desc, Workspace& ws, const std::vector<bool>& culled
         std::pop_heap(ready.begin(), ready.end(), std::greater<>{});
         const PassId p = ready.back();
         ready.pop_back();
-        appendPlan(graph, count, p);
+        executed.push_back(p);
         for (const PassId* to = edges.rowBegin(p); to != edges.rowEnd(p); ++to)
             if (--indegree[*to] == 0) {
                 ready.push_back(*to);
                 std::push_heap(ready.begin(), ready.end(), std::greater<>{});
             }
     }
-    graph.passes.resize(count);
+    graph.passes.resize(executed.size());
 }
 
 } // namespace glint::graph::detail

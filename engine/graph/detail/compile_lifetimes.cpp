@@ -70,16 +70,16 @@ void prepareStates(Workspace& ws, std::size_t resourceCount) {
     ws.lifetimesClean = false;
 }
 
-// Per pass p, at execIndex[p + 1], its index in graph.passes (kInvalidId: culled), for a
+// Per pass p, at execIndex[p + 1], its execution index (kInvalidId: culled), for a
 // graph that is not forward (cull() numbers a forward graph's passes itself).
-void indexExecution(const GraphDesc& desc, Workspace& ws, const CompiledGraph& graph) {
+void indexExecution(const GraphDesc& desc, Workspace& ws) {
     const std::size_t passCount = desc.passes.size();
     ws.execIndex.resize(passCount + 1);
     uint32_t* const execIndex = ws.execIndex.data();
     execIndex[0] = kInvalidId;
     std::fill(execIndex + 1, execIndex + passCount + 1, kInvalidId);
-    for (uint32_t i = 0; i < graph.passes.size(); ++i)
-        execIndex[graph.passes[i].pass + 1] = i;
+    for (uint32_t i = 0; i < ws.executionOrder.size(); ++i)
+        execIndex[ws.executionOrder[i] + 1] = i;
 }
 
 // planLifetimes' walk of a graph that is not forward: its kept passes, by execution index.
@@ -195,7 +195,7 @@ void planLifetimes(const GraphDesc& desc, Workspace& ws, CompiledGraph& graph) {
         writePlans<true>(desc, ws, graph);
         return;
     }
-    indexExecution(desc, ws, graph);
+    indexExecution(desc, ws);
     traceKept(desc, ws);
     writePlans<false>(desc, ws, graph);
 }

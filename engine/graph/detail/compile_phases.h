@@ -54,7 +54,8 @@ bool trackContent(const GraphDesc& desc, Workspace& ws);
 // and in the order of the checks as written in compile_validate_errors.cpp.
 [[noreturn]] void reportFirstError(const GraphDesc& desc, const Workspace& ws);
 void cull(const GraphDesc& desc, Workspace& ws, std::vector<bool>& culled);
-// The surviving passes in execution order, into graph.passes (reused in place).
+// The surviving passes in execution order, into ws.executionOrder; graph.passes gets one
+// entry per survivor (reused in place), which planBarriers fills.
 void order(const GraphDesc& desc, Workspace& ws, const std::vector<bool>& culled, CompiledGraph& graph);
 // order()'s edges between surviving passes when !index.forward: validate()'s edges
 // filtered, plus the write-after-read / write-after-write edges past culled writers.

@@ -347,6 +347,10 @@ struct Workspace {
     std::vector<uint8_t> kept; // cull: one byte per pass at kept[1 + p], kept[0] spare
     uint32_t keptCount = 0;    // cull: the passes it kept, for order()
     EdgeLists orderEdges;      // only when !index.forward
+    // order(): the kept passes in execution order. planBarriers writes each into its
+    // PassPlan as it starts that pass, so a PassPlan is written once per compile (at
+    // 10,000 passes they are 1 MB, out of the L2 by the time the barriers come).
+    std::vector<PassId> executionOrder;
     // barriers: one state per buffer, one per mip of a texture, flat (offsets per resource,
     // laid out by planLifetimes)
     std::vector<uint32_t> stateOffset;
