@@ -51,6 +51,48 @@ Extent extentOf(const GraphDesc& desc, const ResourceDecl& r) {
             scaledDimension(desc.outputExtent.height, s.scaleY)};
 }
 
+// The class table hashes and compares a description whole, bitwise, as four words.
+static_assert(sizeof(TextureDesc) == 32); // eight 4-byte fields, no padding
+
+std::size_t classHash(const TextureDesc& t) {
+    uint64_t words[4];
+    std::memcpy(words, &t, sizeof words);
+    uint64_t h = 0;
+    for (const uint64_t w : words)
+        h = (h ^ w) * 0x9E3779B97F4A7C15ull;
+    return static_cast<std::size_t>(h ^ (h >> 32));
+}
+
+// The class of a plain texture's description (Workspace::resourceClass): 1 + its index in
+// ws.textureClasses, added if new; 0 when 65535 classes exist (such a resource is then
+// recomputed every frame). Only resources that changed come here.
+uint16_t textureClass(Workspace& ws, const TextureDesc& t) {
+    std::vector<TextureDesc>& classes = ws.textureClasses;
+    std::vector<uint16_t>& slots = ws.classSlots;
+    if (slots.size() < 2 * (classes.size() + 1)) { // grow: at most half full
+        slots.assign(std::max<std::size_t>(64, 2 * slots.size()), 0);
+        for (std::size_t c = 0; c < classes.size(); ++c) {
+            std::size_t i = classHash(classes[c]) & (slots.size() - 1);
+            while (slots[i] != 0)
+                i = (i + 1) & (slots.size() - 1);
+            slots[i] = static_cast<uint16_t>(c + 1);
+        }
+    }
+    const std::size_t mask = slots.size() - 1;
+    for (std::size_t i = classHash(t) & mask;; i = (i + 1) & mask) {
+        const uint16_t c = slots[i];
+        if (c == 0) {
+            if (classes.size() >= UINT16_MAX)
+                return 0;
+            classes.push_back(t);
+            slots[i] = static_cast<uint16_t>(classes.size());
+            return slots[i];
+        }
+        if (std::memcmp(&classes[c - 1], &t, sizeof(TextureDesc)) == 0)
+            return c;
+    }
+}
+
 } // namespace
 
 void indexResources(const GraphDesc& desc, Workspace& ws) {
@@ -70,15 +112,14 @@ void indexResources(const GraphDesc& desc, Workspace& ws) {
     ws.targets.resize(resourceCount);
     ws.importUsage.resize(resourceCount);
     ws.resourceFlags.resize(resourceCount);
-    ws.resourceKeys.resize(resourceCount); // new entries: epoch 0, never equal
-    // A relative extent depends on the output extent: a new one starts a new epoch, which no
-    // key holds.
-    if (!(ws.keyExtent == desc.outputExtent) || ws.keyEpoch == 0) {
+    ws.resourceClass.resize(resourceCount); // new entries: 0, no class
+    // A relative extent depends on the output extent: a new one starts the classes over.
+    if (!ws.classesValid || !(ws.keyExtent == desc.outputExtent)) {
         ws.keyExtent = desc.outputExtent;
-        if (++ws.keyEpoch == 0) { // wrapped: epoch 0 must mean "no key"
-            std::fill(ws.resourceKeys.begin(), ws.resourceKeys.end(), Workspace::ResourceKey{});
-            ws.keyEpoch = 1;
-        }
+        ws.classesValid = true;
+        ws.textureClasses.clear();
+        std::fill(ws.classSlots.begin(), ws.classSlots.end(), uint16_t{0});
+        std::fill(ws.resourceClass.begin(), ws.resourceClass.end(), uint16_t{0});
     }
     // A resource left in place keeps its facts; only the output marks of the last validate()
     // differ from what this loop would write.
@@ -93,8 +134,8 @@ void indexResources(const GraphDesc& desc, Workspace& ws) {
     Workspace::AccessTarget* const targets = ws.targets.data();
     VkImageUsageFlags* const importUsage = ws.importUsage.data();
     uint8_t* const resourceFlags = ws.resourceFlags.data();
-    Workspace::ResourceKey* const keys = ws.resourceKeys.data();
-    const uint32_t epoch = ws.keyEpoch;
+    uint16_t* const classOf = ws.resourceClass.data();
+    const TextureDesc* classes = ws.textureClasses.data(); // again after textureClass() adds one
     // Frames use a few formats and sizes over and over: tiny caches instead of a lookup and
     // two roundings per texture (keyed by the value, so a miss only costs the lookup).
     struct FormatSlot {
@@ -113,13 +154,13 @@ void indexResources(const GraphDesc& desc, Workspace& ws) {
         const ResourceDecl& res = desc.resources[r];
         const bool texture = res.kind == ResourceKind::Texture;
         // A plain transient texture's entries depend on its TextureDesc and the output
-        // extent only: equal to the key, they are what this loop wrote for it before (and
+        // extent only: equal to its class, they are what this loop wrote for it before (and
         // its checks passed then). Bitwise & keeps the test one branch.
         const bool plain = texture & !res.imported & (res.historyOf == kInvalidId) & !res.hasHistory;
-        if (plain && keys[r].epoch == epoch &&
-            std::memcmp(&keys[r].texture, &res.texture, sizeof(TextureDesc)) == 0)
+        if (plain && classOf[r] != 0 &&
+            std::memcmp(&classes[classOf[r] - 1], &res.texture, sizeof(TextureDesc)) == 0)
             continue;
-        keys[r].epoch = 0; // until this resource's checks pass
+        classOf[r] = 0; // until this resource's checks pass
         Extent extent{};
         uint32_t mipCount = 1;
         const gpu::FormatInfo* info = nullptr;
@@ -180,8 +221,10 @@ void indexResources(const GraphDesc& desc, Workspace& ws) {
         targets[r].mips = mipCount;
         targets[r].allowed = allowedHere;
         targets[r].flags = resourceFlags[r];
-        if (plain)
-            keys[r] = {res.texture, epoch};
+        if (plain) {
+            classOf[r] = textureClass(ws, res.texture);
+            classes = ws.textureClasses.data();
+        }
     }
     ws.histories = histories;
     ws.undefinedImport = undefinedImport;

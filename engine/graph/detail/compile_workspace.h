@@ -320,16 +320,16 @@ struct Workspace {
     uint32_t layoutContentSize = 0;
     // validate, indexResources() (compile_resources.cpp): per resource, the texture
     // description its per-resource entries above were computed from, when it is a plain
-    // transient texture (not imported, no history link); epoch 0: none. A declaration equal
-    // to its key, at the same output extent (keyEpoch), leaves those entries as they are.
-    struct ResourceKey {
-        TextureDesc texture;
-        uint32_t epoch = 0;
-    };
-    std::vector<ResourceKey> resourceKeys;
-    uint32_t keyEpoch = 0;          // bumped when the output extent changes
-    Extent keyExtent;               // the output extent of keyEpoch
-    std::vector<ResourceId> marked; // the resources validate() set facts[].output on
+    // transient texture (not imported, no history link): 1 + its index in textureClasses,
+    // the distinct descriptions at keyExtent; 0: none. A declaration equal to its class
+    // leaves those entries as they are. Two bytes per resource instead of the 36-byte
+    // description: at 10,000 passes the walk streams this array next to the declarations.
+    std::vector<uint16_t> resourceClass;
+    std::vector<TextureDesc> textureClasses;
+    std::vector<uint16_t> classSlots; // open addressing over textureClasses: 1 + index, 0 empty
+    Extent keyExtent;                 // the output extent of textureClasses
+    bool classesValid = false;        // false: keyExtent and the classes not set yet
+    std::vector<ResourceId> marked;   // the resources validate() set facts[].output on
     // Per content entry (version, mip): kMipCovered, the write of that version covers the
     // mip; kMipMustExist, a pass reads it and missing content is an error.
     std::vector<uint8_t> mipMarks;
