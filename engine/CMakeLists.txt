@@ -40,6 +40,7 @@ add_library(glint_engine
   graph/detail/compile_lifetimes.cpp
   graph/detail/compile_memory.cpp
   graph/detail/plan_snapshot.cpp
+  graph/detail/compile_cycles.cpp
   graph/detail/compile_validate.cpp
   graph/detail/compile_resources.cpp
   graph/detail/compile_validate_errors.cpp

@@ -130,6 +130,33 @@ TEST(ValidateReuse, DeclarationsChangedInPlaceCompileAsFresh) {
         [](GraphDesc& d) { d.passes[3].name = "lasT"; },
         [](GraphDesc& d) { d.passes[3].name = ""; },
         [](GraphDesc& d) { d.passes.pop_back(); },
+        // A duplicate name is reported before any error of the accesses, outputs or imports,
+        // although the access walk (which compares the names) runs before those checks.
+        [](GraphDesc& d) {
+            d.passes[2].name = d.passes[0].name;
+            d.passes[1].accesses[0].resource = 99;
+        },
+        [](GraphDesc& d) {
+            d.passes[3].name = d.passes[1].name;
+            d.outputs.push_back({99});
+        },
+        [&](GraphDesc& d) {
+            d.passes[1].name = d.passes[0].name;
+            d.resources[a].imported = true;
+            d.resources[a].importedExtent = {320, 180};
+            d.resources[a].importedState.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+        },
+        // More records than the last compile's (they grow during the walk), and fewer with a
+        // version past the new count (the walk tested versions against the last count).
+        [&](GraphDesc& d) {
+            for (int i = 0; i < 40; ++i)
+                d.passes[3].accesses.push_back({stats, 1, Access::StorageRead});
+        },
+        [](GraphDesc& d) {
+            d.passes.pop_back();
+            d.passes[2].accesses.pop_back();
+            d.passes[1].accesses[0].version = 7;
+        },
         [](GraphDesc& d) { d.passes[1].accesses[0].version = 7; }, // no chain of writes reaches it
         [](GraphDesc& d) { d.passes[1].accesses[0].resource = 99; },
         [](GraphDesc& d) { d.passes[1].accesses[0].range = SubresourceRange::mip(1); },

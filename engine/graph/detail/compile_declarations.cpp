@@ -1,7 +1,10 @@
-// Phase 1a: checks of the declarations themselves, before any version is indexed: names
-// that must be unique, imports whose content state contradicts their layout.
+// Phase 1a: checks of the declarations themselves, before any error of the accesses is
+// reported: names that must be unique, imports whose content state contradicts their layout.
+// A frame whose pass names are the last unique ones is not hashed: validate()'s access walk
+// compares them byte for byte on its way over the passes.
 #include "graph/detail/access_info.h"
 #include "graph/detail/compile_phases.h"
+#include "graph/detail/name_bytes.h"
 
 #include <cstdint>
 #include <cstring>
@@ -35,51 +38,6 @@ namespace {
             tail = (tail << 8) | static_cast<unsigned char>(name[i]);
     h = (h ^ tail) * 0x94D049BB133111EBull;
     return static_cast<std::size_t>(h ^ (h >> 29));
-}
-
-// Whether n bytes at a and b are equal: word loads, the last one overlapping (names are
-// short, and a call to memcmp would cost more than the compare).
-[[gnu::always_inline]] inline bool sameBytes(const char* a, const char* b, std::size_t n) {
-    auto load8 = [](const char* p) {
-        uint64_t v;
-        std::memcpy(&v, p, 8);
-        return v;
-    };
-    auto load4 = [](const char* p) {
-        uint32_t v;
-        std::memcpy(&v, p, 4);
-        return v;
-    };
-    uint64_t diff = 0;
-    if (n >= 8) {
-        for (std::size_t i = 0; i + 8 < n; i += 8)
-            diff |= load8(a + i) ^ load8(b + i);
-        diff |= load8(a + n - 8) ^ load8(b + n - 8);
-    } else if (n >= 4)
-        diff = (load4(a) ^ load4(b)) | (load4(a + n - 4) ^ load4(b + n - 4));
-    else
-        for (std::size_t i = 0; i < n; ++i)
-            diff |= static_cast<unsigned char>(a[i] ^ b[i]);
-    return diff == 0;
-}
-
-// Whether the pass names are the ones of the last compile that found them all different;
-// counts the accesses on the way (`accesses`, complete when true).
-bool sameNamesAsLast(const GraphDesc& desc, const Workspace& ws, std::size_t& accesses) {
-    const std::size_t passCount = desc.passes.size();
-    if (!ws.passNamesUnique || ws.passNameEnd.size() != passCount)
-        return false;
-    const char* const bytes = ws.passNameBytes.data();
-    const uint32_t* const ends = ws.passNameEnd.data();
-    uint32_t begin = 0;
-    for (PassId p = 0; p < passCount; ++p) {
-        const std::string& name = desc.passes[p].name;
-        if (name.size() != ends[p] - begin || !sameBytes(name.data(), bytes + begin, name.size()))
-            return false;
-        begin = ends[p];
-        accesses += desc.passes[p].accesses.size();
-    }
-    return true;
 }
 
 void saveNames(const GraphDesc& desc, Workspace& ws) {
@@ -128,26 +86,20 @@ void NameTable::reset(std::size_t names) {
     }
 }
 
-void checkDeclarations(const GraphDesc& desc, Workspace& ws) {
+void checkPassNames(const GraphDesc& desc, Workspace& ws) {
     // Pass names label timings, errors and exported plans: two alike make them ambiguous.
-    // The walk over the passes also counts their accesses for indexAccesses(): one walk over
-    // the 72-byte declarations instead of two.
-    std::size_t accesses = 0;
-    if (!sameNamesAsLast(desc, ws, accesses)) {
-        ws.passNamesUnique = false;
-        ws.names.reset(desc.passes.size());
-        accesses = 0;
-        for (PassId p = 0; p < desc.passes.size(); ++p) {
-            if (const uint32_t first = ws.names.insert(desc.passes[p].name, p); first != kInvalidId)
-                fail("two passes are named '" + desc.passes[p].name + "' (passes " + std::to_string(first) +
-                     " and " + std::to_string(p) + "); pass names must be unique");
-            accesses += desc.passes[p].accesses.size();
-        }
-        saveNames(desc, ws);
-    }
-    ws.accessCount = accesses;
+    ws.passNamesUnique = false;
+    ws.names.reset(desc.passes.size());
+    for (PassId p = 0; p < desc.passes.size(); ++p)
+        if (const uint32_t first = ws.names.insert(desc.passes[p].name, p); first != kInvalidId)
+            fail("two passes are named '" + desc.passes[p].name + "' (passes " + std::to_string(first) +
+                 " and " + std::to_string(p) + "); pass names must be unique");
+    saveNames(desc, ws);
+}
+
+void checkHistoriesAndImports(const GraphDesc& desc, Workspace& ws) {
     // A history's name is its identity across frames (the executor keeps its images by it).
-    // validate() counted the histories and saw whether an import has content in UNDEFINED.
+    // indexResources() counted the histories and saw whether an import has content in UNDEFINED.
     if (ws.histories == 0 && !ws.undefinedImport)
         return;
     ws.historyNames.reset(ws.histories);

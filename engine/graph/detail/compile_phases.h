@@ -45,8 +45,13 @@ void validate(const GraphDesc& desc, Workspace& ws);
 // Per resource: extents, mips, facts, formats, allowed accesses; throws for a bad
 // resource declaration (compile_resources.cpp).
 void indexResources(const GraphDesc& desc, Workspace& ws);
-// Unique pass and history names, imports' content states (compile_declarations.cpp).
-void checkDeclarations(const GraphDesc& desc, Workspace& ws);
+// Unique pass names (a hash table; saved for the next compile's comparison, which
+// validate()'s access walk makes), then unique history names and imports' content states
+// (compile_declarations.cpp).
+void checkPassNames(const GraphDesc& desc, Workspace& ws);
+// Throws for a cycle of dependencies, naming its passes (compile_cycles.cpp).
+void checkCycles(const GraphDesc& desc, Workspace& ws);
+void checkHistoriesAndImports(const GraphDesc& desc, Workspace& ws);
 // Per-mip content of every version from the producers and ws.overwritten, and whether
 // every access finds the content it needs; false: some check failed (compile_content.cpp).
 bool trackContent(const GraphDesc& desc, Workspace& ws);

@@ -9,6 +9,7 @@
 #include "gpu/format.h"
 #include "graph/detail/access_info.h"
 #include "graph/detail/compile_phases.h"
+#include "graph/detail/name_bytes.h"
 
 #include <algorithm>
 #include <optional>
@@ -73,19 +74,17 @@ AccessClass makeAccessClass() {
 }
 const AccessClass kAccessClass = makeAccessClass(); // from the inline predicates, once
 
-// The version slots, the access records, each version's producer and, while the writes
-// come in version order (the usual case), each version's per-mip content and the reads'
-// content checks on the way. False: some check of reportFirstError() fails (nothing is
-// thrown here). `contentDone` false: a write came before the write of the version it
-// overwrites, so trackContent() must compute and check the content from the records. The
-// loops read raw pointers: a store through a uint8_t may alias anything, and would make the
-// compiler reload every vector's data per access.
 // Slots per resource (as many as its versions) and content rows per slot (as many as its
 // mips), from a pass over the accesses. False: an access names an unknown resource or a
 // version that cannot exist.
-bool layoutVersions(const GraphDesc& desc, Workspace& ws, std::size_t accessCount) {
+bool layoutVersions(const GraphDesc& desc, Workspace& ws, std::size_t& accessCount) {
     GraphIndex& index = ws.index;
     const std::size_t resourceCount = desc.resources.size();
+    // Versions count the writes before them, and each version past 0 needs a write of the
+    // one before, so none can exceed the number of accesses.
+    accessCount = 0;
+    for (const PassDecl& pass : desc.passes)
+        accessCount += pass.accesses.size();
     index.versionBase.assign(resourceCount + 1, 0);
     uint32_t* const versionBase = index.versionBase.data();
     for (const PassDecl& pass : desc.passes)
@@ -125,26 +124,39 @@ bool layoutVersions(const GraphDesc& desc, Workspace& ws, std::size_t accessCoun
 //
 // The slot layout of the last compile is used again when the mips are the same (frames
 // repeat their shape): the loop checks that every access fits it and counts the versions,
-// and if the counts differ it starts over with a fresh layout.
-bool indexAccesses(const GraphDesc& desc, Workspace& ws, bool& contentDone, bool mayReuse = true) {
+// and if the counts differ it starts over with a fresh layout. The loops read raw pointers:
+// a store through a uint8_t may alias anything, and would make the compiler reload every
+// vector's data per access.
+//
+// With `compareNames`, the walk also compares the pass names with the last compile's
+// (Workspace::passNameBytes), so the 72-byte PassDecls are read once per frame, not twice;
+// `namesSame`: the walk reached every pass and all names were equal.
+bool indexAccesses(const GraphDesc& desc, Workspace& ws, bool& contentDone, bool& namesSame,
+                   bool compareNames, bool mayReuse = true) {
     GraphIndex& index = ws.index;
     const std::size_t resourceCount = desc.resources.size();
     const std::size_t passCount = desc.passes.size();
-    // Versions count the writes before them, and each version past 0 needs a write of the
-    // one before, so none can exceed the number of accesses (counted by checkDeclarations()).
-    const std::size_t accessCount = ws.accessCount;
+    namesSame = false;
     // layoutValid: no resource's mips changed since (indexResources() clears it).
     const bool reuse = mayReuse && ws.layoutValid && index.versionBase.size() == resourceCount + 1;
     ws.layoutValid = false;
-    if (!reuse && !layoutVersions(desc, ws, accessCount))
+    // Versions past the number of accesses cannot exist. The walk counts the accesses, so
+    // it tests against the last compile's count (its records); a version past that starts
+    // over with the exact count, and a smaller count is checked on the records after.
+    std::size_t counted = index.accesses.size();
+    if (!reuse && !layoutVersions(desc, ws, counted))
         return false;
+    const bool exactCount = !reuse;
+    const std::size_t versionBound = counted;
     const uint32_t* const versionBase = index.versionBase.data();
     const uint32_t slots = versionBase[resourceCount];
     // One more: the slot after a resource's last version is the next resource's version 0
     // or this sentinel, never produced, so "was the next version written" needs no bound.
     index.producer.assign(slots + 1, kInvalidId);
     index.content.assign(ws.layoutContentSize, kInvalidId); // version 0: the initial content
-    index.accesses.resize(accessCount);
+    // The records grow on the way (the walk counts the accesses): as many as the capacity
+    // holds to start with, the last compile's count for a frame of the same shape.
+    index.accesses.resize(std::max(counted, index.accesses.capacity()));
     index.passBegin.resize(passCount + 1);
     index.passRoot.resize(passCount);
     ws.lastPassOf.assign(resourceCount, kInvalidId);
@@ -157,12 +169,35 @@ bool indexAccesses(const GraphDesc& desc, Workspace& ws, bool& contentDone, bool
     PassId* const lastPassOf = ws.lastPassOf.data();
     uint32_t* const passBegin = index.passBegin.data();
     uint8_t* const passRoot = index.passRoot.data();
-    AccessRecord* const records = index.accesses.data();
+    AccessRecord* records = index.accesses.data();
     AccessRecord* rec = records;
+    AccessRecord* recordsEnd = records + index.accesses.size();
+    const char* const lastNames = ws.passNameBytes.data();
+    const uint32_t* const lastNameEnd = ws.passNameEnd.data();
+    uint32_t nameBegin = 0;
+    bool sameNames = compareNames;
     bool forward = true; // meaningful while `inOrder`
     bool inOrder = true;
     for (PassId p = 0; p < passCount; ++p) {
         const PassDecl& pass = desc.passes[p];
+        if (sameNames) { // true all the way on a frame that repeats the last names
+            const std::string& name = pass.name;
+            sameNames = name.size() == lastNameEnd[p] - nameBegin &&
+                        sameBytes(name.data(), lastNames + nameBegin, name.size());
+            nameBegin = lastNameEnd[p];
+        }
+        // Room for the pass's records, tested in bytes: a record is smaller than an
+        // AccessDecl, so this needs no division and is exact enough but near the end.
+        if (reinterpret_cast<const char*>(pass.accesses.data() + pass.accesses.size()) -
+                reinterpret_cast<const char*>(pass.accesses.data()) >
+            reinterpret_cast<const char*>(recordsEnd) - reinterpret_cast<const char*>(rec))
+            if (const std::size_t used = static_cast<std::size_t>(rec - records);
+                used + pass.accesses.size() > index.accesses.size()) {
+                index.accesses.resize(std::max(2 * index.accesses.size(), used + pass.accesses.size()));
+                records = index.accesses.data();
+                rec = records + used;
+                recordsEnd = records + index.accesses.size();
+            }
         passBegin[p] = static_cast<uint32_t>(rec - records);
         const uint16_t passAllowed = pass.kind == PassKind::Graphics ? 0xFFFF : ~kAttachmentAccesses;
         const auto passKind = static_cast<uint8_t>(pass.kind);
@@ -173,12 +208,14 @@ bool indexAccesses(const GraphDesc& desc, Workspace& ws, bool& contentDone, bool
         Extent attachmentExtent;
         for (const AccessDecl& a : pass.accesses) {
             const ResourceId r = a.resource;
-            if ((r >= resourceCount) | (a.version > accessCount)) // one branch, not two
-                return false;
+            if ((r >= resourceCount) | (a.version > versionBound)) // one branch, not two
+                return r < resourceCount && !exactCount &&
+                       indexAccesses(desc, ws, contentDone, namesSame, compareNames, false);
             const AccessClass::Kind& kind = kAccessClass.kinds[uint8_t(a.access)];
             const Workspace::AccessTarget& t = targets[r];
             if (a.version + 1 + (kind.flags[0][0] & kAccessWrite) > t.versions)
-                return indexAccesses(desc, ws, contentDone, false); // the last layout is too small
+                return indexAccesses(desc, ws, contentDone, namesSame, compareNames,
+                                     false); // the last layout is too small
             if (!((t.allowed & passAllowed) >> kind.bit & 1))
                 return false;
             const uint8_t res = t.flags;
@@ -271,7 +308,14 @@ bool indexAccesses(const GraphDesc& desc, Workspace& ws, bool& contentDone, bool
         if (sameTexture && layoutsClash(first, rec, pass.kind))
             return false;
     }
-    passBegin[passCount] = static_cast<uint32_t>(accessCount);
+    namesSame = sameNames;
+    const auto accessCount = static_cast<uint32_t>(rec - records);
+    if (accessCount < versionBound)
+        for (const AccessRecord* done = records; done != rec; ++done)
+            if (done->version > accessCount)
+                return false; // a version no chain of writes reaches
+    index.accesses.resize(accessCount);
+    passBegin[passCount] = accessCount;
     // Every access fits the reused layout; it has no version too many if each resource's
     // last version is made by a write (else that write would need one more), or for a
     // resource of one version, if some access names it. A read of a last version nobody
@@ -281,73 +325,13 @@ bool indexAccesses(const GraphDesc& desc, Workspace& ws, bool& contentDone, bool
             const uint32_t versions = versionBase[r + 1] - versionBase[r];
             if (versions == 1 ? lastPassOf[r] == kInvalidId
                               : versions > 1 && producer[versionBase[r + 1] - 1] == kInvalidId)
-                return indexAccesses(desc, ws, contentDone, false); // the last layout is too large
+                return indexAccesses(desc, ws, contentDone, namesSame, compareNames,
+                                     false); // the last layout is too large
         }
     ws.layoutValid = true;
     index.forward = forward;
     contentDone = inOrder;
     return true;
-}
-
-std::string describeCycle(const GraphDesc& desc, const EdgeLists& edges,
-                          const std::vector<uint8_t>& remaining) {
-    // After Kahn's algorithm every remaining pass still has a remaining predecessor (else
-    // its in-degree would have reached 0), but it may have no remaining successor (a pass
-    // downstream of a cycle). So walk predecessors: the walk must close a real cycle.
-    std::vector<PassId> predecessor(desc.passes.size(), kInvalidId);
-    for (PassId from = 0; from < edges.rows(); ++from)
-        if (remaining[from])
-            for (const PassId* to = edges.rowBegin(from); to != edges.rowEnd(from); ++to)
-                if (remaining[*to] && predecessor[*to] == kInvalidId)
-                    predecessor[*to] = from;
-    PassId node = 0;
-    while (!remaining[node])
-        ++node;
-    std::vector<int> seenAt(desc.passes.size(), -1);
-    std::vector<PassId> path;
-    while (seenAt[node] < 0) {
-        seenAt[node] = static_cast<int>(path.size());
-        path.push_back(node);
-        node = predecessor[node];
-    }
-    // path[seenAt[node]..] walks the cycle backwards; print it in execution direction.
-    std::vector<PassId> cycle(path.begin() + seenAt[node], path.end());
-    std::reverse(cycle.begin(), cycle.end());
-    // Start at the first declared pass of the cycle, so the message is stable.
-    std::rotate(cycle.begin(), std::min_element(cycle.begin(), cycle.end()), cycle.end());
-    std::string text;
-    for (PassId p : cycle)
-        text += "'" + desc.passes[p].name + "' -> ";
-    return text + "'" + desc.passes[cycle.front()].name + "'";
-}
-
-// Cycles. Versioned handles do not prevent them: a pass that reads an old version of one
-// resource while its producer reads what that pass writes closes a loop. Only a graph with
-// an edge to an earlier-declared pass can have one.
-void checkCycles(const GraphDesc& desc, Workspace& ws) {
-    const std::size_t passCount = desc.passes.size();
-    dependencyEdges(desc, ws.index, ws, ws.index.edges);
-    const EdgeLists& edges = ws.index.edges;
-    ws.indegree.assign(passCount, 0);
-    for (const PassId to : edges.to)
-        ++ws.indegree[to];
-    ws.ready.clear();
-    for (PassId p = 0; p < passCount; ++p)
-        if (ws.indegree[p] == 0)
-            ws.ready.push_back(p);
-    ws.remaining.assign(passCount, 1);
-    std::size_t done = 0;
-    while (!ws.ready.empty()) {
-        const PassId p = ws.ready.back();
-        ws.ready.pop_back();
-        ws.remaining[p] = 0;
-        ++done;
-        for (const PassId* to = edges.rowBegin(p); to != edges.rowEnd(p); ++to)
-            if (--ws.indegree[*to] == 0)
-                ws.ready.push_back(*to);
-    }
-    if (done != passCount)
-        fail("cycle detected: " + describeCycle(desc, edges, ws.remaining));
 }
 
 } // namespace
@@ -356,17 +340,27 @@ void validate(const GraphDesc& desc, Workspace& ws) {
     if (desc.outputExtent.width == 0 || desc.outputExtent.height == 0)
         fail("output extent is 0x0");
     indexResources(desc, ws);
-    checkDeclarations(desc, ws);
+    // The access walk reports nothing itself (reportFirstError() does, after the declaration
+    // checks), so it may run first: on a frame whose pass names are the last compile's,
+    // which were all different, it compares them on its way and no hashing is needed.
+    const bool compareNames = ws.passNamesUnique && ws.passNameEnd.size() == desc.passes.size();
+    if (!compareNames)
+        checkPassNames(desc, ws);
     GraphIndex& index = ws.index;
     index.edges.clear();
+    bool contentDone = false;
+    bool namesSame = false;
+    const bool indexed = indexAccesses(desc, ws, contentDone, namesSame, compareNames);
+    if (compareNames && !namesSame)
+        checkPassNames(desc, ws);
+    checkHistoriesAndImports(desc, ws);
     for (const OutputDecl& o : desc.outputs) {
         if (o.resource >= desc.resources.size())
             reportFirstError(desc, ws);
         ws.facts[o.resource].output = true;
         ws.marked.push_back(o.resource); // indexResources() clears it next time
     }
-    bool contentDone = false;
-    if (!indexAccesses(desc, ws, contentDone) || (!contentDone && !trackContent(desc, ws)))
+    if (!indexed || (!contentDone && !trackContent(desc, ws)))
         reportFirstError(desc, ws);
     for (const OutputDecl& o : desc.outputs) {
         bool written = false;

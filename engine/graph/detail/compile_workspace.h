@@ -287,13 +287,13 @@ struct Workspace {
     std::vector<const gpu::FormatInfo*> formats;
     // validate
     NameTable names; // pass names
-    // checkDeclarations(): the pass names of the last compile whose names were all different,
+    // checkPassNames(): the pass names of the last compile whose names were all different,
     // back to back (pass p's end at passNameEnd[p]). Frames repeat their names: the same
-    // sequence again is unique again, proven by comparing bytes in order, not by hashing.
+    // sequence again is unique again, proven by comparing bytes in order (in validate()'s
+    // access walk), not by hashing.
     std::vector<char> passNameBytes;
     std::vector<uint32_t> passNameEnd;
     bool passNamesUnique = false;
-    std::size_t accessCount = 0;  // of all passes, counted on that walk
     NameTable historyNames;       // history names
     std::size_t histories = 0;    // resources with a history
     bool undefinedImport = false; // an imported texture with content in layout UNDEFINED
