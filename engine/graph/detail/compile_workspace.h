@@ -289,13 +289,13 @@ struct Workspace {
     std::vector<const gpu::FormatInfo*> formats;
     // validate
     NameTable names; // pass names
-    // checkDeclarations(): the pass names of the last compile whose names were all different,
+    // checkPassNames(): the pass names of the last compile whose names were all different,
     // back to back (pass p's end at passNameEnd[p]). Frames repeat their names: the same
-    // sequence again is unique again, proven by comparing bytes in order, not by hashing.
+    // sequence again is unique again, proven by comparing bytes in order (in validate()'s
+    // access walk), not by hashing.
     std::vector<char> passNameBytes;
     std::vector<uint32_t> passNameEnd;
     bool passNamesUnique = false;
-    std::size_t accessCount = 0;  // of all passes, counted on that walk
     NameTable historyNames;       // history names
     std::size_t histories = 0;    // resources with a history
     bool undefinedImport = false; // an imported texture with content in layout UNDEFINED
@@ -322,16 +322,16 @@ struct Workspace {
     uint32_t layoutContentSize = 0;
     // validate, indexResources() (compile_resources.cpp): per resource, the texture
     // description its per-resource entries above were computed from, when it is a plain
-    // transient texture (not imported, no history link); epoch 0: none. A declaration equal
-    // to its key, at the same output extent (keyEpoch), leaves those entries as they are.
-    struct ResourceKey {
-        TextureDesc texture;
-        uint32_t epoch = 0;
-    };
-    std::vector<ResourceKey> resourceKeys;
-    uint32_t keyEpoch = 0;          // bumped when the output extent changes
-    Extent keyExtent;               // the output extent of keyEpoch
-    std::vector<ResourceId> marked; // the resources validate() set facts[].output on
+    // transient texture (not imported, no history link): 1 + its index in textureClasses,
+    // the distinct descriptions at keyExtent; 0: none. A declaration equal to its class
+    // leaves those entries as they are. Two bytes per resource instead of the 36-byte
+    // description: at 10,000 passes the walk streams this array next to the declarations.
+    std::vector<uint16_t> resourceClass;
+    std::vector<TextureDesc> textureClasses;
+    std::vector<uint16_t> classSlots; // open addressing over textureClasses: 1 + index, 0 empty
+    Extent keyExtent;                 // the output extent of textureClasses
+    bool classesValid = false;        // false: keyExtent and the classes not set yet
+    std::vector<ResourceId> marked;   // the resources validate() set facts[].output on
     // Per content entry (version, mip): kMipCovered, the write of that version covers the
     // mip; kMipMustExist, a pass reads it and missing content is an error.
     std::vector<uint8_t> mipMarks;
