@@ -49,7 +49,7 @@ rows = [
     ("  validate", "glint::graph::detail::validate"),
     ("    edge build", "glint::graph::detail::dependencyEdges"),
     ("    content tracking", "glint::graph::detail::trackContent"),
-    ("    declaration checks", "glint::graph::detail::checkDeclarations"),
+    ("    pass-name checks", "glint::graph::detail::checkPassNames"),
     ("  cull", "glint::graph::detail::cull"),
     ("  order", "glint::graph::detail::order"),
     ("  lifetimes", "glint::graph::detail::planLifetimes"),
