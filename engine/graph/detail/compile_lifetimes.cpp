@@ -216,8 +216,10 @@ template <bool kPassIds> void writePlans(const GraphDesc& desc, Workspace& ws, C
     ws.boundary.clear();
     const Extent* const extents = index.extents.data();
     const uint32_t* const mips = index.mips.data();
-    const Workspace::ResourceKey* const keys = ws.resourceKeys.data();
-    const uint32_t epoch = ws.keyEpoch;
+    // indexResources() leaves every plain transient texture's class (resourceClass) equal to
+    // its description, and 0 for every other resource.
+    const uint16_t* const classOf = ws.resourceClass.data();
+    const TextureDesc* const classes = ws.textureClasses.data();
     // The barrier plan's state layout comes out of the same loop: one state per mip of a
     // texture (plan.mipLevels), one per buffer, resource after resource.
     ws.stateOffset.resize(resourceCount + 1);
@@ -251,11 +253,11 @@ template <bool kPassIds> void writePlans(const GraphDesc& desc, Workspace& ws, C
         if (f.kind == ResourceKind::Texture) {
             plan.extent = extents[r];
             plan.mipLevels = mips[r];
-            // A plain transient texture whose declaration equals its key (indexResources)
-            // has the key's layers: 36 bytes in a dense array instead of a 168-byte
-            // ResourceDecl, a cache line per resource at 10,000 passes.
-            if (keys[r].epoch == epoch) {
-                plan.layers = keys[r].texture.layers;
+            // A plain transient texture has its class's layers: two bytes per resource and
+            // a small table instead of a 176-byte ResourceDecl, a cache line per resource at
+            // 10,000 passes.
+            if (classOf[r] != 0) {
+                plan.layers = classes[classOf[r] - 1].layers;
             } else {
                 const ResourceDecl& res = desc.resources[r];
                 plan.layers = (f.isHistory ? desc.resources[res.historyOf] : res).texture.layers;
