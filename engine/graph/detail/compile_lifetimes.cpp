@@ -82,6 +82,23 @@ void indexExecution(const GraphDesc& desc, Workspace& ws) {
         execIndex[ws.executionOrder[i] + 1] = i;
 }
 
+// One access folded into its resource's state, for both walks (traceKept, traceForward):
+// its answer from the pass kind's row (a texture; else a buffer or a hand-built kind, which
+// gets the empty answer), the uses [first, end) and what the access adds. Returns the
+// resource kind's column, which says whether it is of a hand-built kind (> 1).
+inline std::size_t foldAccess(const AccessRecord& a, const LifetimeInfo* row, const ResourceFacts* facts,
+                              LifetimeState& l, uint32_t first, uint32_t end) {
+    const std::size_t kind =
+        (a.flags & kAccessTexture) ? 0 : LifetimeTable::kindColumn(facts[a.resource].kind);
+    const LifetimeInfo& info = row[LifetimeTable::column(a.access, kind)];
+    l.firstUse = std::min(l.firstUse, first);
+    l.endUse = std::max(l.endUse, end);
+    l.usage |= info.usage;
+    l.stages |= info.stages;
+    l.writes |= info.writes;
+    return kind;
+}
+
 // planLifetimes' walk of a graph that is not forward: its kept passes, by execution index.
 void traceKept(const GraphDesc& desc, Workspace& ws) {
     const GraphIndex& index = ws.index;
@@ -106,18 +123,9 @@ void traceKept(const GraphDesc& desc, Workspace& ws) {
         const LifetimeInfo* const row = kLifetimeTable.entries[passKind];
         for (const AccessRecord *a = records + passBegin[p], *end = records + passBegin[p + 1]; a != end;
              ++a) {
-            const ResourceId r = a->resource;
-            // A texture, else a buffer or a hand-built kind (which gets the empty answer).
-            const std::size_t kind =
-                (a->flags & kAccessTexture) ? 0 : LifetimeTable::kindColumn(facts[r].kind);
-            const LifetimeInfo& info = row[LifetimeTable::column(a->access, kind)];
-            LifetimeState& l = life[r];
-            repeats |= (l.endUse == at + 1) | (kind > 1);
-            l.firstUse = std::min(l.firstUse, at);
-            l.endUse = std::max(l.endUse, at + 1);
-            l.usage |= info.usage;
-            l.stages |= info.stages;
-            l.writes |= info.writes;
+            LifetimeState& l = life[a->resource];
+            const bool again = l.endUse == at + 1; // before this access's fold
+            repeats |= again | (foldAccess(*a, row, facts, l, at, at + 1) > 1);
         }
         passShape[p] = static_cast<uint8_t>((repeats ? 0 : kPassSingleUse) | passKind << 1);
     }
@@ -164,17 +172,9 @@ void traceForward(const GraphDesc& desc, Workspace& ws, uint8_t* kept) {
         bool repeats = false;
         for (const AccessRecord *a = records + passBegin[p], *stop = records + passBegin[p + 1]; a != stop;
              ++a) {
-            const ResourceId r = a->resource;
-            const std::size_t kind =
-                (a->flags & kAccessTexture) ? 0 : LifetimeTable::kindColumn(facts[r].kind);
-            const LifetimeInfo& info = row[LifetimeTable::column(a->access, kind)];
-            LifetimeState& l = life[r];
-            repeats |= (l.firstUse == p) | (kind > 1);
-            l.firstUse = std::min(l.firstUse, first);
-            l.endUse = std::max(l.endUse, end);
-            l.usage |= info.usage;
-            l.stages |= info.stages;
-            l.writes |= info.writes;
+            LifetimeState& l = life[a->resource];
+            const bool again = l.firstUse == p; // before this access's fold
+            repeats |= again | (foldAccess(*a, row, facts, l, first, end) > 1);
             // Everything a kept pass needs stays, per mip: a clear of another mip does not hide
             // its producer. kInvalidId (initial content) lands on the spare byte kept[0].
             const auto need = static_cast<uint8_t>(keptNow & (a->flags / kAccessNeedsContent) & 1);
