@@ -269,9 +269,10 @@ BENCHMARK(BM_PeerCompileAfterCacheFlush)->Arg(10000)->Iterations(100)->Unit(benc
 BENCHMARK(BM_PeerExecute)->Arg(1000)->Iterations(300)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PeerExecute)->Arg(10000)->Iterations(5)->Unit(benchmark::kMicrosecond);
 
-// `--profile-frames N [--profile-passes P]`: N frames of the P-pass frame (seed 42), each
-// declared, compiled and destroyed, without Google Benchmark's changing iteration counts.
-// Two runs of different N under callgrind give the steady-state cost of one frame.
+// `--profile-frames N [--profile-passes P]`: N frames of the P-pass frame (the random
+// generator started at 42), each declared, compiled and destroyed, without Google
+// Benchmark's changing iteration counts. Two runs of different N under callgrind give the
+// steady-state cost of one frame.
 int profileFrames(uint32_t frames, uint32_t passes) {
     const Frame frame(passes, 4, 42);
     for (uint32_t f = 0; f < frames; ++f) {
